@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.20)
+project(carry VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Decentralized collective transport sandbox")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(CARRY_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
+option(CARRY_BUILD_BENCHMARKS "Build the benchmark executables" ${PROJECT_IS_TOP_LEVEL})
+option(CARRY_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+if(CARRY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(PROJECT_IS_TOP_LEVEL)
+  add_compile_options(-Wall -Wextra -Wpedantic)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(box2d 2.4 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# The folders are the architecture (see docs/DESIGN.md); one library each.
+add_subdirectory(agents)
+add_subdirectory(sandbox)
+
+if(CARRY_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

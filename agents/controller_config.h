@@ -1,0 +1,42 @@
+#pragma once
+// Configuration of one robot's controller: gains and the transport task.
+// Defaults are the paper's Section V values.
+
+#include <Eigen/Core>
+#include <string>
+
+namespace carry::agents {
+
+/// Which adaptation law drives the estimates Theta_i.
+enum class Adaptation {
+  None,             ///< PI controller of the prior paper: eq. (3), estimates frozen at theta0
+  TrackingError,    ///< TEB only: eq. (21) without the prediction-error term
+  PredictionError,  ///< PEB only: eq. (21) without the tracking-error term
+  Composite,        ///< the paper's composite law, eq. (21)
+};
+
+/// Scenario-file name of each law: "pi", "teb", "peb", "composite".
+std::string adaptation_name(Adaptation a);
+
+struct ControllerGains {
+  Adaptation adaptation = Adaptation::Composite;
+  double k = 0.2;     ///< proportional gain K = k I [N s/m], > 0
+  double k_i = 0.01;  ///< integral gain K_I = k_I I [N/m], >= 0
+  /// Adaptation gains, Gamma = diag(gamma) for [m, a_fx, a_fy, a_v]; each > 0.
+  Eigen::Vector4d gamma = Eigen::Vector4d::Constant(0.6);
+  double lambda = 1.0;  ///< pole of the 1/(s + lambda) regressor filter [1/s], > 0
+  /// Initial estimates Theta_i(0) = [m_i kg, a_ifx N, a_ify N, a_iv N s/m].
+  Eigen::Vector4d theta0 = Eigen::Vector4d::Zero();
+};
+
+struct TransportTask {
+  double v_des = 0.1;                                   ///< target speed [m/s], > 0
+  Eigen::Vector2d heading = Eigen::Vector2d::UnitX();   ///< unit target direction d (world frame)
+};
+
+struct AgentConfig {
+  ControllerGains gains;
+  TransportTask task;
+};
+
+}  // namespace carry::agents

@@ -1,0 +1,49 @@
+#include "agents/first_order_filter.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace carry::agents {
+
+template <int N>
+FirstOrderFilter<N>::FirstOrderFilter(double lambda) : lambda_(lambda) {
+  if (!(lambda > 0.0) || !std::isfinite(lambda))
+    throw std::invalid_argument("FirstOrderFilter: lambda must be finite and > 0, got " +
+                                std::to_string(lambda));
+}
+
+template <int N>
+void FirstOrderFilter<N>::start(const Vector& x) {
+  y_.setZero();
+  x_prev_ = x;
+  decay_ = 1.0;
+}
+
+template <int N>
+void FirstOrderFilter<N>::set_step(double h) {
+  // y(h) = a y(0) + int_0^h e^{-lambda (h - tau)} x(tau) dtau with x linear in tau:
+  // the integral splits into weights on the two end samples.
+  a_ = std::exp(-lambda_ * h);
+  const double c = (1.0 - a_) / lambda_;              // int_0^h e^{-lambda (h-tau)} dtau
+  const double d = 1.0 / lambda_ - c / (lambda_ * h);  // int_0^h e^{-lambda (h-tau)} tau/h dtau
+  b_prev_ = c - d;
+  b_next_ = d;
+  h_ = h;
+}
+
+template <int N>
+void FirstOrderFilter<N>::step(const Vector& x, double h) {
+  if (!(h > 0.0) || !std::isfinite(h))
+    throw std::invalid_argument("FirstOrderFilter: step must be finite and > 0, got " +
+                                std::to_string(h));
+  if (h != h_) set_step(h);
+  y_ = a_ * y_ + b_prev_ * x_prev_ + b_next_ * x;
+  x_prev_ = x;
+  decay_ *= a_;
+}
+
+template class FirstOrderFilter<1>;
+template class FirstOrderFilter<5>;
+
+}  // namespace carry::agents

@@ -1,0 +1,41 @@
+#pragma once
+// The 1/(s + lambda) filter of the paper's eq. (19), for a vector of signals.
+
+#include <Eigen/Core>
+
+namespace carry::agents {
+
+/// Exact discretization of y' = -lambda y + x for an input x that varies
+/// linearly between samples (first-order hold), so the error is O(h^2) for
+/// smooth inputs and no derivative of x is ever taken. Output starts at 0.
+template <int N>
+class FirstOrderFilter {
+ public:
+  using Vector = Eigen::Matrix<double, N, 1>;
+
+  explicit FirstOrderFilter(double lambda);
+
+  /// Takes the first input sample; the output stays 0.
+  void start(const Vector& x);
+  /// Advances by h > 0 to the next input sample x.
+  void step(const Vector& x, double h);
+
+  const Vector& output() const { return y_; }
+  /// e^{-lambda t}: how much of an initial condition remains after the time stepped so far.
+  double decay() const { return decay_; }
+
+ private:
+  void set_step(double h);
+
+  double lambda_;
+  double h_ = -1.0;  // step the coefficients below were computed for
+  double a_ = 0.0, b_prev_ = 0.0, b_next_ = 0.0;
+  double decay_ = 1.0;
+  Vector y_ = Vector::Zero();
+  Vector x_prev_ = Vector::Zero();
+};
+
+extern template class FirstOrderFilter<1>;
+extern template class FirstOrderFilter<5>;
+
+}  // namespace carry::agents

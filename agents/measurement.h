@@ -1,0 +1,16 @@
+#pragma once
+// What one robot knows at a control tick. Only its own readings: the paper's
+// controller (Remark 3.1) needs nothing about the payload, the team or the floor.
+
+#include <Eigen/Core>
+
+namespace carry::agents {
+
+struct Measurement {
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();    ///< own velocity x_i' in the world frame [m/s]
+  Eigen::Vector2d last_force = Eigen::Vector2d::Zero();  ///< own force applied since the last tick [N]
+  double t = 0.0;                                        ///< time [s], >= 0
+  double dt = 0.0;  ///< time since the last tick [s], > 0 (ignored on the first tick)
+};
+
+}  // namespace carry::agents

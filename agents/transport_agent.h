@@ -1,0 +1,56 @@
+#pragma once
+// One robot's decentralized controller: the paper's control law eq. (3) with
+// the composite adaptation law eqs. (17)-(22), or one of its ablations.
+//
+//   s_i   = x_i' - v_des d                                   (velocity error)
+//   u_i   = -k s_i - k_I int_0^t s_i + a_if^ + a_iv^ x_i'     eq. (3)
+//   e_i   = w_i Theta_i^ - zeta_i                              eq. (20)
+//   Theta_i^' = -Gamma (Y_i^T s_i + w_i^T e_i)                 eq. (21)
+//   Y_i   = [0_{2x1}  I  x_i']                                 eq. (22)
+//
+// Sign convention: a_if is the Coulomb resistance the robot must overcome, so
+// it points ALONG the motion and enters eq. (3) with a plus sign; eqs. (15)-(16)
+// need this sign. (Eq. (4) writes a_if = eps_if f_f with f_f opposing the
+// motion; we use a_if = -eps_if f_f.) The same holds for a_iv >= 0.
+//
+// Ports: input Measurement (own velocity, own last force, dt); output the
+// force u_i. No payload state, team size, teammates or friction values.
+
+#include <Eigen/Core>
+
+#include "agents/controller_config.h"
+#include "agents/measurement.h"
+#include "agents/power_regressor.h"
+
+namespace carry::agents {
+
+class TransportAgent {
+ public:
+  /// Throws std::invalid_argument naming the offending value.
+  explicit TransportAgent(const AgentConfig& config);
+
+  /// One control tick: integrates the state over m.dt and returns u_i [N].
+  Eigen::Vector2d act(const Measurement& m);
+
+  /// Theta_i^ = [m_i^ kg, a_ifx^ N, a_ify^ N, a_iv^ N s/m].
+  const Eigen::Vector4d& estimates() const { return theta_; }
+  /// dTheta_i^/dt of eq. (21) at the last tick.
+  const Eigen::Vector4d& estimate_rate() const { return theta_rate_; }
+  /// int_0^t s_i dt [m].
+  const Eigen::Vector2d& error_integral() const { return integral_; }
+  /// e_i of eq. (20) at the last tick [W].
+  double prediction_error() const { return prediction_error_; }
+  const AgentConfig& config() const { return config_; }
+
+ private:
+  AgentConfig config_;
+  PowerRegressor regressor_;
+  Eigen::Vector4d theta_;
+  Eigen::Vector4d theta_rate_ = Eigen::Vector4d::Zero();
+  Eigen::Vector2d integral_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d s_prev_ = Eigen::Vector2d::Zero();
+  double prediction_error_ = 0.0;
+  bool started_ = false;
+};
+
+}  // namespace carry::agents

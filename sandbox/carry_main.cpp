@@ -1,0 +1,97 @@
+// The carry command line: run and validate scenarios.
+// Exit codes: 0 success, 2 bad input (file, value or option), 1 runtime failure,
+// 128 + signal when interrupted (outputs so far are still valid).
+
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+
+#include "sandbox/input_error.h"
+#include "sandbox/run.h"
+#include "sandbox/scenario_loader.h"
+#include "sandbox/version.h"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_signal = 0;
+
+void on_signal(int sig) {
+  g_signal = sig;
+  g_stop.store(true);
+}
+
+constexpr int kBadInput = 2;
+constexpr int kRuntimeFailure = 1;
+
+std::string default_out_dir(const std::string& scenario) {
+  return (std::filesystem::path("out") / std::filesystem::path(scenario).stem()).string();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace carry::sandbox;
+  CLI::App app{"carry: decentralized collective transport sandbox (Farivarnejad & Berman)"};
+  app.set_version_flag("--version", std::string("carry ") + kVersion);
+  app.require_subcommand(1);
+
+  std::string scenario_path, out_dir;
+  std::vector<std::string> overrides;
+
+  auto* run = app.add_subcommand(
+      "run", "Simulate a scenario; write telemetry.csv and summary.json into --out, print the summary");
+  run->add_option("scenario", scenario_path, "Scenario file (YAML)")->required();
+  run->add_option("--out", out_dir, "Output folder (created if missing); default out/<scenario name>");
+  run->add_option("--set", overrides,
+                  "Override a scenario value, e.g. --set controller.k=0.3 (repeatable; value in YAML syntax)");
+
+  auto* validate = app.add_subcommand("validate", "Check a scenario file without running it");
+  validate->add_option("scenario", scenario_path, "Scenario file (YAML)")->required();
+  validate->add_option("--set", overrides, "Override a scenario value before checking (repeatable)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kBadInput;
+  }
+
+  try {
+    const Scenario scenario = load_scenario(scenario_path, overrides);
+    if (validate->parsed()) {
+      std::cout << scenario_path << ": ok (" << scenario.robots.attach.size() << " robots, "
+                << carry::agents::adaptation_name(scenario.controller.gains.adaptation)
+                << " controller, " << scenario.simulation.duration << " s)\n";
+      return 0;
+    }
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    RunOptions options;
+    options.out_dir = out_dir.empty() ? default_out_dir(scenario_path) : out_dir;
+    options.stop = &g_stop;
+    const RunResult r = run_scenario(scenario, options);
+    std::cout << r.summary_json;
+    if (!r.telemetry_path.empty()) std::cerr << "wrote " << r.telemetry_path << "\n";
+    if (!r.summary_path.empty()) std::cerr << "wrote " << r.summary_path << "\n";
+    if (r.info.diverged) {
+      std::cerr << "error: the simulation diverged (non-finite state) at t = "
+                << "see summary; reduce simulation.dt or the gains\n";
+      return kRuntimeFailure;
+    }
+    if (r.info.interrupted) {
+      std::cerr << "interrupted: outputs hold the run up to the signal\n";
+      return 128 + static_cast<int>(g_signal);
+    }
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kRuntimeFailure;
+  }
+}

@@ -1,0 +1,92 @@
+#pragma once
+// A scenario as plain, validated structs: what scenario_loader produces from a
+// YAML file and everything else consumes. Units are SI; angles in radians.
+// Defaults are the paper's Section V setup (N = 6 placed evenly).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "agents/controller_config.h"
+
+namespace carry::sandbox {
+
+struct PayloadDef {
+  Eigen::Vector2d size{2.0, 0.8944};  ///< full width (x) and height (y) in its own frame [m], > 0
+  double mass = 1.0;                  ///< m_o [kg], > 0
+  double inertia = 0.4;               ///< I_o about its centre [kg m^2], > 0
+  Eigen::Vector2d position{0.0, 0.0}; ///< initial centre in the world [m]
+  double angle = 0.0;                 ///< initial orientation theta_o(0) [rad]
+  /// Initial velocity of the system's centre of mass [m/s] (default at rest).
+  Eigen::Vector2d velocity{0.0, 0.0};
+  double angular_velocity = 0.0;      ///< initial angular velocity [rad/s]
+};
+
+enum class Placement { Explicit, Even, Random };
+
+struct RobotsDef {
+  double mass = 0.05;    ///< m_r, each robot [kg], > 0
+  double radius = 0.03;  ///< drawn and collision radius [m], > 0
+  Placement placement = Placement::Even;
+  /// Attachment points in the payload frame, on its perimeter [m]; resolved
+  /// from the placement rule when not explicit. Never empty after loading.
+  std::vector<Eigen::Vector2d> attach;
+};
+
+struct FloorDef {
+  double mu_f = 0.1;  ///< Coulomb coefficient mu_f, eq. (1), >= 0
+  double mu_v = 0.3;  ///< viscous coefficient mu_v [N s/m], eq. (1), >= 0
+  double g = 9.81;    ///< gravitational acceleration [m/s^2], > 0
+  /// Lever arm of a Coulomb moment mu_f m g arm [m]. 0 is the paper's mode
+  /// (no Coulomb moment, Section II); > 0 adds a moment with stiction.
+  double coulomb_moment_arm = 0.0;
+};
+
+struct ControllerDef {
+  agents::ControllerGains gains;
+  double control_dt = 0.0;  ///< controller period [s]; 0 means every physics step
+};
+
+struct TaskDef {
+  double v_des = 0.1;             ///< target speed [m/s], > 0
+  double heading = 0.5235987756;  ///< target direction gamma, CCW from world x [rad]
+};
+
+/// How the robots are fixed to the payload.
+enum class Attachment {
+  Weld,   ///< separate bodies joined by b2WeldJoint (the default)
+  Rigid,  ///< robot fixtures on the payload body: exact rigid cross-check
+};
+
+struct SimulationDef {
+  double dt = 0.002;        ///< physics step [s], in (0, 0.1]
+  double duration = 300.0;  ///< simulated time [s], > 0
+  std::uint64_t seed = 1;   ///< the one seed of every random choice
+  Attachment attachment = Attachment::Weld;
+  int velocity_iterations = 8;  ///< Box2D solver iterations, >= 1
+  int position_iterations = 3;  ///< Box2D solver iterations, >= 0
+};
+
+struct OutputsDef {
+  std::string telemetry = "telemetry.csv";  ///< file name in the output folder, "" for none
+  std::string summary = "summary.json";     ///< file name in the output folder, "" for none
+  double telemetry_interval = 0.05;         ///< simulated seconds between rows [s]; 0: every step
+};
+
+struct Scenario {
+  std::string source;                  ///< the file it came from
+  std::vector<std::string> overrides;  ///< the --set key=value applied, in order
+  PayloadDef payload;
+  RobotsDef robots;
+  FloorDef floor;
+  ControllerDef controller;
+  TaskDef task;
+  SimulationDef simulation;
+  OutputsDef outputs;
+};
+
+/// The agent configuration that every robot of the scenario receives.
+agents::AgentConfig agent_config(const Scenario& s);
+
+}  // namespace carry::sandbox

@@ -1,0 +1,50 @@
+#include "sandbox/simulation.h"
+
+#include <cmath>
+
+namespace carry::sandbox {
+
+Simulation::Simulation(const Scenario& scenario) : world_(scenario) {
+  const agents::AgentConfig config = agent_config(scenario);
+  agents_.reserve(world_.robot_count());
+  for (int i = 0; i < world_.robot_count(); ++i) agents_.emplace_back(config);
+  heading_ = config.task.heading;
+  normal_ = Eigen::Vector2d(-heading_.y(), heading_.x());
+  com0_ = world_.com_position();
+  angle0_ = world_.payload_angle();
+  total_steps_ = std::llround(scenario.simulation.duration / scenario.simulation.dt);
+  if (scenario.controller.control_dt > 0.0)
+    control_every_ = static_cast<int>(
+        std::llround(scenario.controller.control_dt / scenario.simulation.dt));
+}
+
+void Simulation::control_tick() {
+  const double t = world_.time();
+  for (int i = 0; i < world_.robot_count(); ++i) {
+    agents::Measurement m;  // robot i's own readings, nothing else
+    m.velocity = world_.robot_velocity(i);
+    m.last_force = world_.robot_force(i);
+    m.t = t;
+    m.dt = t - last_tick_time_;
+    world_.set_robot_force(i, agents_[i].act(m));
+  }
+  last_tick_time_ = t;
+}
+
+void Simulation::step() {
+  if (steps_ % control_every_ == 0) control_tick();
+  world_.step();
+  ++steps_;
+}
+
+TrackingErrors Simulation::tracking() const {
+  const Eigen::Vector2d dx = world_.com_position() - com0_;
+  const Eigen::Vector2d v = world_.com_velocity();
+  const double vd = scenario().task.v_des;
+  TrackingErrors e;
+  e.sigma = {dx.dot(heading_) - vd * world_.time(), dx.dot(normal_)};
+  e.s = {v.dot(heading_) - vd, v.dot(normal_)};
+  return e;
+}
+
+}  // namespace carry::sandbox

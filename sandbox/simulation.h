@@ -1,0 +1,53 @@
+#pragma once
+// The fixed-step loop: the World, one TransportAgent per robot, and the
+// tracking errors of eq. (6) in the task frame. Each robot's agent gets only
+// its own Measurement; forces are held between control ticks (zero-order hold).
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "agents/transport_agent.h"
+#include "sandbox/scenario.h"
+#include "sandbox/world.h"
+
+namespace carry::sandbox {
+
+/// Errors of the system's centre of mass in the task frame (x along the target
+/// heading d, y to its left), eq. (6): s = [x_o'.d - v_des, x_o'.n], sigma = int s,
+/// computed exactly from the displacement: sigma = [(x_o - x_o(0)).d - v_des t,
+/// (x_o - x_o(0)).n]; sigma_y is the drift from the desired line.
+struct TrackingErrors {
+  Eigen::Vector2d sigma = Eigen::Vector2d::Zero();  ///< [m]
+  Eigen::Vector2d s = Eigen::Vector2d::Zero();      ///< [m/s]
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const Scenario& scenario);
+
+  /// One physics step, preceded by a control tick when one is due.
+  void step();
+  bool finished() const { return steps_ >= total_steps_; }
+  long long steps() const { return steps_; }
+  long long total_steps() const { return total_steps_; }
+
+  const World& world() const { return world_; }
+  const std::vector<agents::TransportAgent>& agents() const { return agents_; }
+  const Scenario& scenario() const { return world_.scenario(); }
+  TrackingErrors tracking() const;
+  const Eigen::Vector2d& heading() const { return heading_; }
+  double initial_angle() const { return angle0_; }
+
+ private:
+  void control_tick();
+
+  World world_;
+  std::vector<agents::TransportAgent> agents_;
+  Eigen::Vector2d heading_, normal_, com0_;
+  double angle0_ = 0.0;
+  long long steps_ = 0, total_steps_ = 0;
+  int control_every_ = 1;
+  double last_tick_time_ = 0.0;
+};
+
+}  // namespace carry::sandbox

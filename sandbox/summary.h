@@ -1,0 +1,41 @@
+#pragma once
+// The run's metrics, observed at every physics step, and summary.json.
+
+#include <string>
+
+#include "sandbox/json_writer.h"
+#include "sandbox/simulation.h"
+
+namespace carry::sandbox {
+
+struct RunInfo {
+  bool interrupted = false;  ///< stopped early by a signal
+  bool diverged = false;     ///< stopped early: the state became non-finite
+  double wall_seconds = 0.0;
+};
+
+class SummaryRecorder {
+ public:
+  /// Call after every physics step.
+  void observe(const Simulation& sim);
+  /// All metrics, computed from the state now and what was observed.
+  JsonObject to_json(const Simulation& sim, const RunInfo& info) const;
+
+  double max_drift() const { return max_drift_; }
+  double max_attachment_error() const { return max_attachment_error_; }
+  /// The earliest time from which |‖v‖ - v_des| stayed within 5 % of v_des; < 0 if never.
+  double settle_time(const Simulation& sim) const;
+
+ private:
+  double max_drift_ = 0.0;             // max |sigma_y| [m]
+  double max_rotation_ = 0.0;          // max |theta - theta(0)| [rad]
+  double max_attachment_error_ = 0.0;  // [m]
+  double last_outside_ = 0.0;          // last time the speed was outside the 5 % band [s]
+  bool ever_outside_ = false;
+  bool outside_now_ = true;
+};
+
+/// Writes text to path via a temporary file and rename, so a reader never sees half a file.
+void write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace carry::sandbox

@@ -1,0 +1,211 @@
+#include "sandbox/world.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "sandbox/floor_friction.h"
+
+namespace carry::sandbox {
+
+namespace {
+
+b2Vec2 to_b2(const Eigen::Vector2d& v) {
+  return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y()));
+}
+Eigen::Vector2d from_b2(const b2Vec2& v) { return Eigen::Vector2d(v.x, v.y); }
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+// Team fixtures share a negative group: payload and robots never collide with each other.
+constexpr int16 kTeamGroup = -1;
+
+}  // namespace
+
+World::World(const Scenario& scenario)
+    : scenario_(scenario), world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
+  const auto& p = scenario_.payload;
+  const auto& r = scenario_.robots;
+  const int n = static_cast<int>(r.attach.size());
+  if (n == 0) throw std::invalid_argument("World: the scenario has no robots");
+  dt_ = scenario_.simulation.dt;
+  world_->SetAllowSleeping(false);
+  forces_.assign(n, Eigen::Vector2d::Zero());
+
+  // System mass, centre of mass (payload frame) and inertia J about it, eq. (2).
+  const double robot_inertia = 0.5 * r.mass * r.radius * r.radius;  // a disc; Box2D needs > 0
+  mass_ = p.mass + n * r.mass;
+  com_local_.setZero();
+  for (const auto& a : r.attach) com_local_ += r.mass * a;
+  com_local_ /= mass_;
+  inertia_ = p.inertia + p.mass * com_local_.squaredNorm();
+  for (const auto& a : r.attach) inertia_ += robot_inertia + r.mass * (a - com_local_).squaredNorm();
+
+  coulomb_limit_ = scenario_.floor.mu_f * mass_ * scenario_.floor.g;
+  moment_limit_ = coulomb_limit_ * scenario_.floor.coulomb_moment_arm;
+  const double damping = scenario_.floor.mu_v / mass_;  // eq. (1) viscous part, see header
+
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  def.position = to_b2(p.position);
+  def.angle = static_cast<float>(p.angle);
+  def.allowSleep = false;
+  def.linearDamping = static_cast<float>(damping);
+  def.angularDamping = static_cast<float>(damping);
+  payload_ = world_->CreateBody(&def);
+
+  b2PolygonShape box;
+  box.SetAsBox(static_cast<float>(p.size.x() / 2), static_cast<float>(p.size.y() / 2));
+  b2FixtureDef fd;
+  fd.shape = &box;
+  fd.density = 1.0f;
+  fd.friction = 0.3f;
+  fd.filter.groupIndex = kTeamGroup;
+  payload_->CreateFixture(&fd);
+
+  const b2Vec2 c = to_b2(com_local_);
+  if (scenario_.simulation.attachment == Attachment::Weld)
+    build_weld(robot_inertia, damping);
+  else
+    build_rigid(c);
+
+  // Initial rigid-body motion about the system's centre of mass.
+  const Eigen::Vector2d com = com_position();
+  auto set_motion = [&](b2Body* b) {
+    const Eigen::Vector2d r = from_b2(b->GetWorldCenter()) - com;
+    const Eigen::Vector2d v = p.velocity + p.angular_velocity * Eigen::Vector2d(-r.y(), r.x());
+    b->SetLinearVelocity(to_b2(v));
+    b->SetAngularVelocity(static_cast<float>(p.angular_velocity));
+  };
+  set_motion(payload_);
+  for (b2Body* b : robots_) set_motion(b);
+}
+
+void World::build_weld(double robot_inertia, double damping) {
+  const auto& p = scenario_.payload;
+  const auto& r = scenario_.robots;
+  b2MassData md;
+  md.mass = static_cast<float>(p.mass);
+  md.center = b2Vec2(0.0f, 0.0f);
+  md.I = static_cast<float>(p.inertia);
+  payload_->SetMassData(&md);
+
+  b2CircleShape disc;
+  disc.m_radius = static_cast<float>(r.radius);
+  for (const auto& a : r.attach) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position = payload_->GetWorldPoint(to_b2(a));
+    def.angle = payload_->GetAngle();
+    def.allowSleep = false;
+    def.linearDamping = static_cast<float>(damping);
+    def.angularDamping = static_cast<float>(damping);
+    b2Body* body = world_->CreateBody(&def);
+    b2FixtureDef fd;
+    fd.shape = &disc;
+    fd.density = 1.0f;
+    fd.friction = 0.3f;
+    fd.filter.groupIndex = kTeamGroup;
+    body->CreateFixture(&fd);
+    b2MassData rm;
+    rm.mass = static_cast<float>(r.mass);
+    rm.center = b2Vec2(0.0f, 0.0f);
+    rm.I = static_cast<float>(robot_inertia);
+    body->SetMassData(&rm);
+
+    b2WeldJointDef jd;  // stiffness 0: a rigid weld, up to the solver's flex
+    jd.Initialize(payload_, body, body->GetWorldCenter());
+    jd.collideConnected = false;
+    world_->CreateJoint(&jd);
+    robots_.push_back(body);
+  }
+}
+
+void World::build_rigid(const b2Vec2& c) {
+  const auto& r = scenario_.robots;
+  b2CircleShape disc;
+  disc.m_radius = static_cast<float>(r.radius);
+  for (const auto& a : r.attach) {
+    disc.m_p = to_b2(a);
+    b2FixtureDef fd;
+    fd.shape = &disc;
+    fd.density = 1.0f;
+    fd.friction = 0.3f;
+    fd.filter.groupIndex = kTeamGroup;
+    payload_->CreateFixture(&fd);
+  }
+  b2MassData md;  // the whole system as one body; Box2D wants I about the body origin
+  md.mass = static_cast<float>(mass_);
+  md.center = c;
+  md.I = static_cast<float>(inertia_ + mass_ * com_local_.squaredNorm());
+  payload_->SetMassData(&md);
+}
+
+void World::set_robot_force(int i, const Eigen::Vector2d& force) { forces_.at(i) = force; }
+
+Eigen::Vector2d World::robot_velocity(int i) const {
+  if (robots_.empty())
+    return from_b2(payload_->GetLinearVelocityFromLocalPoint(to_b2(scenario_.robots.attach[i])));
+  return from_b2(robots_[i]->GetLinearVelocity());
+}
+
+Eigen::Vector2d World::robot_position(int i) const {
+  if (robots_.empty()) return attachment_position(i);
+  return from_b2(robots_[i]->GetPosition());
+}
+
+Eigen::Vector2d World::attachment_position(int i) const {
+  return from_b2(payload_->GetWorldPoint(to_b2(scenario_.robots.attach[i])));
+}
+
+Eigen::Vector2d World::com_position() const {
+  if (robots_.empty()) return from_b2(payload_->GetWorldCenter());
+  Eigen::Vector2d c = scenario_.payload.mass * from_b2(payload_->GetWorldCenter());
+  for (const b2Body* b : robots_) c += scenario_.robots.mass * from_b2(b->GetWorldCenter());
+  return c / mass_;
+}
+
+Eigen::Vector2d World::com_velocity() const {
+  if (robots_.empty()) return from_b2(payload_->GetLinearVelocity());
+  Eigen::Vector2d v = scenario_.payload.mass * from_b2(payload_->GetLinearVelocity());
+  for (const b2Body* b : robots_) v += scenario_.robots.mass * from_b2(b->GetLinearVelocity());
+  return v / mass_;
+}
+
+Eigen::Vector2d World::payload_position() const { return from_b2(payload_->GetPosition()); }
+double World::payload_angle() const { return payload_->GetAngle(); }
+double World::payload_angular_velocity() const { return payload_->GetAngularVelocity(); }
+
+double World::max_attachment_error() const {
+  double worst = 0.0;
+  for (int i = 0; i < static_cast<int>(robots_.size()); ++i)
+    worst = std::max(worst, (robot_position(i) - attachment_position(i)).norm());
+  return worst;
+}
+
+void World::step() {
+  Eigen::Vector2d total = Eigen::Vector2d::Zero();
+  const Eigen::Vector2d com = com_position();
+  double moment = 0.0;
+  for (int i = 0; i < robot_count(); ++i) {
+    const Eigen::Vector2d& f = forces_[i];
+    total += f;
+    if (robots_.empty())
+      payload_->ApplyForce(to_b2(f), payload_->GetWorldPoint(to_b2(scenario_.robots.attach[i])), true);
+    else
+      robots_[i]->ApplyForceToCenter(to_b2(f), true);
+    if (moment_limit_ > 0.0) moment += cross(robot_position(i) - com, f);
+  }
+  // eq. (1): Coulomb force at the system's centre of mass, so it exerts no moment.
+  coulomb_ = sandbox::coulomb_force(mass_, coulomb_limit_, com_velocity(), total, dt_);
+  payload_->ApplyForce(to_b2(coulomb_), to_b2(com), true);
+  if (moment_limit_ > 0.0)
+    payload_->ApplyTorque(static_cast<float>(coulomb_moment(inertia_, moment_limit_,
+                                                            payload_angular_velocity(), moment, dt_)),
+                          true);
+  world_->Step(static_cast<float>(dt_), scenario_.simulation.velocity_iterations,
+               scenario_.simulation.position_iterations);
+  time_ = static_cast<double>(++steps_) * dt_;  // no round-off drift over long runs
+}
+
+}  // namespace carry::sandbox

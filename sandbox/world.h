@@ -1,0 +1,75 @@
+#pragma once
+// The Box2D transport world: a zero-gravity b2World with the rectangular
+// payload, N robots attached at its perimeter, and the floor's friction, eq. (1):
+//  - viscous force -mu_v v and moment -mu_v (J/m) w: a damping rate mu_v / m on
+//    every body gives exactly these totals (sum of -c m_b v_b = -c m v_com, and
+//    the parallel-axis sum of the moments is -c J w);
+//  - Coulomb force -mu_f m g e_v at the system's centre of mass with stiction
+//    (floor_friction.h), no Coulomb moment in the paper's mode.
+// Sleeping is off: a sleeping body would silently drop the robots' forces.
+
+#include <box2d/box2d.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "sandbox/scenario.h"
+
+namespace carry::sandbox {
+
+class World {
+ public:
+  explicit World(const Scenario& scenario);
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  int robot_count() const { return static_cast<int>(forces_.size()); }
+  double time() const { return time_; }
+  double dt() const { return dt_; }
+
+  /// Sets the force robot i applies at its body from the next step on [N].
+  void set_robot_force(int i, const Eigen::Vector2d& force);
+  const Eigen::Vector2d& robot_force(int i) const { return forces_[i]; }
+  Eigen::Vector2d robot_velocity(int i) const;
+  Eigen::Vector2d robot_position(int i) const;
+  /// Where robot i was designed to sit: its attachment point on the payload, in the world.
+  Eigen::Vector2d attachment_position(int i) const;
+
+  /// One fixed step of dt.
+  void step();
+
+  double total_mass() const { return mass_; }
+  /// J, about the system's centre of mass.
+  double total_inertia() const { return inertia_; }
+  Eigen::Vector2d com_position() const;
+  Eigen::Vector2d com_velocity() const;
+  Eigen::Vector2d payload_position() const;
+  double payload_angle() const;
+  double payload_angular_velocity() const;
+  /// Largest distance of a robot from its attachment point now [m].
+  double max_attachment_error() const;
+  /// The Coulomb force applied over the last step [N].
+  const Eigen::Vector2d& coulomb_force() const { return coulomb_; }
+  const Scenario& scenario() const { return scenario_; }
+
+  b2World& box2d() { return *world_; }
+
+ private:
+  void build_weld(double robot_inertia, double damping);
+  void build_rigid(const b2Vec2& com_local);
+
+  Scenario scenario_;
+  std::unique_ptr<b2World> world_;
+  b2Body* payload_ = nullptr;
+  std::vector<b2Body*> robots_;  // empty in rigid mode: robots are payload fixtures
+  std::vector<Eigen::Vector2d> forces_;
+  Eigen::Vector2d com_local_;  // system centre of mass in the payload frame
+  double mass_ = 0.0, inertia_ = 0.0;
+  double coulomb_limit_ = 0.0, moment_limit_ = 0.0;
+  Eigen::Vector2d coulomb_ = Eigen::Vector2d::Zero();
+  double dt_ = 0.0, time_ = 0.0;
+  long long steps_ = 0;
+};
+
+}  // namespace carry::sandbox

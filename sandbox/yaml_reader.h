@@ -1,0 +1,91 @@
+#pragma once
+// Typed, located access to a YAML map for the scenario (and later course)
+// loaders. Every key a loader asks for is remembered, so finish() can reject
+// the keys nobody asked for with their line and column.
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace carry::sandbox {
+
+/// An interval for a number, open or closed at either end.
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  bool hi_open = false;
+
+  bool contains(double x) const;
+  std::string describe() const;  ///< e.g. "> 0", "in [0, 1]"
+
+  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
+  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity()}; }
+  static Range any() { return {}; }
+};
+
+/// Where values came from: the file name and the paths set on the command line.
+struct Origin {
+  std::string file;
+  std::set<std::string> overridden;  ///< key paths given with --set
+
+  /// "file:line:col: path: message", or "--set key: path: message".
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& path,
+                         const std::string& message) const;
+};
+
+class Section {
+ public:
+  /// `node` may be undefined or null (an absent section: every key takes its default).
+  Section(std::shared_ptr<const Origin> origin, const YAML::Node& node, std::string path);
+
+  const std::string& path() const { return path_; }
+  std::string key_path(const std::string& key) const;
+  bool has(const std::string& key);
+
+  double number(const std::string& key, double fallback, const Range& range);
+  double number(const std::string& key, const Range& range);  ///< required
+  int integer(const std::string& key, int fallback, int lo, int hi);
+  std::uint64_t unsigned_integer(const std::string& key, std::uint64_t fallback);
+  std::string text(const std::string& key, const std::string& fallback);
+  std::string choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& options);
+  Eigen::Vector2d vec2(const std::string& key, const Eigen::Vector2d& fallback,
+                       const Range& each);
+  /// A list of [x, y] pairs.
+  std::vector<Eigen::Vector2d> vec2_list(const std::string& key, const Range& each);
+  /// A scalar (all four entries equal) or a list of four numbers.
+  Eigen::Vector4d vec4(const std::string& key, const Eigen::Vector4d& fallback,
+                       const Range& each);
+  Section section(const std::string& key);
+
+  /// The node of a present key, for messages about it.
+  YAML::Node node(const std::string& key) const;
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  [[noreturn]] void fail_here(const std::string& message) const;
+  /// For a node inside one of this section's values (a list element).
+  [[noreturn]] void fail_at(const YAML::Node& at, const std::string& path,
+                            const std::string& message) const;
+  /// Rejects keys that were never asked for (and duplicated keys).
+  void finish() const;
+
+ private:
+  double to_number(const YAML::Node& n, const std::string& path, const Range& range) const;
+
+  std::shared_ptr<const Origin> origin_;
+  YAML::Node node_;
+  std::string path_;
+  std::set<std::string> known_;
+};
+
+/// Applies "a.b.c=value" (value parsed as YAML) to `root`. Throws InputError
+/// for a malformed override. Returns the key path.
+std::string apply_override(YAML::Node& root, const std::string& assignment);
+
+}  // namespace carry::sandbox

@@ -1,0 +1,29 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+add_executable(carry_tests
+  agents/test_first_order_filter.cpp
+  agents/test_power_regressor.cpp
+  agents/test_transport_agent.cpp
+  sandbox/test_bad_input.cpp
+  sandbox/test_floor_friction.cpp
+  sandbox/test_paper_behaviour.cpp
+  sandbox/test_perimeter.cpp
+  sandbox/test_scenario_loader.cpp
+  sandbox/test_world.cpp
+  test_support.cpp
+)
+target_include_directories(carry_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(carry_tests PRIVATE carry::sandbox Catch2::Catch2WithMain)
+target_compile_definitions(carry_tests PRIVATE
+  CARRY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CARRY_EXE="$<TARGET_FILE:carry>")
+add_dependencies(carry_tests carry)
+
+# Random order, and a test that asserts nothing fails.
+catch_discover_tests(carry_tests EXTRA_ARGS --order rand --warn NoAssertions)
+
+# Decentralization: agents/ may include Eigen and its own headers only.
+add_test(NAME "agents: includes no Box2D, OpenCV, OMPL or sandbox header"
+         COMMAND ${CMAKE_COMMAND} -DAGENTS_DIR=${PROJECT_SOURCE_DIR}/agents
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_agents_includes.cmake)

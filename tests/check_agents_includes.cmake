@@ -1,0 +1,22 @@
+# Fails when any file under agents/ includes Box2D, OpenCV, OMPL, yaml-cpp or a
+# sandbox/, obstacles/, planning/ or video/ header: controllers see only their
+# own Measurement (DESIGN.md, "agents/ must not include Box2D").
+file(GLOB_RECURSE sources "${AGENTS_DIR}/*.h" "${AGENTS_DIR}/*.cpp")
+if(NOT sources)
+  message(FATAL_ERROR "no sources found under ${AGENTS_DIR}")
+endif()
+set(bad "")
+foreach(f IN LISTS sources)
+  file(STRINGS "${f}" lines REGEX "^[ \t]*#[ \t]*include")
+  foreach(line IN LISTS lines)
+    if(line MATCHES "[<\"](box2d|opencv2|ompl|yaml-cpp|sandbox/|obstacles/|planning/|video/)")
+      list(APPEND bad "${f}: ${line}")
+    endif()
+  endforeach()
+endforeach()
+if(bad)
+  string(REPLACE ";" "\n" bad "${bad}")
+  message(FATAL_ERROR "agents/ must depend on Eigen only:\n${bad}")
+endif()
+list(LENGTH sources n)
+message(STATUS "agents/: ${n} files, Eigen-only includes")

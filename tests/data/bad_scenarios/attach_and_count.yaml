@@ -1,0 +1,4 @@
+# expect: robots.attach 3
+robots:
+  attach: [[1.0, 0.0]]
+  count: 1

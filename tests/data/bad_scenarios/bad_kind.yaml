@@ -1,0 +1,3 @@
+# expect: controller.kind 3
+controller:
+  kind: pid

@@ -1,0 +1,3 @@
+# expect: robots.attach 3
+robots:
+  attach: []

@@ -1,0 +1,3 @@
+# expect: robots.count 3
+robots:
+  count: 2.5

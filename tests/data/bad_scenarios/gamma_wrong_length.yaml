@@ -1,0 +1,3 @@
+# expect: controller.gamma 3
+controller:
+  gamma: [0.6, 0.6]

@@ -1,0 +1,3 @@
+# expect: simulation.duration 3
+simulation:
+  duration: .inf

@@ -1,0 +1,3 @@
+# expect: simulation.seed 3
+simulation:
+  seed: -3

@@ -1,0 +1,2 @@
+# expect: floor 2
+floor: 0.1

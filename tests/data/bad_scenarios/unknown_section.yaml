@@ -1,0 +1,4 @@
+# expect: planner 4
+simulation:
+  dt: 0.002
+planner: {kind: rrt}

@@ -1,0 +1,3 @@
+# expect: controller.k 3
+controller:
+  k: fast

@@ -1,0 +1,92 @@
+// Malformed scenario files through the real carry executable: each gives exit
+// code 2 and a message naming the file, the line and the key; none crashes.
+// Each file under tests/data/bad_scenarios starts with
+//   # expect: KEY-PATH LINE
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "test_support.h"
+
+using carry::test::run_carry;
+using carry::test::source_path;
+using carry::test::temp_dir;
+
+namespace {
+
+struct Expectation {
+  std::string key;
+  int line = 0;
+};
+
+Expectation expectation(const std::string& path) {
+  std::ifstream in(path);
+  std::string first;
+  std::getline(in, first);
+  std::smatch m;
+  Expectation e;
+  if (std::regex_search(first, m, std::regex("# expect: (\\S+) (\\d+)"))) {
+    e.key = m[1];
+    e.line = std::stoi(m[2]);
+  }
+  return e;
+}
+
+std::vector<std::string> bad_files() {
+  std::vector<std::string> files;
+  for (const auto& f : std::filesystem::directory_iterator(source_path("tests/data/bad_scenarios")))
+    if (f.path().extension() == ".yaml") files.push_back(f.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
+
+TEST_CASE("sandbox: malformed scenarios are rejected with file, line and key", "[sandbox][cli][bad-input]") {
+  const auto files = bad_files();
+  REQUIRE(files.size() >= 15);
+  const std::string out = temp_dir("bad_input");
+  for (const auto& f : files) {
+    const Expectation e = expectation(f);
+    INFO(f);
+    REQUIRE(!e.key.empty());
+    for (const std::string cmd : {"validate", "run"}) {
+      const auto r = run_carry(cmd + " '" + f + "'" + (cmd == "run" ? " --out '" + out + "'" : ""));
+      INFO(cmd << " said: " << r.output);
+      CHECK(r.signal == 0);
+      CHECK(r.exit_code == 2);
+      CHECK(r.output.find(f + ":" + std::to_string(e.line) + ":") != std::string::npos);
+      CHECK(r.output.find(e.key) != std::string::npos);
+      CHECK(r.output.rfind("error: ", 0) == 0);
+    }
+  }
+  // Nothing was written for a rejected scenario.
+  CHECK(std::filesystem::is_empty(out));
+}
+
+TEST_CASE("sandbox: the command line reports usage errors with exit code 2", "[sandbox][cli]") {
+  const std::string good = "'" + source_path("assets/scenarios/paper_n6.yaml") + "'";
+  CHECK(run_carry("--help").exit_code == 0);
+  CHECK(run_carry("run --help").exit_code == 0);
+  CHECK(run_carry("").exit_code == 2);
+  CHECK(run_carry("fly").exit_code == 2);
+  CHECK(run_carry("run").exit_code == 2);
+  CHECK(run_carry("run " + good + " --bogus").exit_code == 2);
+  const auto missing = run_carry("validate /nonexistent/x.yaml");
+  CHECK(missing.exit_code == 2);
+  CHECK(missing.output.find("/nonexistent/x.yaml: cannot open") != std::string::npos);
+  const auto set = run_carry("validate " + good + " --set simulation.dt=0");
+  CHECK(set.exit_code == 2);
+  CHECK(set.output.find("--set simulation.dt") != std::string::npos);
+  CHECK(run_carry("validate " + good).exit_code == 0);
+}
+
+TEST_CASE("sandbox: an unwritable output folder is a runtime failure, not a crash", "[sandbox][cli]") {
+  const std::string good = "'" + source_path("assets/scenarios/paper_n6.yaml") + "'";
+  const auto r = run_carry("run " + good + " --out /proc/carry_cannot_write --set simulation.duration=1");
+  CHECK(r.signal == 0);
+  CHECK(r.exit_code == 1);
+  CHECK(r.output.find("error: ") != std::string::npos);
+}

@@ -1,0 +1,72 @@
+// Scenario files: the shipped paper files hold the paper's values, overrides
+// apply, and errors name file, line, column and key.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "sandbox/input_error.h"
+#include "sandbox/perimeter.h"
+#include "sandbox/scenario_loader.h"
+#include "test_support.h"
+
+using namespace carry::sandbox;
+using carry::test::source_path;
+using Catch::Matchers::Contains;
+using Catch::Matchers::WithinAbs;
+
+TEST_CASE("sandbox: the paper scenarios hold the Section V parameters", "[sandbox][scenario]") {
+  const std::string name = GENERATE("paper_n3", "paper_n6");
+  const Scenario s = load_scenario(source_path("assets/scenarios/" + name + ".yaml"));
+  CHECK(s.payload.mass == 1.0);
+  CHECK(s.payload.inertia == 0.4);
+  CHECK(s.robots.mass == 0.05);
+  CHECK(s.robots.attach.size() == (name == "paper_n3" ? 3u : 6u));
+  for (const auto& a : s.robots.attach) CHECK(distance_to_perimeter(s.payload.size, a) < 1e-3);
+  CHECK(s.controller.gains.k == 0.2);
+  CHECK(s.controller.gains.k_i == 0.01);
+  CHECK(s.controller.gains.gamma == Eigen::Vector4d::Constant(0.6));
+  CHECK(s.controller.gains.adaptation == carry::agents::Adaptation::Composite);
+  CHECK(s.task.v_des == 0.1);
+  CHECK_THAT(s.task.heading, WithinAbs(M_PI / 6, 1e-12));
+  CHECK(s.floor.mu_f == 0.1);
+  CHECK(s.floor.mu_v == 0.3);
+  CHECK(s.floor.coulomb_moment_arm == 0.0);  // the paper's mode
+  // The rectangle's own inertia matches I_o = m (w^2 + h^2) / 12 within 0.1 %.
+  const double rect = s.payload.mass * s.payload.size.squaredNorm() / 12.0;
+  CHECK(std::abs(rect - s.payload.inertia) < 1e-3 * s.payload.inertia);
+}
+
+TEST_CASE("sandbox: --set overrides any value and errors name the option", "[sandbox][scenario]") {
+  const std::string file = source_path("assets/scenarios/paper_n6.yaml");
+  const Scenario s = load_scenario(file, {"controller.k=0.35", "task.heading_deg=45",
+                                          "simulation.attachment=rigid", "floor={mu_f: 0.2}"});
+  CHECK(s.controller.gains.k == 0.35);
+  CHECK_THAT(s.task.heading, WithinAbs(M_PI / 4, 1e-12));
+  CHECK(s.simulation.attachment == Attachment::Rigid);
+  CHECK(s.floor.mu_f == 0.2);
+  CHECK(s.floor.mu_v == 0.3);  // a replaced section takes defaults for the rest
+  CHECK_THROWS_WITH(load_scenario(file, {"payload.mass=-2"}), Contains("--set payload.mass") && Contains("> 0"));
+  CHECK_THROWS_WITH(load_scenario(file, {"payload.colour=red"}), Contains("--set payload.colour") && Contains("unknown key"));
+  CHECK_THROWS_WITH(load_scenario(file, {"controller.k"}), Contains("key.path=value"));
+  CHECK_THROWS_WITH(load_scenario(file, {"controller..k=1"}), Contains("empty key"));
+  CHECK_THROWS_WITH(load_scenario(file, {"task.v_des.x=1"}), Contains("not a map"));
+}
+
+TEST_CASE("sandbox: a count with a placement rule places robots on the perimeter", "[sandbox][scenario]") {
+  const Scenario even = parse_scenario("robots: {count: 5, placement: even}\n", "t.yaml");
+  REQUIRE(even.robots.attach.size() == 5);
+  CHECK(even.robots.placement == Placement::Even);
+  const Scenario r1 = parse_scenario("robots: {count: 5, placement: random}\nsimulation: {seed: 9}\n", "t.yaml");
+  const Scenario r2 = parse_scenario("robots: {count: 5, placement: random}\nsimulation: {seed: 9}\n", "t.yaml");
+  const Scenario r3 = parse_scenario("robots: {count: 5, placement: random}\nsimulation: {seed: 10}\n", "t.yaml");
+  CHECK(r1.robots.attach == r2.robots.attach);
+  CHECK(r1.robots.attach != r3.robots.attach);
+  for (const auto& a : r1.robots.attach) CHECK(distance_to_perimeter(r1.payload.size, a) < 1e-12);
+}
+
+TEST_CASE("sandbox: errors carry 1-based line and column", "[sandbox][scenario]") {
+  const std::string text = "payload:\n  size: [2.0, 1.0]\n  mass: -3\n";
+  CHECK_THROWS_WITH(parse_scenario(text, "x.yaml"), Contains("x.yaml:3:9: payload.mass: must be > 0"));
+  CHECK_THROWS_AS(parse_scenario("", "x.yaml"), InputError);
+  CHECK_THROWS_AS(parse_scenario("- 1\n- 2\n", "x.yaml"), InputError);
+}
