@@ -44,6 +44,6 @@ void FirstOrderFilter<N>::step(const Vector& x, double h) {
 }
 
 template class FirstOrderFilter<1>;
-template class FirstOrderFilter<5>;
+template class FirstOrderFilter<4>;
 
 }  // namespace carry::agents

@@ -36,6 +36,6 @@ class FirstOrderFilter {
 };
 
 extern template class FirstOrderFilter<1>;
-extern template class FirstOrderFilter<5>;
+extern template class FirstOrderFilter<4>;
 
 }  // namespace carry::agents

@@ -3,7 +3,7 @@
 //   u_i^T x_i' = v_i Theta_i,  v_i = [x_i'.x_i'', x_i', y_i', |x_i'|^2],
 //   zeta_i = w_i Theta_i,      zeta_i = F[u_i^T x_i'], w_i = F[v_i],  F = 1/(s + lambda).
 // The first entry of w_i is F[q'] with q = |x_i'|^2 / 2, computed as
-//   F[q'](t) = q(t) - lambda F[q](t) - e^{-lambda t} q(0),
+//   F[q'](t) = q(t) - lambda F[q](t) - e^{-lambda t} q(0),   F[q] = F[|x_i'|^2] / 2,
 // so the robot's acceleration is never measured or differentiated.
 
 #include <Eigen/Core>
@@ -24,16 +24,16 @@ class PowerRegressor {
   /// w_i, the filtered regressor (1 x 4), eq. (19).
   Eigen::RowVector4d w() const;
   /// zeta_i, the filtered input power, eq. (19).
-  double zeta() const { return filter_.output()(4); }
+  double zeta() const { return filter_.output()(3); }
 
  private:
-  static Eigen::Matrix<double, 5, 1> signals(const Eigen::Vector2d& v, double power);
+  static Eigen::Vector4d signals(const Eigen::Vector2d& v, double power);
 
   double lambda_;
   double q_ = 0.0;   // |x'|^2 / 2 now
   double q0_ = 0.0;  // ... at the first sample
-  // Filtered [q, x', y', |x'|^2, u^T x'].
-  FirstOrderFilter<5> filter_;
+  // Filtered [x', y', |x'|^2, u^T x'].
+  FirstOrderFilter<4> filter_;
 };
 
 }  // namespace carry::agents

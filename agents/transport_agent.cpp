@@ -18,17 +18,28 @@ std::string adaptation_name(Adaptation a) {
 
 namespace {
 
-void require(bool ok, const std::string& what, double value) {
-  if (ok) return;
+[[noreturn, gnu::cold, gnu::noinline]] void fail(const char* what, double value) {
   std::ostringstream msg;
   msg << "TransportAgent: " << what << ", got " << value;
   throw std::invalid_argument(msg.str());
 }
 
+// Inline and allocation-free on the hot path; the message is built only on failure.
+inline void require(bool ok, const char* what, double value) {
+  if (__builtin_expect(!ok, 0)) fail(what, value);
+}
+
 }  // namespace
 
 TransportAgent::TransportAgent(const AgentConfig& config)
-    : config_(config), regressor_(config.gains.lambda), theta_(config.gains.theta0) {
+    : config_(config),
+      target_velocity_(config.task.v_des * config.task.heading),
+      regressor_(config.gains.lambda),
+      theta_(config.gains.theta0) {
+  const Adaptation a = config.gains.adaptation;
+  tracking_term_ = a == Adaptation::TrackingError || a == Adaptation::Composite;
+  prediction_term_ = a == Adaptation::PredictionError || a == Adaptation::Composite;
+  adapts_ = tracking_term_ || prediction_term_;
   const auto& g = config.gains;
   require(std::isfinite(g.k) && g.k > 0.0, "k must be finite and > 0", g.k);
   require(std::isfinite(g.k_i) && g.k_i >= 0.0, "k_i must be finite and >= 0", g.k_i);
@@ -45,10 +56,11 @@ TransportAgent::TransportAgent(const AgentConfig& config)
 
 Eigen::Vector2d TransportAgent::act(const Measurement& m) {
   const Eigen::Vector2d& v = m.velocity;
-  require(v.allFinite(), "measured velocity must be finite, x", v.x());
-  require(m.last_force.allFinite(), "last force must be finite, x", m.last_force.x());
+  require(std::isfinite(v.x()) && std::isfinite(v.y()), "measured velocity must be finite, x", v.x());
+  require(std::isfinite(m.last_force.x()) && std::isfinite(m.last_force.y()),
+          "last force must be finite, x", m.last_force.x());
 
-  const Eigen::Vector2d s = v - config_.task.v_des * config_.task.heading;
+  const Eigen::Vector2d s = v - target_velocity_;
   const double power = m.last_force.dot(v);  // input power u_i^T x_i', eq. (17)
 
   if (!started_) {
@@ -57,29 +69,27 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
   } else {
     const double h = m.dt;
     require(std::isfinite(h) && h > 0.0, "dt must be finite and > 0", h);
-    regressor_.update(v, power, h);
+    if (adapts_) regressor_.update(v, power, h);
     integral_ += 0.5 * h * (s_prev_ + s);  // trapezoidal int_0^t s_i
     theta_ += h * theta_rate_;             // explicit Euler of eq. (21)
   }
+  s_prev_ = s;
+
+  // eq. (3)
+  const auto& g = config_.gains;
+  const Eigen::Vector2d u = -g.k * s - g.k_i * integral_ + theta_.segment<2>(1) + theta_(3) * v;
+  if (!adapts_) return u;
 
   // eq. (20)
   const Eigen::RowVector4d w = regressor_.w();
   prediction_error_ = w.dot(theta_) - regressor_.zeta();
 
   // eq. (21)-(22): Y_i^T s_i = [0, s_x, s_y, x_i'^T s_i].
-  const Adaptation a = config_.gains.adaptation;
   Eigen::Vector4d drive = Eigen::Vector4d::Zero();
-  if (a == Adaptation::TrackingError || a == Adaptation::Composite)
-    drive += Eigen::Vector4d(0.0, s.x(), s.y(), v.dot(s));
-  if (a == Adaptation::PredictionError || a == Adaptation::Composite)
-    drive += w.transpose() * prediction_error_;
-  theta_rate_ = -config_.gains.gamma.cwiseProduct(drive);
-
-  s_prev_ = s;
-
-  // eq. (3)
-  const auto& g = config_.gains;
-  return -g.k * s - g.k_i * integral_ + theta_.segment<2>(1) + theta_(3) * v;
+  if (tracking_term_) drive += Eigen::Vector4d(0.0, s.x(), s.y(), v.dot(s));
+  if (prediction_term_) drive += w.transpose() * prediction_error_;
+  theta_rate_ = -g.gamma.cwiseProduct(drive);
+  return u;
 }
 
 }  // namespace carry::agents

@@ -38,12 +38,13 @@ class TransportAgent {
   const Eigen::Vector4d& estimate_rate() const { return theta_rate_; }
   /// int_0^t s_i dt [m].
   const Eigen::Vector2d& error_integral() const { return integral_; }
-  /// e_i of eq. (20) at the last tick [W].
+  /// e_i of eq. (20) at the last tick [W]; stays 0 for the PI law, which does not adapt.
   double prediction_error() const { return prediction_error_; }
   const AgentConfig& config() const { return config_; }
 
  private:
   AgentConfig config_;
+  Eigen::Vector2d target_velocity_;  // v_des d
   PowerRegressor regressor_;
   Eigen::Vector4d theta_;
   Eigen::Vector4d theta_rate_ = Eigen::Vector4d::Zero();
@@ -51,6 +52,7 @@ class TransportAgent {
   Eigen::Vector2d s_prev_ = Eigen::Vector2d::Zero();
   double prediction_error_ = 0.0;
   bool started_ = false;
+  bool tracking_term_ = false, prediction_term_ = false, adapts_ = false;  // from the Adaptation
 };
 
 }  // namespace carry::agents

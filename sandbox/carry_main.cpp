@@ -38,6 +38,10 @@ int main(int argc, char** argv) {
   CLI::App app{"carry: decentralized collective transport sandbox (Farivarnejad & Berman)"};
   app.set_version_flag("--version", std::string("carry ") + kVersion);
   app.require_subcommand(1);
+  app.footer(
+      "Exit codes: 0 success, 2 bad input (scenario file, value or option), 1 runtime failure,\n"
+      "128+N when stopped by signal N (the outputs written so far stay valid).\n"
+      "Scenario format: docs/scenarios.md. Run 'carry COMMAND --help' for a command's options.");
 
   std::string scenario_path, out_dir;
   std::vector<std::string> overrides;
@@ -47,11 +51,13 @@ int main(int argc, char** argv) {
   run->add_option("scenario", scenario_path, "Scenario file (YAML)")->required();
   run->add_option("--out", out_dir, "Output folder (created if missing); default out/<scenario name>");
   run->add_option("--set", overrides,
-                  "Override a scenario value, e.g. --set controller.k=0.3 (repeatable; value in YAML syntax)");
+                  "Override a scenario value, e.g. --set controller.k=0.3 (repeatable; value in YAML syntax)")
+      ->allow_extra_args(false);
 
   auto* validate = app.add_subcommand("validate", "Check a scenario file without running it");
   validate->add_option("scenario", scenario_path, "Scenario file (YAML)")->required();
-  validate->add_option("--set", overrides, "Override a scenario value before checking (repeatable)");
+  validate->add_option("--set", overrides, "Override a scenario value before checking (repeatable)")
+      ->allow_extra_args(false);
 
   try {
     app.parse(argc, argv);
@@ -78,8 +84,8 @@ int main(int argc, char** argv) {
     if (!r.telemetry_path.empty()) std::cerr << "wrote " << r.telemetry_path << "\n";
     if (!r.summary_path.empty()) std::cerr << "wrote " << r.summary_path << "\n";
     if (r.info.diverged) {
-      std::cerr << "error: the simulation diverged (non-finite state) at t = "
-                << "see summary; reduce simulation.dt or the gains\n";
+      std::cerr << "error: the simulation diverged (non-finite state) at t = " << r.info.stopped_at
+                << " s; reduce simulation.dt or the gains\n";
       return kRuntimeFailure;
     }
     if (r.info.interrupted) {

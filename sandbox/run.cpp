@@ -47,6 +47,7 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
     if (csv && sim.steps() % rows_every == 0) csv->write(sim);
   }
   csv.reset();  // closes the file: every row is complete
+  result.info.stopped_at = sim.world().time();
   result.info.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -71,7 +71,7 @@ struct SimulationDef {
 struct OutputsDef {
   std::string telemetry = "telemetry.csv";  ///< file name in the output folder, "" for none
   std::string summary = "summary.json";     ///< file name in the output folder, "" for none
-  double telemetry_interval = 0.05;         ///< simulated seconds between rows [s]; 0: every step
+  double telemetry_interval = 0.1;          ///< simulated seconds between rows [s]; 0: every step
 };
 
 struct Scenario {

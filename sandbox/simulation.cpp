@@ -16,6 +16,7 @@ Simulation::Simulation(const Scenario& scenario) : world_(scenario) {
   if (scenario.controller.control_dt > 0.0)
     control_every_ = static_cast<int>(
         std::llround(scenario.controller.control_dt / scenario.simulation.dt));
+  control_period_ = control_every_ * scenario.simulation.dt;
 }
 
 void Simulation::control_tick() {
@@ -25,10 +26,9 @@ void Simulation::control_tick() {
     m.velocity = world_.robot_velocity(i);
     m.last_force = world_.robot_force(i);
     m.t = t;
-    m.dt = t - last_tick_time_;
+    m.dt = control_period_;  // exact, so the agents' filters keep their coefficients
     world_.set_robot_force(i, agents_[i].act(m));
   }
-  last_tick_time_ = t;
 }
 
 void Simulation::step() {

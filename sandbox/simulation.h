@@ -47,7 +47,7 @@ class Simulation {
   double angle0_ = 0.0;
   long long steps_ = 0, total_steps_ = 0;
   int control_every_ = 1;
-  double last_tick_time_ = 0.0;
+  double control_period_ = 0.0;  // [s]
 };
 
 }  // namespace carry::sandbox

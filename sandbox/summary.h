@@ -12,6 +12,7 @@ struct RunInfo {
   bool interrupted = false;  ///< stopped early by a signal
   bool diverged = false;     ///< stopped early: the state became non-finite
   double wall_seconds = 0.0;
+  double stopped_at = 0.0;   ///< simulated time at the end [s]
 };
 
 class SummaryRecorder {

@@ -1,6 +1,7 @@
 #include "sandbox/telemetry.h"
 
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <stdexcept>
 
@@ -9,11 +10,13 @@ namespace carry::sandbox {
 namespace {
 
 void append(std::string& row, double x) {
+  // The shortest text that reads back as the same float: Box2D's state is float,
+  // so nothing is lost there; estimates keep 7 significant digits (summary.json
+  // has full precision). The same bytes on every run, and far cheaper than printf.
   char buf[32];
-  // %.9g round-trips a float and is the same bytes on every run.
-  const int n = std::snprintf(buf, sizeof buf, "%.9g", x);
+  const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<float>(x));
   if (!row.empty()) row += ',';
-  row.append(buf, n);
+  row.append(buf, r.ptr);
 }
 
 }  // namespace
@@ -32,7 +35,21 @@ TelemetryCsv::TelemetryCsv(const std::string& path, int robots) : path_(path) {
 }
 
 TelemetryCsv::~TelemetryCsv() {
-  if (file_) std::fclose(file_);
+  if (!file_) return;
+  try {
+    flush();
+  } catch (const std::exception&) {
+    // A destructor must not throw; write() already reported earlier failures.
+  }
+  std::fclose(file_);
+}
+
+void TelemetryCsv::flush() {
+  if (pending_.empty()) return;
+  const bool ok = std::fwrite(pending_.data(), 1, pending_.size(), file_) == pending_.size();
+  pending_.clear();
+  if (!ok || std::fflush(file_) != 0)
+    throw std::runtime_error(path_ + ": cannot write telemetry: " + std::strerror(errno));
 }
 
 void TelemetryCsv::write(const Simulation& sim) {
@@ -49,8 +66,8 @@ void TelemetryCsv::write(const Simulation& sim) {
     for (double x : {u.x(), u.y(), th(0), th(1), th(2), th(3)}) append(row_, x);
   }
   row_ += '\n';
-  if (std::fputs(row_.c_str(), file_) < 0 || std::fflush(file_) != 0)
-    throw std::runtime_error(path_ + ": cannot write telemetry: " + std::strerror(errno));
+  pending_ += row_;
+  if (pending_.size() >= 64 * 1024) flush();
 }
 
 }  // namespace carry::sandbox

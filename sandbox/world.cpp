@@ -70,7 +70,8 @@ World::World(const Scenario& scenario)
     build_rigid(c);
 
   // Initial rigid-body motion about the system's centre of mass.
-  const Eigen::Vector2d com = com_position();
+  update_com();
+  const Eigen::Vector2d com = com_position_;
   auto set_motion = [&](b2Body* b) {
     const Eigen::Vector2d r = from_b2(b->GetWorldCenter()) - com;
     const Eigen::Vector2d v = p.velocity + p.angular_velocity * Eigen::Vector2d(-r.y(), r.x());
@@ -79,6 +80,7 @@ World::World(const Scenario& scenario)
   };
   set_motion(payload_);
   for (b2Body* b : robots_) set_motion(b);
+  update_com();
 }
 
 void World::build_weld(double robot_inertia, double damping) {
@@ -158,18 +160,20 @@ Eigen::Vector2d World::attachment_position(int i) const {
   return from_b2(payload_->GetWorldPoint(to_b2(scenario_.robots.attach[i])));
 }
 
-Eigen::Vector2d World::com_position() const {
-  if (robots_.empty()) return from_b2(payload_->GetWorldCenter());
+void World::update_com() {
+  if (robots_.empty()) {
+    com_position_ = from_b2(payload_->GetWorldCenter());
+    com_velocity_ = from_b2(payload_->GetLinearVelocity());
+    return;
+  }
   Eigen::Vector2d c = scenario_.payload.mass * from_b2(payload_->GetWorldCenter());
-  for (const b2Body* b : robots_) c += scenario_.robots.mass * from_b2(b->GetWorldCenter());
-  return c / mass_;
-}
-
-Eigen::Vector2d World::com_velocity() const {
-  if (robots_.empty()) return from_b2(payload_->GetLinearVelocity());
   Eigen::Vector2d v = scenario_.payload.mass * from_b2(payload_->GetLinearVelocity());
-  for (const b2Body* b : robots_) v += scenario_.robots.mass * from_b2(b->GetLinearVelocity());
-  return v / mass_;
+  for (const b2Body* b : robots_) {
+    c += scenario_.robots.mass * from_b2(b->GetWorldCenter());
+    v += scenario_.robots.mass * from_b2(b->GetLinearVelocity());
+  }
+  com_position_ = c / mass_;
+  com_velocity_ = v / mass_;
 }
 
 Eigen::Vector2d World::payload_position() const { return from_b2(payload_->GetPosition()); }
@@ -185,7 +189,7 @@ double World::max_attachment_error() const {
 
 void World::step() {
   Eigen::Vector2d total = Eigen::Vector2d::Zero();
-  const Eigen::Vector2d com = com_position();
+  const Eigen::Vector2d com = com_position_;
   double moment = 0.0;
   for (int i = 0; i < robot_count(); ++i) {
     const Eigen::Vector2d& f = forces_[i];
@@ -197,7 +201,7 @@ void World::step() {
     if (moment_limit_ > 0.0) moment += cross(robot_position(i) - com, f);
   }
   // eq. (1): Coulomb force at the system's centre of mass, so it exerts no moment.
-  coulomb_ = sandbox::coulomb_force(mass_, coulomb_limit_, com_velocity(), total, dt_);
+  coulomb_ = sandbox::coulomb_force(mass_, coulomb_limit_, com_velocity_, total, dt_);
   payload_->ApplyForce(to_b2(coulomb_), to_b2(com), true);
   if (moment_limit_ > 0.0)
     payload_->ApplyTorque(static_cast<float>(coulomb_moment(inertia_, moment_limit_,
@@ -206,6 +210,7 @@ void World::step() {
   world_->Step(static_cast<float>(dt_), scenario_.simulation.velocity_iterations,
                scenario_.simulation.position_iterations);
   time_ = static_cast<double>(++steps_) * dt_;  // no round-off drift over long runs
+  update_com();
 }
 
 }  // namespace carry::sandbox

@@ -42,8 +42,9 @@ class World {
   double total_mass() const { return mass_; }
   /// J, about the system's centre of mass.
   double total_inertia() const { return inertia_; }
-  Eigen::Vector2d com_position() const;
-  Eigen::Vector2d com_velocity() const;
+  /// The system's centre of mass and its velocity, as of the last step.
+  const Eigen::Vector2d& com_position() const { return com_position_; }
+  const Eigen::Vector2d& com_velocity() const { return com_velocity_; }
   Eigen::Vector2d payload_position() const;
   double payload_angle() const;
   double payload_angular_velocity() const;
@@ -58,6 +59,7 @@ class World {
  private:
   void build_weld(double robot_inertia, double damping);
   void build_rigid(const b2Vec2& com_local);
+  void update_com();  // from the bodies, once per step
 
   Scenario scenario_;
   std::unique_ptr<b2World> world_;
@@ -68,6 +70,7 @@ class World {
   double mass_ = 0.0, inertia_ = 0.0;
   double coulomb_limit_ = 0.0, moment_limit_ = 0.0;
   Eigen::Vector2d coulomb_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d com_position_ = Eigen::Vector2d::Zero(), com_velocity_ = Eigen::Vector2d::Zero();
   double dt_ = 0.0, time_ = 0.0;
   long long steps_ = 0;
 };

@@ -1,0 +1,4 @@
+# Benchmarks: built with the project, never run by ctest. See docs/performance.md.
+add_executable(carry_bench_simulation bench_simulation.cpp)
+target_link_libraries(carry_bench_simulation PRIVATE carry::sandbox)
+target_compile_definitions(carry_bench_simulation PRIVATE CARRY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,85 @@
+// Benchmark: steps per second of the full simulation loop (controllers,
+// friction, summary metrics, telemetry) against stepping the bare Box2D world
+// with the same bodies and joints and nothing else.
+//
+//   build/tests/bench/carry_bench_simulation [seconds-per-measurement]
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+
+#include "sandbox/scenario_loader.h"
+#include "sandbox/simulation.h"
+#include "sandbox/summary.h"
+#include "sandbox/telemetry.h"
+
+using namespace carry::sandbox;
+
+namespace {
+
+// Best of three timings of `steps` calls, in steps per second.
+double rate(long long steps, const std::function<void(long long)>& run) {
+  double best = 0.0;
+  for (int rep = 0; rep < 3; ++rep) {
+    const auto t0 = std::chrono::steady_clock::now();
+    run(steps);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    best = std::max(best, steps / s);
+  }
+  return best;
+}
+
+void measure(const std::string& label, const Scenario& sc, double seconds) {
+  const double dt = sc.simulation.dt;
+  const long long rows_every = std::max(1LL, std::llround(sc.outputs.telemetry_interval / dt));
+
+  // Calibrate the step count to about `seconds` of the full loop.
+  long long steps = 1000;
+  {
+    Simulation probe(sc);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long long k = 0; k < steps; ++k) probe.step();
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    steps = std::max(1000LL, static_cast<long long>(seconds / s * steps));
+  }
+
+  const double full = rate(steps, [&](long long n) {
+    Simulation sim(sc);
+    SummaryRecorder rec;
+    TelemetryCsv csv("/dev/null", sim.world().robot_count());
+    for (long long k = 0; k < n; ++k) {
+      sim.step();
+      rec.observe(sim);
+      if (sim.steps() % rows_every == 0) csv.write(sim);
+    }
+  });
+  const double bare = rate(steps, [&](long long n) {
+    World w(sc);  // same bodies and joints; Step() alone: no controllers, friction or telemetry
+    for (long long k = 0; k < n; ++k)
+      w.box2d().Step(static_cast<float>(dt), sc.simulation.velocity_iterations,
+                     sc.simulation.position_iterations);
+  });
+  const double wall_for_300s = 300.0 / dt / full;
+  std::printf("%-28s %6zu robots  full %10.0f steps/s  bare Box2D %10.0f steps/s  overhead %5.1f %%"
+              "  300 s simulated in %.3f s wall (%.0fx real time)\n",
+              label.c_str(), sc.robots.attach.size(), full, bare, 100.0 * (bare / full - 1.0),
+              wall_for_300s, 300.0 / wall_for_300s);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double seconds = argc > 1 ? std::atof(argv[1]) : 1.0;
+  const std::string n6 = std::string(CARRY_SOURCE_DIR) + "/assets/scenarios/paper_n6.yaml";
+  try {
+    measure("paper_n6", load_scenario(n6), seconds);
+    measure("paper_n6, 100 robots", load_scenario(n6, {"robots={count: 100, placement: even, radius: 0.02}"}),
+            seconds);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
