@@ -17,7 +17,6 @@ template <int N>
 void FirstOrderFilter<N>::start(const Vector& x) {
   y_.setZero();
   x_prev_ = x;
-  decay_ = 1.0;
 }
 
 template <int N>
@@ -40,7 +39,6 @@ void FirstOrderFilter<N>::step(const Vector& x, double h) {
   if (h != h_) set_step(h);
   y_ = a_ * y_ + b_prev_ * x_prev_ + b_next_ * x;
   x_prev_ = x;
-  decay_ *= a_;
 }
 
 template class FirstOrderFilter<1>;

@@ -21,8 +21,8 @@ class FirstOrderFilter {
   void step(const Vector& x, double h);
 
   const Vector& output() const { return y_; }
-  /// e^{-lambda t}: how much of an initial condition remains after the time stepped so far.
-  double decay() const { return decay_; }
+  /// e^{-lambda h} of the last step: how much of the state one step keeps.
+  double step_decay() const { return a_; }
 
  private:
   void set_step(double h);
@@ -30,7 +30,6 @@ class FirstOrderFilter {
   double lambda_;
   double h_ = -1.0;  // step the coefficients below were computed for
   double a_ = 0.0, b_prev_ = 0.0, b_next_ = 0.0;
-  double decay_ = 1.0;
   Vector y_ = Vector::Zero();
   Vector x_prev_ = Vector::Zero();
 };

@@ -9,20 +9,22 @@ Eigen::Vector4d PowerRegressor::signals(const Eigen::Vector2d& v, double power) 
 }
 
 void PowerRegressor::start(const Eigen::Vector2d& velocity, double power) {
-  q_ = q0_ = 0.5 * velocity.squaredNorm();
+  q_ = 0.5 * velocity.squaredNorm();
+  initial_ = q_;
   filter_.start(signals(velocity, power));
 }
 
 void PowerRegressor::update(const Eigen::Vector2d& velocity, double power, double h) {
   q_ = 0.5 * velocity.squaredNorm();
   filter_.step(signals(velocity, power), h);
+  if (initial_ != 0.0) initial_ *= filter_.step_decay();  // robots starting at rest skip this
 }
 
 Eigen::RowVector4d PowerRegressor::w() const {
   const auto& y = filter_.output();
   Eigen::RowVector4d w;
   // eq. (19), first entry by the filtered-derivative identity above.
-  w << q_ - 0.5 * lambda_ * y(2) - filter_.decay() * q0_, y(0), y(1), y(2);
+  w << q_ - 0.5 * lambda_ * y(2) - initial_, y(0), y(1), y(2);
   return w;
 }
 

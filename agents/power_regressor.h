@@ -31,7 +31,7 @@ class PowerRegressor {
 
   double lambda_;
   double q_ = 0.0;   // |x'|^2 / 2 now
-  double q0_ = 0.0;  // ... at the first sample
+  double initial_ = 0.0;  // e^{-lambda t} q(0): what remains of the initial kinetic energy term
   // Filtered [x', y', |x'|^2, u^T x'].
   FirstOrderFilter<4> filter_;
 };

@@ -1,6 +1,7 @@
 #include "sandbox/world.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "sandbox/floor_friction.h"
@@ -181,10 +182,10 @@ double World::payload_angle() const { return payload_->GetAngle(); }
 double World::payload_angular_velocity() const { return payload_->GetAngularVelocity(); }
 
 double World::max_attachment_error() const {
-  double worst = 0.0;
+  double worst2 = 0.0;  // squared: one square root per call, not one per robot
   for (int i = 0; i < static_cast<int>(robots_.size()); ++i)
-    worst = std::max(worst, (robot_position(i) - attachment_position(i)).norm());
-  return worst;
+    worst2 = std::max(worst2, (robot_position(i) - attachment_position(i)).squaredNorm());
+  return std::sqrt(worst2);
 }
 
 void World::step() {

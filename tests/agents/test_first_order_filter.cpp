@@ -25,7 +25,7 @@ double max_error(double lambda, double w, double h, double t_end) {
     const double t = k * h;
     f.step(FirstOrderFilter<1>::Vector(std::sin(w * t)), h);
     worst = std::max(worst, std::abs(f.output()(0) - sine_response(lambda, w, t)));
-    REQUIRE_THAT(f.decay(), WithinAbs(std::exp(-lambda * t), 1e-12));
+    REQUIRE_THAT(f.step_decay(), WithinAbs(std::exp(-lambda * h), 1e-15));
   }
   return worst;
 }

@@ -5,6 +5,7 @@
 //   build/tests/bench/carry_bench_simulation [seconds-per-measurement]
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -55,8 +56,15 @@ void measure(const std::string& label, const Scenario& sc, double seconds) {
       if (sim.steps() % rows_every == 0) csv.write(sim);
     }
   });
+  // The bare world: the same bodies and joints, no friction (so no damping either),
+  // sliding at v_des along the heading as the controlled team does, so that Box2D
+  // does the same broadphase work for moving bodies in both measurements.
+  Scenario bare_sc = sc;
+  bare_sc.floor.mu_f = 0.0;
+  bare_sc.floor.mu_v = 0.0;
+  bare_sc.payload.velocity = sc.task.v_des * Eigen::Vector2d(std::cos(sc.task.heading), std::sin(sc.task.heading));
   const double bare = rate(steps, [&](long long n) {
-    World w(sc);  // same bodies and joints; Step() alone: no controllers, friction or telemetry
+    World w(bare_sc);  // Step() alone: no controllers, friction or telemetry
     for (long long k = 0; k < n; ++k)
       w.box2d().Step(static_cast<float>(dt), sc.simulation.velocity_iterations,
                      sc.simulation.position_iterations);
