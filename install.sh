@@ -6,8 +6,10 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 packages=(
-  cmake g++ make pkg-config
+  cmake g++ make
   libbox2d-dev libeigen3-dev libyaml-cpp-dev libcli11-dev catch2
+  libopencv-dev ffmpeg   # drawing, H.264 MP4 through FFmpeg; ffprobe for the tests
+  chromium               # the test that plays an MP4 in a browser
 )
 
 missing=()

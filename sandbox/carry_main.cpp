@@ -4,7 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <opencv2/core.hpp>
+
 #include <atomic>
+#include <cstdio>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
@@ -26,6 +29,18 @@ void on_signal(int sig) {
 
 constexpr int kBadInput = 2;
 constexpr int kRuntimeFailure = 1;
+
+// "1280x720" -> size; even sides of at least 320x240 (H.264 wants even sizes).
+cv::Size parse_size(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+    throw carry::sandbox::InputError("--size " + text + ": expected WIDTHxHEIGHT, e.g. 1280x720");
+  if (w < 320 || h < 240 || w > 7680 || h > 4320 || w % 2 || h % 2)
+    throw carry::sandbox::InputError("--size " + text +
+                                     ": width and height must be even, from 320x240 to 7680x4320");
+  return {w, h};
+}
 
 std::string default_out_dir(const std::string& scenario) {
   return (std::filesystem::path("out") / std::filesystem::path(scenario).stem()).string();
@@ -53,6 +68,24 @@ int main(int argc, char** argv) {
   run->add_option("--set", overrides,
                   "Override a scenario value, e.g. --set controller.k=0.3 (repeatable; value in YAML syntax)")
       ->allow_extra_args(false);
+  std::string video_path, size_text = "1280x720";
+  double fps = 30.0, speed = 10.0;
+  bool follow = false, no_charts = false, figures = false;
+  run->add_option("--video", video_path, "Also write an annotated H.264 MP4 to this file");
+  run->add_option("--fps", fps, "Video frames per second")->default_val(30.0)->check(CLI::Range(0.1, 240.0));
+  run->add_option("--size", size_text, "Video frame size WIDTHxHEIGHT")->default_val("1280x720");
+  run->add_option("--speed", speed, "Simulated seconds per second of video")
+      ->default_val(10.0)->check(CLI::PositiveNumber);
+  run->add_flag("--follow", follow, "Video camera follows the payload instead of framing the whole run");
+  run->add_flag("--no-charts", no_charts, "Video without the strip charts");
+  run->add_flag("--figures", figures,
+                "Also write the paper-style figures snapshots.png, timeseries.png, estimates.png into --out");
+
+  auto* fig = app.add_subcommand(
+      "figures", "Simulate a scenario and write only the paper-style PNG figures into --out");
+  fig->add_option("scenario", scenario_path, "Scenario file (YAML)")->required();
+  fig->add_option("--out", out_dir, "Output folder (created if missing); default out/<scenario name>");
+  fig->add_option("--set", overrides, "Override a scenario value (repeatable)")->allow_extra_args(false);
 
   auto* validate = app.add_subcommand("validate", "Check a scenario file without running it");
   validate->add_option("scenario", scenario_path, "Scenario file (YAML)")->required();
@@ -74,15 +107,36 @@ int main(int argc, char** argv) {
                 << " controller, " << scenario.simulation.duration << " s)\n";
       return 0;
     }
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
     RunOptions options;
     options.out_dir = out_dir.empty() ? default_out_dir(scenario_path) : out_dir;
     options.stop = &g_stop;
-    const RunResult r = run_scenario(scenario, options);
-    std::cout << r.summary_json;
+    Scenario to_run = scenario;
+    if (fig->parsed()) {
+      options.figures = true;
+      to_run.outputs.telemetry.clear();
+      to_run.outputs.summary.clear();
+    } else {
+      options.figures = figures;
+      if (!video_path.empty()) {
+        VideoOptions v;
+        v.path = video_path;
+        v.fps = fps;
+        v.speed = speed;
+        v.render.size = parse_size(size_text);
+        v.render.follow = follow;
+        v.render.charts = !no_charts;
+        options.video = v;
+      }
+    }
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    const RunResult r = run_scenario(to_run, options);
+    if (!fig->parsed()) std::cout << r.summary_json;
     if (!r.telemetry_path.empty()) std::cerr << "wrote " << r.telemetry_path << "\n";
     if (!r.summary_path.empty()) std::cerr << "wrote " << r.summary_path << "\n";
+    if (!r.video_path.empty())
+      std::cerr << "wrote " << r.video_path << " (" << r.video_frames << " frames)\n";
+    for (const auto& f : r.figure_paths) std::cerr << "wrote " << f << "\n";
     if (r.info.diverged) {
       std::cerr << "error: the simulation diverged (non-finite state) at t = " << r.info.stopped_at
                 << " s; reduce simulation.dt or the gains\n";

@@ -76,6 +76,7 @@ struct OutputsDef {
 
 struct Scenario {
   std::string source;                  ///< the file it came from
+  std::string name;                    ///< its `name:`, else the file's stem
   std::vector<std::string> overrides;  ///< the --set key=value applied, in order
   PayloadDef payload;
   RobotsDef robots;

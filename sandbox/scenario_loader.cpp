@@ -157,7 +157,7 @@ Scenario build(const YAML::Node& root, std::shared_ptr<const Origin> origin) {
   read_controller(top.section("controller"), s.simulation.dt, s.controller);
   read_task(top.section("task"), s.task);
   read_outputs(top.section("outputs"), s.simulation.dt, s.outputs);
-  top.text("name", "");
+  s.name = top.text("name", "");
   top.text("description", "");
   top.finish();
   return s;
@@ -183,6 +183,11 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
   for (const auto& o : overrides) origin->overridden.insert(apply_override(root, o));
   Scenario s = build(root, origin);
   s.overrides = overrides;
+  if (s.name.empty()) {
+    const auto slash = name.find_last_of('/');
+    const std::string base = slash == std::string::npos ? name : name.substr(slash + 1);
+    s.name = base.substr(0, base.rfind('.'));
+  }
   return s;
 }
 

@@ -37,6 +37,8 @@ class Simulation {
   TrackingErrors tracking() const;
   const Eigen::Vector2d& heading() const { return heading_; }
   double initial_angle() const { return angle0_; }
+  /// The system's centre of mass at t = 0: the desired line passes through it.
+  const Eigen::Vector2d& initial_com() const { return com0_; }
 
  private:
   void control_tick();

@@ -12,6 +12,8 @@ add_executable(carry_tests
   sandbox/test_scenario_loader.cpp
   sandbox/test_world.cpp
   test_support.cpp
+  video/test_camera_plot.cpp
+  video/test_mp4_output.cpp
 )
 target_include_directories(carry_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(carry_tests PRIVATE carry::sandbox Catch2::Catch2WithMain)
@@ -22,6 +24,11 @@ add_dependencies(carry_tests carry)
 
 # Random order, and a test that asserts nothing fails.
 catch_discover_tests(carry_tests EXTRA_ARGS --order rand --warn NoAssertions)
+
+# Integration: the MP4 plays in headless Chromium (runs in CI too).
+add_test(NAME "video: the MP4 plays in a browser video element"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video/browser_plays_mp4.sh $<TARGET_FILE:carry> ${PROJECT_SOURCE_DIR})
+set_tests_properties("video: the MP4 plays in a browser video element" PROPERTIES LABELS integration TIMEOUT 120)
 
 # Decentralization: agents/ may include Eigen and its own headers only.
 add_test(NAME "agents: includes no Box2D, OpenCV, OMPL or sandbox header"

@@ -2,13 +2,14 @@
 // Helpers shared by the tests: paths, running the carry executable, scenarios.
 
 #include <string>
+#include <vector>
 
 #include "sandbox/scenario.h"
 
 namespace carry::test {
 
 std::string source_path(const std::string& relative);
-/// A fresh empty folder under the system temp dir.
+/// A fresh empty folder under the system temp dir, private to this process.
 std::string temp_dir(const std::string& name);
 std::string read_text(const std::string& path);
 
@@ -19,6 +20,13 @@ struct Exec {
 };
 /// Runs the carry executable with the given argument string (shell-quoted by the caller).
 Exec run_carry(const std::string& args);
+
+/// Starts the carry executable in the background (stdout and stderr to `log`); returns its pid.
+int spawn_carry(const std::vector<std::string>& args, const std::string& log);
+/// Waits for pid; returns its Exec (exit code or signal; output left in the log file).
+Exec wait_carry(int pid);
+/// Runs a shell command and returns its output (stdout and stderr).
+std::string shell(const std::string& command);
 
 /// A scenario from YAML text (the loader's defaults for anything left out).
 sandbox::Scenario scenario_from(const std::string& yaml);

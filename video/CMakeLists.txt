@@ -1,0 +1,15 @@
+# Drawing, strip charts, MP4 writing and PNG figures: OpenCV and a read-only
+# SceneView; no Box2D, no sandbox/ headers.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+
+add_library(carry_video
+  camera.cpp
+  figures.cpp
+  mp4_writer.cpp
+  palette.cpp
+  plot.cpp
+  renderer.cpp
+)
+add_library(carry::video ALIAS carry_video)
+target_include_directories(carry_video PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(carry_video PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio Eigen3::Eigen)

@@ -1,0 +1,43 @@
+#pragma once
+// PNG figures equivalent to the paper's: snapshots of payload and robots over
+// time (Figs. 3, 6), the time series of sigma, s, theta, omega (Figs. 4, 7), and
+// the errors of the robots' Coulomb estimates (Figs. 5, 8).
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace carry::video {
+
+struct FigureSample {
+  double t = 0.0;
+  Eigen::Vector2d sigma = Eigen::Vector2d::Zero(), s = Eigen::Vector2d::Zero();
+  double rotation = 0.0, omega = 0.0;
+  /// Per robot a_if^ - a_if [N], with a_if = mu_f m g e_v / N (equal shares, world frame).
+  std::vector<Eigen::Vector2d> coulomb_error;
+  /// sum_i a_if^ - mu_f m g e_v [N]: needs no assumption on the shares.
+  Eigen::Vector2d coulomb_total_error = Eigen::Vector2d::Zero();
+};
+
+struct FigureSnapshot {
+  double t = 0.0;
+  Eigen::Vector2d payload_center = Eigen::Vector2d::Zero();
+  double payload_angle = 0.0;
+  std::vector<Eigen::Vector2d> robots;
+};
+
+struct FigureData {
+  std::string title;  ///< e.g. "paper_n6: composite adaptive, N = 6"
+  Eigen::Vector2d payload_size = Eigen::Vector2d::Ones();
+  double robot_radius = 0.03;
+  Eigen::Vector2d line_origin = Eigen::Vector2d::Zero(), line_direction = Eigen::Vector2d::UnitX();
+  std::vector<FigureSample> samples;
+  std::vector<FigureSnapshot> snapshots;
+  std::vector<Eigen::Vector2d> trail;  ///< centre of mass over the run
+};
+
+/// Writes snapshots.png, timeseries.png and estimates.png into `dir` (which must
+/// exist); returns their paths. Throws std::runtime_error when a file cannot be written.
+std::vector<std::string> write_figures(const FigureData& data, const std::string& dir);
+
+}  // namespace carry::video

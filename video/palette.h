@@ -1,0 +1,23 @@
+#pragma once
+// Colours (OpenCV BGR) shared by the world view, the charts and the figures, so
+// a robot has the same colour everywhere.
+
+#include <opencv2/core.hpp>
+
+namespace carry::video::palette {
+
+/// A distinct colour for robot i (cycles after 10).
+cv::Scalar robot(int i);
+
+inline const cv::Scalar kBackground(250, 250, 250);
+inline const cv::Scalar kGrid(225, 225, 225);
+inline const cv::Scalar kText(40, 40, 40);
+inline const cv::Scalar kPayload(96, 168, 236);        // warm tan, far from every robot colour
+inline const cv::Scalar kPayloadEdge(40, 80, 120);
+inline const cv::Scalar kDesiredLine(60, 140, 60);
+inline const cv::Scalar kTrail(150, 110, 60);
+inline const cv::Scalar kVelocity(20, 20, 20);          // black: no robot of the first nine
+inline const cv::Scalar kSeriesX(180, 90, 20);         // x components (blue)
+inline const cv::Scalar kSeriesY(40, 40, 200);         // y components (red)
+
+}  // namespace carry::video::palette

@@ -1,0 +1,233 @@
+#include "video/renderer.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "video/palette.h"
+#include "video/plot.h"
+
+namespace carry::video {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+constexpr double kForceArrowPx = 35.0;     // typical_force drawn this long
+constexpr double kVelocityArrowPx = 60.0;  // v_des drawn this long
+
+cv::Point ipt(const cv::Point2d& p) { return {int(std::lround(p.x)), int(std::lround(p.y))}; }
+
+std::string format(const char* fmt, double a) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, fmt, a);
+  return buf;
+}
+
+std::string controller_title(const std::string& kind) {
+  if (kind == "composite") return "composite adaptive (eqs. 3, 17-22)";
+  if (kind == "teb") return "tracking-error adaptation only";
+  if (kind == "peb") return "prediction-error adaptation only";
+  if (kind == "pi") return "PI, no adaptation";
+  return kind;
+}
+
+}  // namespace
+
+cv::Rect world_viewport(const cv::Size& size, bool charts) {
+  const int w = charts ? static_cast<int>(size.width * 0.64) : size.width;
+  return {0, 0, w, size.height};
+}
+
+Renderer::Renderer(const RenderOptions& options, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                   double duration, int robots)
+    : options_(options),
+      // Margin for the arrows and the payload's turn: 8 % of the run's extent, at least 1 m.
+      camera_(Camera::framing(world_viewport(options.size, options.charts), lo, hi,
+                              std::max(1.0, 0.08 * (hi - lo).maxCoeff()))),
+      duration_(duration),
+      robots_(robots),
+      robot_error_(robots) {
+  if (options.size.width < 320 || options.size.height < 240)
+    throw std::invalid_argument("Renderer: frame size must be at least 320x240");
+  if (options.follow)
+    camera_ = Camera(world_viewport(options.size, options.charts), 0.5 * (lo + hi),
+                     world_viewport(options.size, options.charts).width / options.follow_width);
+}
+
+void Renderer::record(const SceneView& sc) {
+  trail_.push_back(sc.com);
+  t_.push_back(sc.t);
+  sx_.push_back(sc.sigma.x());
+  sy_.push_back(sc.sigma.y());
+  vx_.push_back(sc.s.x());
+  vy_.push_back(sc.s.y());
+  theta_deg_.push_back(sc.rotation * 180.0 / kPi);
+  omega_.push_back(sc.omega);
+  Eigen::Vector2d total = Eigen::Vector2d::Zero();
+  for (int i = 0; i < robots_ && i < static_cast<int>(sc.robots.size()); ++i) {
+    robot_error_[i].push_back(sc.robots[i].coulomb_error.norm());
+    total += sc.robots[i].coulomb_error;
+  }
+  total_error_.push_back(total.norm());
+}
+
+void Renderer::draw(const SceneView& scene, cv::Mat& frame) {
+  record(scene);
+  if (options_.follow) camera_.center_on(scene.com);
+  frame.create(options_.size, CV_8UC3);
+  frame.setTo(palette::kBackground);
+  draw_floor(frame);
+  draw_world(frame, scene);
+  draw_hud(frame, scene);
+  if (options_.charts) {
+    const cv::Rect v = camera_.viewport();
+    const cv::Rect area(v.x + v.width, 0, options_.size.width - v.width, options_.size.height);
+    frame(area).setTo(cv::Scalar(244, 244, 244));
+    cv::line(frame, {area.x, 0}, {area.x, area.height}, cv::Scalar(200, 200, 200), 1);
+    draw_charts(frame, area);
+  }
+}
+
+void Renderer::draw_floor(cv::Mat& img) const {
+  const cv::Rect v = camera_.viewport();
+  const double metres_across = v.width / camera_.scale();
+  const double step = nice_step(metres_across, std::max(2, v.width / 90));
+  const Eigen::Vector2d lo = camera_.world_min(), hi = camera_.world_max();
+  for (double x = std::floor(lo.x() / step) * step; x <= hi.x(); x += step) {
+    const int px = ipt(camera_.to_pixel({x, 0})).x;
+    cv::line(img, {px, v.y}, {px, v.y + v.height}, palette::kGrid, 1);
+  }
+  for (double y = std::floor(lo.y() / step) * step; y <= hi.y(); y += step) {
+    const int py = ipt(camera_.to_pixel({0, y})).y;
+    cv::line(img, {v.x, py}, {v.x + v.width, py}, palette::kGrid, 1);
+  }
+  // Scale bar, bottom left: one grid step.
+  const int len = static_cast<int>(std::lround(step * camera_.scale()));
+  const cv::Point a(v.x + 16, v.y + v.height - 20), b(a.x + len, a.y);
+  cv::line(img, a, b, palette::kText, 2);
+  cv::line(img, {a.x, a.y - 5}, {a.x, a.y + 5}, palette::kText, 2);
+  cv::line(img, {b.x, b.y - 5}, {b.x, b.y + 5}, palette::kText, 2);
+  const std::string label = step >= 1.0 ? format("%.0f m", step) : format("%.0f cm", step * 100);
+  cv::putText(img, label + "  (grid)", {a.x, a.y - 9}, kFont, 0.45, palette::kText, 1, cv::LINE_AA);
+}
+
+void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
+  const cv::Rect v = camera_.viewport();
+  cv::Mat view = img(v);
+  auto P = [&](const Eigen::Vector2d& w) { return ipt(camera_.to_pixel(w)) - v.tl(); };
+
+  // Desired line: through the start along the target heading, dashed, across the view.
+  const double reach = 4.0 * (v.width + v.height) / camera_.scale();
+  const Eigen::Vector2d a = sc.line_origin - reach * sc.line_direction;
+  const int dashes = 400;
+  for (int k = 0; k < dashes; k += 2) {
+    const Eigen::Vector2d p0 = a + (2.0 * reach * k / dashes) * sc.line_direction;
+    const Eigen::Vector2d p1 = a + (2.0 * reach * (k + 1) / dashes) * sc.line_direction;
+    cv::line(view, P(p0), P(p1), palette::kDesiredLine, 1, cv::LINE_AA);
+  }
+
+  // Trail of the centre of mass.
+  if (trail_.size() >= 2) {
+    std::vector<cv::Point> pts;
+    pts.reserve(trail_.size());
+    for (const auto& p : trail_) pts.push_back(P(p));
+    cv::polylines(view, pts, false, palette::kTrail, 2, cv::LINE_AA);
+  }
+
+  // Payload.
+  const Eigen::Vector2d hx = 0.5 * sc.payload_size.x() * Eigen::Vector2d(std::cos(sc.payload_angle), std::sin(sc.payload_angle));
+  const Eigen::Vector2d hy = 0.5 * sc.payload_size.y() * Eigen::Vector2d(-std::sin(sc.payload_angle), std::cos(sc.payload_angle));
+  const std::vector<cv::Point> box = {P(sc.payload_center - hx - hy), P(sc.payload_center + hx - hy),
+                                      P(sc.payload_center + hx + hy), P(sc.payload_center - hx + hy)};
+  cv::fillConvexPoly(view, box, palette::kPayload, cv::LINE_AA);
+  cv::polylines(view, box, true, palette::kPayloadEdge, 1, cv::LINE_AA);
+
+  // Robots and their forces.
+  const double force_px = kForceArrowPx / std::max(1e-9, options_.typical_force);
+  const int r = std::max(3, static_cast<int>(std::lround(sc.robot_radius * camera_.scale())));
+  for (int i = 0; i < static_cast<int>(sc.robots.size()); ++i) {
+    const auto& rb = sc.robots[i];
+    const cv::Point c = P(rb.position);
+    const cv::Scalar col = palette::robot(i);
+    const Eigen::Vector2d f = rb.force * force_px;  // pixels, world orientation
+    if (f.norm() >= 2.0)
+      cv::arrowedLine(view, c, c + cv::Point(int(std::lround(f.x())), int(std::lround(-f.y()))), col, 2,
+                      cv::LINE_AA, 0, std::min(0.4, 8.0 / f.norm()));
+    cv::circle(view, c, r, col, cv::FILLED, cv::LINE_AA);
+    cv::circle(view, c, r, cv::Scalar(30, 30, 30), 1, cv::LINE_AA);
+  }
+
+  // Velocity of the centre of mass.
+  const cv::Point c = P(sc.com);
+  const Eigen::Vector2d vel = sc.com_velocity * (kVelocityArrowPx / std::max(1e-9, sc.v_des));
+  if (vel.norm() >= 2.0)
+    cv::arrowedLine(view, c, c + cv::Point(int(std::lround(vel.x())), int(std::lround(-vel.y()))),
+                    palette::kVelocity, 2, cv::LINE_AA, 0, std::min(0.4, 10.0 / vel.norm()));
+  cv::circle(view, c, 3, palette::kVelocity, cv::FILLED, cv::LINE_AA);
+}
+
+void Renderer::draw_hud(cv::Mat& img, const SceneView& sc) const {
+  const double speed = sc.com_velocity.norm();
+  const std::vector<std::string> lines = {
+      format("t = %.1f s", sc.t),
+      controller_title(sc.controller) + ", N = " + std::to_string(sc.robots.size()),
+      format("speed %.4f m/s", speed) + format(" (v_des %.3f)", sc.v_des) +
+          format(", error %+.2f %%", 100.0 * (speed - sc.v_des) / sc.v_des),
+      format("drift sigma_y %+.1f mm", 1000.0 * sc.sigma.y()),
+      format("rotation theta %+.2f deg", sc.rotation * 180.0 / kPi),
+  };
+  const double fs = 0.5;
+  int base = 0;
+  int w = 0;
+  for (const auto& l : lines) w = std::max(w, cv::getTextSize(l, kFont, fs, 1, &base).width);
+  const int lh = 20;
+  const cv::Rect box(8, 8, w + 16, lh * static_cast<int>(lines.size()) + 10);
+  cv::Mat roi = img(box & cv::Rect(0, 0, img.cols, img.rows));
+  roi = 0.25 * roi + 0.75 * cv::Scalar(255, 255, 255);
+  cv::rectangle(img, box, cv::Scalar(190, 190, 190), 1);
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    cv::putText(img, lines[i], {box.x + 8, box.y + 20 + lh * static_cast<int>(i)}, kFont, fs,
+                palette::kText, 1, cv::LINE_AA);
+
+  // Arrow legend, bottom right of the world view.
+  const cv::Rect v = camera_.viewport();
+  const int y = v.y + v.height - 40;
+  const int x = v.x + v.width - 230;
+  cv::arrowedLine(img, {x, y}, {x + int(kForceArrowPx), y}, palette::robot(0), 2, cv::LINE_AA, 0, 0.25);
+  cv::putText(img, format("robot force %.2g N", options_.typical_force), {x + int(kForceArrowPx) + 8, y + 5},
+              kFont, 0.42, palette::kText, 1, cv::LINE_AA);
+  cv::arrowedLine(img, {x, y + 20}, {x + int(kVelocityArrowPx), y + 20}, palette::kVelocity, 2, cv::LINE_AA, 0, 0.2);
+  cv::putText(img, format("velocity %.2g m/s", sc.v_des), {x + int(kVelocityArrowPx) + 8, y + 25}, kFont,
+              0.42, palette::kText, 1, cv::LINE_AA);
+}
+
+void Renderer::draw_charts(cv::Mat& img, const cv::Rect& area) const {
+  const int n = 5;
+  const int h = area.height / n;
+  auto cell = [&](int k) { return cv::Rect(area.x + 4, area.y + k * h + 2, area.width - 8, h - 4); };
+  PlotSpec spec;
+  spec.x_min = 0.0;
+  spec.x_max = duration_;
+  spec.font_scale = 0.4;
+
+  spec.title = "sigma [m]";
+  draw_plot(img, cell(0), spec, {{"x", palette::kSeriesX, t_, sx_}, {"y (drift)", palette::kSeriesY, t_, sy_}});
+  spec.title = "s [m/s]";
+  draw_plot(img, cell(1), spec, {{"x", palette::kSeriesX, t_, vx_}, {"y", palette::kSeriesY, t_, vy_}});
+  spec.title = "theta [deg]";
+  draw_plot(img, cell(2), spec, {{"", palette::kText, t_, theta_deg_}});
+  spec.title = "omega [rad/s]";
+  draw_plot(img, cell(3), spec, {{"", palette::kText, t_, omega_}});
+  spec.title = "Coulomb est. error [N]";
+  spec.x_label = "t [s]";
+  std::vector<Series> errors;
+  for (int i = 0; i < robots_; ++i) errors.push_back({"", palette::robot(i), t_, robot_error_[i]});
+  errors.push_back({"team total", palette::kText, t_, total_error_, 2});
+  draw_plot(img, cell(4), spec, errors);
+}
+
+}  // namespace carry::video

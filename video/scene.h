@@ -1,0 +1,40 @@
+#pragma once
+// A read-only view of the world at one instant: what the renderer draws. Plain
+// data filled by sandbox/, so video/ needs neither Box2D nor the simulation.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace carry::video {
+
+struct RobotView {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< [m]
+  Eigen::Vector2d force = Eigen::Vector2d::Zero();     ///< applied force u_i [N]
+  Eigen::Vector2d coulomb_error = Eigen::Vector2d::Zero();  ///< a_if^ - a_if, equal shares [N]
+};
+
+struct SceneView {
+  double t = 0.0;  ///< [s]
+  Eigen::Vector2d payload_center = Eigen::Vector2d::Zero();
+  double payload_angle = 0.0;  ///< [rad]
+  Eigen::Vector2d payload_size = Eigen::Vector2d::Ones();
+  double robot_radius = 0.03;
+  Eigen::Vector2d com = Eigen::Vector2d::Zero();           ///< system centre of mass [m]
+  Eigen::Vector2d com_velocity = Eigen::Vector2d::Zero();  ///< [m/s]
+  double omega = 0.0;                                      ///< [rad/s]
+  std::vector<RobotView> robots;
+
+  // The task: the desired line through line_origin along line_direction (unit).
+  Eigen::Vector2d line_origin = Eigen::Vector2d::Zero();
+  Eigen::Vector2d line_direction = Eigen::Vector2d::UnitX();
+  double v_des = 0.1;
+  std::string controller;  ///< e.g. "composite"
+
+  // Eq. (6) in the task frame, and the rotation theta - theta(0).
+  Eigen::Vector2d sigma = Eigen::Vector2d::Zero();  ///< [m]
+  Eigen::Vector2d s = Eigen::Vector2d::Zero();      ///< [m/s]
+  double rotation = 0.0;                            ///< [rad]
+};
+
+}  // namespace carry::video
