@@ -3,6 +3,7 @@
 add_library(carry_agents
   first_order_filter.cpp
   power_regressor.cpp
+  repulsive_term.cpp
   transport_agent.cpp
 )
 add_library(carry::agents ALIAS carry_agents)

@@ -29,6 +29,22 @@ struct ControllerGains {
   Eigen::Vector4d theta0 = Eigen::Vector4d::Zero();
 };
 
+/// What the integral and adaptive terms do while the repulsive term acts.
+enum class Windup {
+  None,    ///< keep integrating s_i and adapting: they wind up while the team is pushed off its line
+  Freeze,  ///< hold int s_i and Theta_i^ while any obstacle is within the influence distance
+};
+
+/// The local repulsive obstacle term added to eq. (3) (the paper's future work, Fig. 9):
+/// Khatib's FIRAS potential of the sensed points, averaged over the ray ring.
+struct AvoidanceGains {
+  bool enabled = false;
+  double gain = 0.02;        ///< eta [N m^2], > 0
+  double influence = 0.8;    ///< rho_0: no force from points farther than this [m], > 0
+  double max_force = 0.0;    ///< cap on |u_rep| [N]; 0 for none
+  Windup windup = Windup::None;
+};
+
 struct TransportTask {
   double v_des = 0.1;                                   ///< target speed [m/s], > 0
   Eigen::Vector2d heading = Eigen::Vector2d::UnitX();   ///< unit target direction d (world frame)
@@ -37,6 +53,7 @@ struct TransportTask {
 struct AgentConfig {
   ControllerGains gains;
   TransportTask task;
+  AvoidanceGains avoidance;
 };
 
 }  // namespace carry::agents

@@ -3,14 +3,23 @@
 // controller (Remark 3.1) needs nothing about the payload, the team or the floor.
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace carry::agents {
+
+/// One ray of the robot's own range sensor.
+struct RangeReading {
+  Eigen::Vector2d direction = Eigen::Vector2d::UnitX();  ///< unit, world frame (the robot's compass)
+  double distance = 0.0;  ///< to the sensed obstacle point [m]; meaningless when !hit
+  bool hit = false;       ///< an obstacle within the sensor's range along this ray
+};
 
 struct Measurement {
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();    ///< own velocity x_i' in the world frame [m/s]
   Eigen::Vector2d last_force = Eigen::Vector2d::Zero();  ///< own force applied since the last tick [N]
   double t = 0.0;                                        ///< time [s], >= 0
   double dt = 0.0;  ///< time since the last tick [s], > 0 (ignored on the first tick)
+  std::vector<RangeReading> ranges;  ///< own range readings; empty without a sensor
 };
 
 }  // namespace carry::agents

@@ -1,5 +1,7 @@
 #include "agents/transport_agent.h"
 
+#include "agents/repulsive_term.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -48,6 +50,13 @@ TransportAgent::TransportAgent(const AgentConfig& config)
             g.gamma(j));
     require(std::isfinite(g.theta0(j)), "theta0 entries must be finite", g.theta0(j));
   }
+  const auto& av = config.avoidance;
+  if (av.enabled) {
+    require(std::isfinite(av.gain) && av.gain > 0.0, "avoidance gain must be finite and > 0", av.gain);
+    require(std::isfinite(av.influence) && av.influence > 0.0, "avoidance influence must be finite and > 0",
+            av.influence);
+    require(std::isfinite(av.max_force) && av.max_force >= 0.0, "avoidance max_force must be >= 0", av.max_force);
+  }
   require(std::isfinite(config.task.v_des) && config.task.v_des > 0.0,
           "v_des must be finite and > 0", config.task.v_des);
   const double n = config.task.heading.norm();
@@ -70,14 +79,22 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
     const double h = m.dt;
     require(std::isfinite(h) && h > 0.0, "dt must be finite and > 0", h);
     if (adapts_) regressor_.update(v, power, h);
-    integral_ += 0.5 * h * (s_prev_ + s);  // trapezoidal int_0^t s_i
-    theta_ += h * theta_rate_;             // explicit Euler of eq. (21)
+    if (!frozen_) {
+      integral_ += 0.5 * h * (s_prev_ + s);  // trapezoidal int_0^t s_i
+      theta_ += h * theta_rate_;             // explicit Euler of eq. (21)
+    }
   }
   s_prev_ = s;
 
-  // eq. (3)
+  // The repulsive term, from this robot's own range readings only (repulsive_term.h).
+  const auto& av = config_.avoidance;
+  repulsion_ = repulsive_force(m.ranges, av);
+  frozen_ = av.enabled && av.windup == Windup::Freeze && obstacle_within_influence(m.ranges, av);
+
+  // eq. (3), plus the repulsive term
   const auto& g = config_.gains;
-  const Eigen::Vector2d u = -g.k * s - g.k_i * integral_ + theta_.segment<2>(1) + theta_(3) * v;
+  const Eigen::Vector2d u =
+      -g.k * s - g.k_i * integral_ + theta_.segment<2>(1) + theta_(3) * v + repulsion_;
   if (!adapts_) return u;
 
   // eq. (20)

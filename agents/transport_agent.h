@@ -4,6 +4,7 @@
 //
 //   s_i   = x_i' - v_des d                                   (velocity error)
 //   u_i   = -k s_i - k_I int_0^t s_i + a_if^ + a_iv^ x_i'     eq. (3)
+//           + u_rep(own range readings)                      (repulsive_term.h)
 //   e_i   = w_i Theta_i^ - zeta_i                              eq. (20)
 //   Theta_i^' = -Gamma (Y_i^T s_i + w_i^T e_i)                 eq. (21)
 //   Y_i   = [0_{2x1}  I  x_i']                                 eq. (22)
@@ -13,8 +14,11 @@
 // need this sign. (Eq. (4) writes a_if = eps_if f_f with f_f opposing the
 // motion; we use a_if = -eps_if f_f.) The same holds for a_iv >= 0.
 //
-// Ports: input Measurement (own velocity, own last force, dt); output the
-// force u_i. No payload state, team size, teammates or friction values.
+// Ports: input Measurement (own velocity, own last force, dt, own range
+// readings); output the force u_i. No payload state, team size, teammates or
+// friction values. With Windup::Freeze the integral and Theta_i^ are held over
+// an interval that starts with an obstacle within rho_0; the regressor filters
+// keep running (they only filter measured signals).
 
 #include <Eigen/Core>
 
@@ -34,6 +38,10 @@ class TransportAgent {
 
   /// Theta_i^ = [m_i^ kg, a_ifx^ N, a_ify^ N, a_iv^ N s/m].
   const Eigen::Vector4d& estimates() const { return theta_; }
+  /// The repulsive term included in the last force [N].
+  const Eigen::Vector2d& repulsion() const { return repulsion_; }
+  /// Whether the integral and the estimates are held (Windup::Freeze with an obstacle near).
+  bool frozen() const { return frozen_; }
   /// dTheta_i^/dt of eq. (21) at the last tick.
   const Eigen::Vector4d& estimate_rate() const { return theta_rate_; }
   /// int_0^t s_i dt [m].
@@ -51,6 +59,8 @@ class TransportAgent {
   Eigen::Vector2d integral_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d s_prev_ = Eigen::Vector2d::Zero();
   double prediction_error_ = 0.0;
+  Eigen::Vector2d repulsion_ = Eigen::Vector2d::Zero();
+  bool frozen_ = false;  // decided at a tick, applies to the integration over the next interval
   bool started_ = false;
   bool tracking_term_ = false, prediction_term_ = false, adapts_ = false;  // from the Adaptation
 };

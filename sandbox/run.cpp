@@ -24,16 +24,17 @@ namespace {
 // Renders frame k at simulated time k * speed / fps, at the step nearest to it.
 class VideoRecorder {
  public:
-  VideoRecorder(const Scenario& sc, const VideoOptions& o) : options_(o) {
+  VideoRecorder(const Scenario& sc, const VideoOptions& o) : options_(o), capture_(sc) {
     Eigen::Vector2d lo, hi;
+    double end = sc.simulation.duration;
     if (o.render.follow) {
       lo = hi = sc.payload.position;
     } else {
-      run_bounds(sc, lo, hi);
+      end = run_bounds(sc, lo, hi);
     }
     video::RenderOptions r = o.render;
     r.typical_force = typical_robot_force(sc);
-    renderer_ = std::make_unique<video::Renderer>(r, lo, hi, sc.simulation.duration,
+    renderer_ = std::make_unique<video::Renderer>(r, lo, hi, end,
                                                   static_cast<int>(sc.robots.attach.size()));
     writer_ = std::make_unique<video::Mp4Writer>(o.path, r.size, o.fps);
     total_ = video_frame_count(sc.simulation.duration, o.fps, o.speed);
@@ -43,7 +44,7 @@ class VideoRecorder {
 
   void observe(const Simulation& sim) {
     while (done_ < total_ && sim.world().time() >= done_ * frame_dt_ - half_step_) {
-      renderer_->draw(scene_of(sim), frame_);
+      renderer_->draw(capture_(sim), frame_);
       writer_->write(frame_);
       ++done_;
     }
@@ -54,6 +55,7 @@ class VideoRecorder {
 
  private:
   VideoOptions options_;
+  SceneCapture capture_;
   std::unique_ptr<video::Renderer> renderer_;
   std::unique_ptr<video::Mp4Writer> writer_;
   cv::Mat frame_;

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "agents/controller_config.h"
+#include "obstacles/obstacle.h"
+#include "obstacles/range_sensor.h"
 
 namespace carry::sandbox {
 
@@ -48,9 +50,29 @@ struct ControllerDef {
   double control_dt = 0.0;  ///< controller period [s]; 0 means every physics step
 };
 
+/// A goal region: the run records when the centre of mass first enters it.
+struct GoalDef {
+  bool enabled = false;
+  Eigen::Vector2d position{0.0, 0.0};  ///< [m]
+  double tolerance = 0.5;              ///< radius of the goal region [m], > 0
+  bool stop = true;                    ///< end the run when it is reached
+};
+
 struct TaskDef {
   double v_des = 0.1;             ///< target speed [m/s], > 0
   double heading = 0.5235987756;  ///< target direction gamma, CCW from world x [rad]
+  GoalDef goal;
+};
+
+/// Static obstacles, given explicitly or produced by the generators (resolved at load).
+struct CourseDef {
+  std::string source;  ///< the course file, or the scenario file for an inline course
+  std::vector<obstacles::ObstacleDef> obstacles;
+};
+
+struct SensingDef {
+  bool enabled = false;  ///< on when the scenario has `sensing:` or enables avoidance
+  obstacles::RangeSensorDef sensor;
 };
 
 /// How the robots are fixed to the payload.
@@ -83,6 +105,9 @@ struct Scenario {
   FloorDef floor;
   ControllerDef controller;
   TaskDef task;
+  CourseDef course;
+  SensingDef sensing;
+  agents::AvoidanceGains avoidance;
   SimulationDef simulation;
   OutputsDef outputs;
 };

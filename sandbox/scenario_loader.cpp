@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "sandbox/course_loader.h"
 #include "sandbox/input_error.h"
 #include "sandbox/perimeter.h"
 #include "sandbox/yaml_reader.h"
@@ -117,6 +118,35 @@ void read_task(Section sec, TaskDef& t) {
     sec.fail("heading_deg", "give heading or heading_deg, not both");
   t.heading = sec.number("heading", t.heading, Range::any());
   if (sec.has("heading_deg")) t.heading = sec.number("heading_deg", 0.0, Range::any()) * kPi / 180.0;
+  if (sec.has("goal")) {
+    Section g = sec.section("goal");
+    t.goal.enabled = true;
+    if (!g.has("position")) g.fail_here("a goal needs 'position'");
+    t.goal.position = g.vec2("position", t.goal.position, Range::any());
+    t.goal.tolerance = g.number("tolerance", t.goal.tolerance, Range::positive());
+    t.goal.stop = g.boolean("stop", t.goal.stop);
+    g.finish();
+  } else {
+    sec.section("goal");
+  }
+  sec.finish();
+}
+
+void read_sensing(Section sec, bool present, SensingDef& d) {
+  d.enabled = present;
+  d.sensor.rays = sec.integer("rays", d.sensor.rays, 1, 360);
+  d.sensor.range = sec.number("range", d.sensor.range, Range::positive());
+  d.sensor.noise = sec.number("noise", d.sensor.noise, Range::non_negative());
+  sec.finish();
+}
+
+void read_avoidance(Section sec, agents::AvoidanceGains& a) {
+  a.enabled = sec.boolean("enabled", sec.yaml().IsDefined() && !sec.yaml().IsNull());
+  a.gain = sec.number("gain", a.gain, Range::positive());
+  a.influence = sec.number("influence", a.influence, Range::positive());
+  a.max_force = sec.number("max_force", a.max_force, Range::non_negative());
+  const std::string w = sec.choice("windup", "none", {"none", "freeze"});
+  a.windup = w == "freeze" ? agents::Windup::Freeze : agents::Windup::None;
   sec.finish();
 }
 
@@ -156,6 +186,16 @@ Scenario build(const YAML::Node& root, std::shared_ptr<const Origin> origin) {
   read_floor(top.section("floor"), s.floor);
   read_controller(top.section("controller"), s.simulation.dt, s.controller);
   read_task(top.section("task"), s.task);
+  s.course = read_course(top, s);
+  read_avoidance(top.section("avoidance"), s.avoidance);
+  const bool sensing = top.has("sensing");
+  read_sensing(top.section("sensing"), sensing || s.avoidance.enabled, s.sensing);
+  if (s.avoidance.enabled && s.avoidance.influence > s.sensing.sensor.range) {
+    std::ostringstream msg;
+    msg << "avoidance.influence must not exceed sensing.range (" << s.sensing.sensor.range
+        << " m): farther points are never sensed";
+    top.fail("avoidance", msg.str());
+  }
   read_outputs(top.section("outputs"), s.simulation.dt, s.outputs);
   s.name = top.text("name", "");
   top.text("description", "");
@@ -204,6 +244,7 @@ agents::AgentConfig agent_config(const Scenario& s) {
   c.gains = s.controller.gains;
   c.task.v_des = s.task.v_des;
   c.task.heading = Eigen::Vector2d(std::cos(s.task.heading), std::sin(s.task.heading));
+  c.avoidance = s.avoidance;
   return c;
 }
 

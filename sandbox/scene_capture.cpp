@@ -25,7 +25,14 @@ std::vector<Eigen::Vector2d> coulomb_errors(const Simulation& sim) {
   return e;
 }
 
-video::SceneView scene_of(const Simulation& sim) {
+SceneCapture::SceneCapture(const Scenario& scenario) {
+  auto views = std::make_shared<std::vector<video::ObstacleView>>();
+  for (const auto& o : scenario.course.obstacles)
+    views->push_back({obstacles::outline(o), obstacles::is_closed(o.shape)});
+  obstacles_ = views;
+}
+
+video::SceneView SceneCapture::operator()(const Simulation& sim) const {
   const auto& sc = sim.scenario();
   const World& w = sim.world();
   video::SceneView v;
@@ -43,7 +50,11 @@ video::SceneView scene_of(const Simulation& sim) {
     v.robots[i].position = w.robot_position(i);
     v.robots[i].force = w.robot_force(i);
     v.robots[i].coulomb_error = errors[i];
+    if (sc.sensing.enabled) v.robots[i].sensor_range = sc.sensing.sensor.range;
+    for (const auto& r : sim.rays(i))
+      if (r.hit) v.robots[i].ray_hits.push_back({v.robots[i].position + r.distance * r.direction});
   }
+  v.obstacles = obstacles_;
   v.line_origin = sim.initial_com();
   v.line_direction = sim.heading();
   v.v_des = sc.task.v_des;
@@ -61,7 +72,7 @@ double typical_robot_force(const Scenario& sc) {
   return std::max(resistance / sc.robots.attach.size(), 1e-3);
 }
 
-void run_bounds(const Scenario& scenario, Eigen::Vector2d& lo, Eigen::Vector2d& hi) {
+double run_bounds(const Scenario& scenario, Eigen::Vector2d& lo, Eigen::Vector2d& hi) {
   Simulation sim(scenario);
   const double half_diag = 0.5 * scenario.payload.size.norm() + scenario.robots.radius;
   lo = hi = sim.world().payload_position();
@@ -78,6 +89,7 @@ void run_bounds(const Scenario& scenario, Eigen::Vector2d& lo, Eigen::Vector2d& 
     if (sim.steps() % every == 0 || sim.finished()) take();
     if (!sim.world().com_velocity().allFinite()) break;
   }
+  return sim.world().time();
 }
 
 FigureRecorder::FigureRecorder(const Scenario& sc, int samples, int snapshots) {

@@ -11,8 +11,16 @@
 
 namespace carry::sandbox {
 
-/// The state now, as the renderer draws it.
-video::SceneView scene_of(const Simulation& sim);
+/// Builds SceneViews of one simulation; the obstacle outlines are made once.
+class SceneCapture {
+ public:
+  explicit SceneCapture(const Scenario& scenario);
+  /// The state now, as the renderer draws it.
+  video::SceneView operator()(const Simulation& sim) const;
+
+ private:
+  std::shared_ptr<const std::vector<video::ObstacleView>> obstacles_;
+};
 
 /// Per robot a_if^ - a_if with a_if = mu_f m g e_v / N (equal shares, world frame).
 std::vector<Eigen::Vector2d> coulomb_errors(const Simulation& sim);
@@ -22,7 +30,8 @@ double typical_robot_force(const Scenario& scenario);
 
 /// The box of floor a run covers (payload corners and robots over the whole run),
 /// found by simulating it once without outputs: deterministic, so it is exact.
-void run_bounds(const Scenario& scenario, Eigen::Vector2d& lo, Eigen::Vector2d& hi);
+/// Returns the time the run ends (earlier than the duration at a goal).
+double run_bounds(const Scenario& scenario, Eigen::Vector2d& lo, Eigen::Vector2d& hi);
 
 /// Collects the samples and snapshots of the paper-style figures during a run.
 class FigureRecorder {

@@ -8,6 +8,11 @@ Simulation::Simulation(const Scenario& scenario) : world_(scenario) {
   const agents::AgentConfig config = agent_config(scenario);
   agents_.reserve(world_.robot_count());
   for (int i = 0; i < world_.robot_count(); ++i) agents_.emplace_back(config);
+  rays_.resize(world_.robot_count());
+  measurements_.resize(world_.robot_count());
+  if (scenario.sensing.enabled)
+    for (int i = 0; i < world_.robot_count(); ++i)  // each robot's noise from its own substream
+      sensors_.emplace_back(scenario.sensing.sensor, obstacles::substream(scenario.simulation.seed, 1000 + i));
   heading_ = config.task.heading;
   normal_ = Eigen::Vector2d(-heading_.y(), heading_.x());
   com0_ = world_.com_position();
@@ -22,7 +27,13 @@ Simulation::Simulation(const Scenario& scenario) : world_(scenario) {
 void Simulation::control_tick() {
   const double t = world_.time();
   for (int i = 0; i < world_.robot_count(); ++i) {
-    agents::Measurement m;  // robot i's own readings, nothing else
+    agents::Measurement& m = measurements_[i];  // robot i's own readings, nothing else
+    if (!sensors_.empty()) {
+      sensors_[i].sense(world_.box2d(), world_.robot_position(i), rays_[i]);
+      m.ranges.resize(rays_[i].size());
+      for (std::size_t j = 0; j < rays_[i].size(); ++j)
+        m.ranges[j] = {rays_[i][j].direction, rays_[i][j].distance, rays_[i][j].hit};
+    }
     m.velocity = world_.robot_velocity(i);
     m.last_force = world_.robot_force(i);
     m.t = t;
@@ -35,6 +46,9 @@ void Simulation::step() {
   if (steps_ % control_every_ == 0) control_tick();
   world_.step();
   ++steps_;
+  const GoalDef& goal = scenario().task.goal;
+  if (goal.enabled && goal_time_ < 0.0 && (world_.com_position() - goal.position).norm() <= goal.tolerance)
+    goal_time_ = world_.time();
 }
 
 TrackingErrors Simulation::tracking() const {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "agents/transport_agent.h"
+#include "obstacles/range_sensor.h"
 #include "sandbox/scenario.h"
 #include "sandbox/world.h"
 
@@ -27,7 +28,12 @@ class Simulation {
 
   /// One physics step, preceded by a control tick when one is due.
   void step();
-  bool finished() const { return steps_ >= total_steps_; }
+  /// At the duration, or at the goal when the scenario stops there.
+  bool finished() const { return steps_ >= total_steps_ || (scenario().task.goal.stop && goal_time_ >= 0.0); }
+  /// When the centre of mass first entered the goal region [s]; < 0 if not (yet).
+  double goal_time() const { return goal_time_; }
+  /// Robot i's latest range rays (empty without sensing), for drawing.
+  const std::vector<obstacles::RangeRay>& rays(int i) const { return rays_[i]; }
   long long steps() const { return steps_; }
   long long total_steps() const { return total_steps_; }
 
@@ -45,6 +51,10 @@ class Simulation {
 
   World world_;
   std::vector<agents::TransportAgent> agents_;
+  std::vector<obstacles::RangeSensor> sensors_;           // one per robot, when sensing
+  std::vector<std::vector<obstacles::RangeRay>> rays_;    // each robot's latest rays
+  std::vector<agents::Measurement> measurements_;         // reused each tick
+  double goal_time_ = -1.0;
   Eigen::Vector2d heading_, normal_, com0_;
   double angle0_ = 0.0;
   long long steps_ = 0, total_steps_ = 0;

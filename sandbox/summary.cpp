@@ -21,6 +21,10 @@ void SummaryRecorder::observe(const Simulation& sim) {
   max_drift_ = std::max(max_drift_, std::abs(e.sigma.y()));
   max_rotation_ = std::max(max_rotation_, std::abs(w.payload_angle() - sim.initial_angle()));
   max_attachment_error_ = std::max(max_attachment_error_, w.max_attachment_error());
+  const Eigen::Vector2d& c = w.com_position();
+  if (std::isfinite(last_com_.x())) path_length_ += (c - last_com_).norm();
+  last_com_ = c;
+  if (w.obstacle_count() > 0) min_clearance_ = std::min(min_clearance_, w.clearance(std::min(2.0, min_clearance_)));
   const double vd = sim.scenario().task.v_des;
   outside_now_ = std::abs(w.com_velocity().norm() - vd) > kSettleBand * vd;
   if (outside_now_) {
@@ -82,6 +86,24 @@ JsonObject SummaryRecorder::to_json(const Simulation& sim, const RunInfo& info) 
   if (settle >= 0) j.add("time_within_5pct", settle);
   else j.add_null("time_within_5pct");
   j.add("estimates", est);
+  j.add("path_length", path_length_);
+  JsonObject obs;
+  obs.add("count", w.obstacle_count());
+  obs.add("contacts", w.contact_count()).add("contact_impulse", w.contact_impulse());
+  if (w.obstacle_count() > 0 && std::isfinite(min_clearance_)) obs.add("min_clearance", min_clearance_);
+  else obs.add_null("min_clearance");
+  obs.add("avoidance", sc.avoidance.enabled);
+  obs.add("windup", std::string(sc.avoidance.windup == agents::Windup::Freeze ? "freeze" : "none"));
+  j.add("obstacles", obs);
+  if (sc.task.goal.enabled) {
+    JsonObject g;
+    g.add("position", std::vector<double>{sc.task.goal.position.x(), sc.task.goal.position.y()});
+    g.add("tolerance", sc.task.goal.tolerance);
+    g.add("reached", sim.goal_time() >= 0.0);
+    if (sim.goal_time() >= 0.0) g.add("time", sim.goal_time());
+    else g.add_null("time");
+    j.add("goal", g);
+  }
   j.add("max_attachment_error", max_attachment_error_);
   j.add("wall_seconds", info.wall_seconds);
   j.add("realtime_factor", info.wall_seconds > 0 ? w.time() / info.wall_seconds : NAN);

@@ -1,6 +1,7 @@
 #pragma once
 // The run's metrics, observed at every physics step, and summary.json.
 
+#include <cmath>
 #include <string>
 
 #include "sandbox/json_writer.h"
@@ -29,6 +30,9 @@ class SummaryRecorder {
 
  private:
   double max_drift_ = 0.0;             // max |sigma_y| [m]
+  double path_length_ = 0.0;           // distance travelled by the centre of mass [m]
+  Eigen::Vector2d last_com_ = Eigen::Vector2d::Constant(NAN);
+  double min_clearance_ = INFINITY;    // payload and robots to any obstacle [m]
   double max_rotation_ = 0.0;          // max |theta - theta(0)| [rad]
   double max_attachment_error_ = 0.0;  // [m]
   double last_outside_ = 0.0;          // last time the speed was outside the 5 % band [s]

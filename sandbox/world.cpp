@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <box2d/b2_distance.h>
+
 #include "sandbox/floor_friction.h"
 
 namespace carry::sandbox {
@@ -18,8 +20,15 @@ double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
 
-// Team fixtures share a negative group: payload and robots never collide with each other.
+// Team fixtures share a negative group: payload and robots never collide with each
+// other; they collide with obstacles only (there is nothing else).
 constexpr int16 kTeamGroup = -1;
+
+void team_filter(b2FixtureDef& fd) {
+  fd.filter.groupIndex = kTeamGroup;
+  fd.filter.categoryBits = obstacles::kTeamCategory;
+  fd.filter.maskBits = obstacles::kObstacleCategory;
+}
 
 }  // namespace
 
@@ -31,6 +40,7 @@ World::World(const Scenario& scenario)
   if (n == 0) throw std::invalid_argument("World: the scenario has no robots");
   dt_ = scenario_.simulation.dt;
   world_->SetAllowSleeping(false);
+  world_->SetContactListener(&contacts_);
   forces_.assign(n, Eigen::Vector2d::Zero());
 
   // System mass, centre of mass (payload frame) and inertia J about it, eq. (2).
@@ -61,8 +71,8 @@ World::World(const Scenario& scenario)
   fd.shape = &box;
   fd.density = 1.0f;
   fd.friction = 0.3f;
-  fd.filter.groupIndex = kTeamGroup;
-  payload_->CreateFixture(&fd);
+  team_filter(fd);
+  team_fixtures_.push_back(payload_->CreateFixture(&fd));
 
   const b2Vec2 c = to_b2(com_local_);
   if (scenario_.simulation.attachment == Attachment::Weld)
@@ -82,6 +92,80 @@ World::World(const Scenario& scenario)
   set_motion(payload_);
   for (b2Body* b : robots_) set_motion(b);
   update_com();
+  build_obstacles();
+}
+
+void World::build_obstacles() {
+  const auto& list = scenario_.course.obstacles;
+  if (list.empty()) return;
+  b2BodyDef def;  // static, at the origin: fixtures are in world coordinates
+  obstacle_body_ = world_->CreateBody(&def);
+  for (std::size_t i = 0; i < list.size(); ++i)
+    obstacle_fixtures_.push_back(obstacles::add_fixtures(obstacle_body_, list[i], static_cast<int>(i)));
+}
+
+bool World::ContactCounter::team_obstacle(b2Contact* c) {
+  const uint16 a = c->GetFixtureA()->GetFilterData().categoryBits;
+  const uint16 b = c->GetFixtureB()->GetFilterData().categoryBits;
+  return (a | b) == (obstacles::kTeamCategory | obstacles::kObstacleCategory);
+}
+
+void World::ContactCounter::BeginContact(b2Contact* c) {
+  if (team_obstacle(c)) ++begun;
+}
+
+void World::ContactCounter::PostSolve(b2Contact* c, const b2ContactImpulse* imp) {
+  if (!team_obstacle(c)) return;
+  for (int k = 0; k < imp->count; ++k) impulse += imp->normalImpulses[k];
+}
+
+namespace {
+
+// Obstacle fixtures whose boxes meet a query box.
+class ObstacleQuery : public b2QueryCallback {
+ public:
+  std::vector<b2Fixture*> found;
+  bool ReportFixture(b2Fixture* f) override {
+    if (f->GetFilterData().categoryBits & obstacles::kObstacleCategory) found.push_back(f);
+    return true;
+  }
+};
+
+}  // namespace
+
+double World::clearance(double horizon) const {
+  double best = horizon;
+  if (obstacle_fixtures_.empty()) return best;
+  ObstacleQuery q;
+  for (const b2Fixture* tf : team_fixtures_) {
+    const b2Body* tb = tf->GetBody();
+    for (int c = 0; c < tf->GetShape()->GetChildCount(); ++c) {
+      b2AABB box;
+      tf->GetShape()->ComputeAABB(&box, tb->GetTransform(), c);
+      const float h = static_cast<float>(best);
+      box.lowerBound -= b2Vec2(h, h);
+      box.upperBound += b2Vec2(h, h);
+      q.found.clear();
+      world_->QueryAABB(&q, box);
+      b2DistanceProxy pa;
+      pa.Set(tf->GetShape(), c);
+      for (const b2Fixture* of : q.found)
+        for (int d = 0; d < of->GetShape()->GetChildCount(); ++d) {
+          b2DistanceInput in;
+          in.proxyA = pa;
+          in.proxyB.Set(of->GetShape(), d);
+          in.transformA = tb->GetTransform();
+          in.transformB = of->GetBody()->GetTransform();
+          in.useRadii = true;
+          b2SimplexCache cache;
+          cache.count = 0;
+          b2DistanceOutput out;
+          b2Distance(&out, &cache, &in);
+          best = std::min(best, static_cast<double>(out.distance));
+        }
+    }
+  }
+  return best;
 }
 
 void World::build_weld(double robot_inertia, double damping) {
@@ -108,8 +192,8 @@ void World::build_weld(double robot_inertia, double damping) {
     fd.shape = &disc;
     fd.density = 1.0f;
     fd.friction = 0.3f;
-    fd.filter.groupIndex = kTeamGroup;
-    body->CreateFixture(&fd);
+    team_filter(fd);
+    team_fixtures_.push_back(body->CreateFixture(&fd));
     b2MassData rm;
     rm.mass = static_cast<float>(r.mass);
     rm.center = b2Vec2(0.0f, 0.0f);
@@ -134,8 +218,8 @@ void World::build_rigid(const b2Vec2& c) {
     fd.shape = &disc;
     fd.density = 1.0f;
     fd.friction = 0.3f;
-    fd.filter.groupIndex = kTeamGroup;
-    payload_->CreateFixture(&fd);
+    team_filter(fd);
+    team_fixtures_.push_back(payload_->CreateFixture(&fd));
   }
   b2MassData md;  // the whole system as one body; Box2D wants I about the body origin
   md.mass = static_cast<float>(mass_);

@@ -55,14 +55,40 @@ class World {
   const Scenario& scenario() const { return scenario_; }
 
   b2World& box2d() { return *world_; }
+  const b2World& box2d() const { return *world_; }
+
+  /// Obstacles: one static body holding every obstacle's fixtures.
+  int obstacle_count() const { return static_cast<int>(obstacle_fixtures_.size()); }
+  /// Contacts of the payload or a robot with an obstacle that began so far.
+  long long contact_count() const { return contacts_.begun; }
+  /// Sum of the normal impulses of those contacts [N s].
+  double contact_impulse() const { return contacts_.impulse; }
+  /// Smallest distance from the payload or a robot to any obstacle now [m];
+  /// `horizon` (or more) when nothing is that close.
+  double clearance(double horizon = 2.0) const;
 
  private:
   void build_weld(double robot_inertia, double damping);
   void build_rigid(const b2Vec2& com_local);
   void update_com();  // from the bodies, once per step
 
+  // Counts team-obstacle contacts; Box2D calls it during Step.
+  struct ContactCounter : b2ContactListener {
+    long long begun = 0;
+    double impulse = 0.0;
+    static bool team_obstacle(b2Contact* c);
+    void BeginContact(b2Contact* c) override;
+    void PostSolve(b2Contact* c, const b2ContactImpulse* impulse) override;
+  };
+
+  void build_obstacles();
+
   Scenario scenario_;
   std::unique_ptr<b2World> world_;
+  ContactCounter contacts_;
+  b2Body* obstacle_body_ = nullptr;
+  std::vector<std::vector<b2Fixture*>> obstacle_fixtures_;
+  std::vector<b2Fixture*> team_fixtures_;
   b2Body* payload_ = nullptr;
   std::vector<b2Body*> robots_;  // empty in rigid mode: robots are payload fixtures
   std::vector<Eigen::Vector2d> forces_;

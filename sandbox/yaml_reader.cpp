@@ -158,6 +158,22 @@ std::string Section::text(const std::string& key, const std::string& fallback) {
   return n.Scalar();
 }
 
+bool Section::boolean(const std::string& key, bool fallback) {
+  if (!has(key)) return fallback;
+  const YAML::Node n = node_[key];
+  bool v = false;
+  bool ok = n.IsScalar();
+  if (ok) {
+    try {
+      v = n.as<bool>();
+    } catch (const YAML::Exception&) {
+      ok = false;
+    }
+  }
+  if (!ok) fail(key, "expected true or false, got " + shown(n));
+  return v;
+}
+
 std::string Section::choice(const std::string& key, const std::string& fallback,
                             const std::vector<std::string>& options) {
   const std::string v = text(key, fallback);
@@ -208,6 +224,19 @@ Section Section::section(const std::string& key) {
   return Section(origin_, node_.IsMap() ? node_[key] : YAML::Node(), key_path(key));
 }
 
+std::vector<Section> Section::list(const std::string& key) {
+  std::vector<Section> out;
+  if (!has(key)) return out;
+  const YAML::Node n = node_[key];
+  if (!n.IsSequence()) fail(key, "expected a list, got " + shown(n));
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string p = key_path(key) + "[" + std::to_string(i) + "]";
+    if (!n[i].IsMap()) origin_->fail(n[i], p, "expected a map, got " + shown(n[i]));
+    out.emplace_back(origin_, n[i], p);
+  }
+  return out;
+}
+
 void Section::finish() const {
   if (!node_.IsMap()) return;
   std::set<std::string> seen;
@@ -241,17 +270,38 @@ std::string apply_override(YAML::Node& root, const std::string& assignment) {
   }
   if (!path.empty() && path.back() == '.') throw InputError("--set " + path + ": empty key in the path");
   // Walk with reset(): assigning one Node to another would overwrite the tree.
+  // A number selects an element of an existing list: course.generators.0.count=8.
+  auto index_of = [&](const YAML::Node& n, const std::string& k) -> long {
+    if (!n.IsSequence()) return -1;
+    if (k.find_first_not_of("0123456789") != std::string::npos)
+      throw InputError("--set " + path + ": '" + k + "' indexes a list: give a number");
+    const long i = std::stol(k);
+    if (i >= static_cast<long>(n.size()))
+      throw InputError("--set " + path + ": the list has " + std::to_string(n.size()) + " elements");
+    return i;
+  };
   YAML::Node cur;
   cur.reset(root);
   for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
-    if (cur[keys[i]].IsDefined() && !cur[keys[i]].IsMap() && !cur[keys[i]].IsNull())
-      throw InputError("--set " + path + ": '" + keys[i] + "' is not a map in the scenario");
-    if (!cur[keys[i]].IsDefined() || cur[keys[i]].IsNull()) cur[keys[i]] = YAML::Node(YAML::NodeType::Map);
-    YAML::Node next = cur[keys[i]];
+    YAML::Node next;
+    if (const long at = index_of(cur, keys[i]); at >= 0) {
+      next.reset(cur[at]);
+    } else {
+      if (cur[keys[i]].IsDefined() && !cur[keys[i]].IsMap() && !cur[keys[i]].IsSequence() && !cur[keys[i]].IsNull())
+        throw InputError("--set " + path + ": '" + keys[i] + "' is not a map in the scenario");
+      if (!cur[keys[i]].IsDefined() || cur[keys[i]].IsNull()) cur[keys[i]] = YAML::Node(YAML::NodeType::Map);
+      next.reset(cur[keys[i]]);
+    }
     cur.reset(next);
   }
-  cur[keys.back()] = value;
-  return path;
+  if (const long at = index_of(cur, keys.back()); at >= 0)
+    cur[at] = value;
+  else
+    cur[keys.back()] = value;
+  // Errors name list elements as key[i]: record the path that way too.
+  std::string located;
+  for (const auto& k : keys) located += k.find_first_not_of("0123456789") == std::string::npos ? "[" + k + "]" : (located.empty() ? "" : ".") + k;
+  return located;
 }
 
 }  // namespace carry::sandbox

@@ -54,6 +54,7 @@ class Section {
   int integer(const std::string& key, int fallback, int lo, int hi);
   std::uint64_t unsigned_integer(const std::string& key, std::uint64_t fallback);
   std::string text(const std::string& key, const std::string& fallback);
+  bool boolean(const std::string& key, bool fallback);
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& options);
   Eigen::Vector2d vec2(const std::string& key, const Eigen::Vector2d& fallback,
@@ -64,6 +65,12 @@ class Section {
   Eigen::Vector4d vec4(const std::string& key, const Eigen::Vector4d& fallback,
                        const Range& each);
   Section section(const std::string& key);
+  /// The elements of a list of maps, each as a Section named "key[i]"; empty when absent.
+  std::vector<Section> list(const std::string& key);
+  /// The origin, for reading an included file with the same conventions.
+  const std::shared_ptr<const Origin>& origin() const { return origin_; }
+  /// The node this section reads (undefined for an absent section).
+  const YAML::Node& yaml() const { return node_; }
 
   /// The node of a present key, for messages about it.
   YAML::Node node(const std::string& key) const;

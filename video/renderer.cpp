@@ -130,6 +130,20 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
     cv::line(view, P(p0), P(p1), palette::kDesiredLine, 1, cv::LINE_AA);
   }
 
+  // Obstacles.
+  if (sc.obstacles)
+    for (const auto& o : *sc.obstacles) {
+      std::vector<cv::Point> pts;
+      pts.reserve(o.outline.size());
+      for (const auto& p : o.outline) pts.push_back(P(p));
+      if (o.closed && pts.size() >= 3) {
+        cv::fillPoly(view, std::vector<std::vector<cv::Point>>{pts}, palette::kObstacle, cv::LINE_AA);
+        cv::polylines(view, pts, true, palette::kObstacleEdge, 1, cv::LINE_AA);
+      } else if (pts.size() >= 2) {
+        cv::polylines(view, pts, false, palette::kObstacleEdge, 3, cv::LINE_AA);
+      }
+    }
+
   // Trail of the centre of mass.
   if (trail_.size() >= 2) {
     std::vector<cv::Point> pts;
@@ -145,6 +159,14 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
                                       P(sc.payload_center + hx + hy), P(sc.payload_center - hx + hy)};
   cv::fillConvexPoly(view, box, palette::kPayload, cv::LINE_AA);
   cv::polylines(view, box, true, palette::kPayloadEdge, 1, cv::LINE_AA);
+
+  // Range rays that see an obstacle, in the robot's colour.
+  if (sc.draw_rays)
+    for (int i = 0; i < static_cast<int>(sc.robots.size()); ++i)
+      for (const auto& h : sc.robots[i].ray_hits) {
+        cv::line(view, P(sc.robots[i].position), P(h.to), palette::robot(i), 1, cv::LINE_AA);
+        cv::circle(view, P(h.to), 2, palette::robot(i), cv::FILLED, cv::LINE_AA);
+      }
 
   // Robots and their forces.
   const double force_px = kForceArrowPx / std::max(1e-9, options_.typical_force);

@@ -3,15 +3,29 @@
 // data filled by sandbox/, so video/ needs neither Box2D nor the simulation.
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace carry::video {
 
+/// An obstacle as drawn: a closed outline (box, circle, polygon) or a line (walls).
+struct ObstacleView {
+  std::vector<Eigen::Vector2d> outline;  ///< world [m]
+  bool closed = true;
+};
+
+/// One range ray that hit an obstacle.
+struct RayHitView {
+  Eigen::Vector2d to = Eigen::Vector2d::Zero();  ///< the sensed point, world [m]
+};
+
 struct RobotView {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< [m]
   Eigen::Vector2d force = Eigen::Vector2d::Zero();     ///< applied force u_i [N]
   Eigen::Vector2d coulomb_error = Eigen::Vector2d::Zero();  ///< a_if^ - a_if, equal shares [N]
+  std::vector<RayHitView> ray_hits;  ///< its rays that see an obstacle
+  double sensor_range = 0.0;         ///< [m]; 0 without a sensor
 };
 
 struct SceneView {
@@ -24,6 +38,8 @@ struct SceneView {
   Eigen::Vector2d com_velocity = Eigen::Vector2d::Zero();  ///< [m/s]
   double omega = 0.0;                                      ///< [rad/s]
   std::vector<RobotView> robots;
+  std::shared_ptr<const std::vector<ObstacleView>> obstacles;  ///< shared: static between frames
+  bool draw_rays = true;
 
   // The task: the desired line through line_origin along line_direction (unit).
   Eigen::Vector2d line_origin = Eigen::Vector2d::Zero();

@@ -48,8 +48,9 @@ int main(int argc, char** argv) {
     // Scenes first, so no measurement includes the physics.
     std::vector<video::SceneView> scenes;
     sandbox::Simulation sim(sc);
+    const sandbox::SceneCapture capture(sc);
     for (int k = 0; k < frames; ++k) {
-      scenes.push_back(sandbox::scene_of(sim));
+      scenes.push_back(capture(sim));
       for (long long s = 0; s < steps_per_frame && !sim.finished(); ++s) sim.step();
     }
 

@@ -64,6 +64,16 @@ TEST_CASE("sandbox: a count with a placement rule places robots on the perimeter
   for (const auto& a : r1.robots.attach) CHECK(distance_to_perimeter(r1.payload.size, a) < 1e-12);
 }
 
+TEST_CASE("sandbox: a course file of its own is read, and its errors name it", "[sandbox][scenario][course]") {
+  CHECK_THROWS_WITH(load_scenario(source_path("tests/data/courses/includes_bad.yaml")),
+                    Contains("tests/data/courses/bad_included.yaml:4:") && Contains("obstacles[1].spin"));
+  const Scenario fig9 = load_scenario(source_path("assets/courses/fig9.yaml"));
+  CHECK(fig9.course.obstacles.size() == 3);
+  CHECK(fig9.avoidance.enabled);
+  CHECK(fig9.sensing.enabled);
+  CHECK(fig9.task.goal.enabled);
+}
+
 TEST_CASE("sandbox: errors carry 1-based line and column", "[sandbox][scenario]") {
   const std::string text = "payload:\n  size: [2.0, 1.0]\n  mass: -3\n";
   CHECK_THROWS_WITH(parse_scenario(text, "x.yaml"), Contains("x.yaml:3:9: payload.mass: must be > 0"));

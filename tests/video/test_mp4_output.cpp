@@ -84,8 +84,8 @@ TEST_CASE("video: the payload's colour is where the camera puts the payload", "[
   const auto& w = short_video();
   // The camera the renderer used: it frames the run's bounds.
   Eigen::Vector2d lo, hi;
-  sandbox::run_bounds(w.scenario, lo, hi);
-  const video::Renderer renderer(w.video.render, lo, hi, w.scenario.simulation.duration,
+  const double end = sandbox::run_bounds(w.scenario, lo, hi);
+  const video::Renderer renderer(w.video.render, lo, hi, end,
                                  static_cast<int>(w.scenario.robots.attach.size()));
   const video::Camera& cam = renderer.camera();
 

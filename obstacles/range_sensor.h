@@ -1,0 +1,46 @@
+#pragma once
+// A robot's ring of range rays against obstacle fixtures only: the payload and the
+// teammates are invisible to it. One broadphase query (b2World::QueryAABB) finds
+// the obstacles within reach of the ring; each ray is then cast against those
+// alone, so the cost does not grow with the number of obstacles in the world.
+
+#include <box2d/box2d.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "obstacles/random.h"
+
+namespace carry::obstacles {
+
+struct RangeSensorDef {
+  int rays = 16;       ///< evenly spaced over 360 degrees, the first along world +x; 1..360
+  double range = 1.0;  ///< [m], > 0
+  double noise = 0.0;  ///< standard deviation of Gaussian noise on each hit distance [m], >= 0
+};
+
+struct RangeRay {
+  Eigen::Vector2d direction = Eigen::Vector2d::UnitX();  ///< unit, world frame
+  double distance = 0.0;  ///< to the nearest obstacle along the ray [m]; `range` when none
+  bool hit = false;
+};
+
+class RangeSensor {
+ public:
+  /// `seed` drives the noise (each robot gets its own substream).
+  RangeSensor(const RangeSensorDef& def, std::uint64_t seed);
+
+  /// Casts the ring from `origin` (world) and writes one RangeRay per ray into `out`.
+  void sense(const b2World& world, const Eigen::Vector2d& origin, std::vector<RangeRay>& out);
+  const RangeSensorDef& def() const { return def_; }
+
+ private:
+  RangeSensorDef def_;
+  std::vector<Eigen::Vector2d> directions_;
+  Rng rng_;
+  std::vector<std::pair<b2Fixture*, int>> candidates_;  // scratch: obstacles within reach
+};
+
+}  // namespace carry::obstacles

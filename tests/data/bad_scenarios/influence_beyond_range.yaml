@@ -1,0 +1,3 @@
+# expect: avoidance 3
+sensing: {range: 1.0}
+avoidance: {enabled: true, influence: 1.5}

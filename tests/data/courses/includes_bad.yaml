@@ -1,0 +1,1 @@
+course: bad_included.yaml

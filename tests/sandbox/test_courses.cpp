@@ -1,0 +1,42 @@
+// The obstacle courses end to end: the repulsive term against none.
+
+#include <catch2/catch.hpp>
+
+#include "sandbox/scenario_loader.h"
+#include "sandbox/simulation.h"
+#include "sandbox/summary.h"
+#include "test_support.h"
+
+using namespace carry::sandbox;
+using carry::test::source_path;
+
+namespace {
+
+struct Pass {
+  long long contacts = 0;
+  double clearance = 0.0, goal_time = -1.0;
+};
+
+Pass run(const std::string& course, const std::vector<std::string>& overrides = {}) {
+  Simulation sim(load_scenario(source_path("assets/courses/" + course + ".yaml"), overrides));
+  double clearance = 1e9;
+  while (!sim.finished()) {
+    sim.step();
+    clearance = std::min(clearance, sim.world().clearance());
+  }
+  return {sim.world().contact_count(), clearance, sim.goal_time()};
+}
+
+}  // namespace
+
+TEST_CASE("courses: on the Fig. 9-like course the repulsive term avoids every contact", "[courses][slow]") {
+  const Pass with = run("fig9");
+  const Pass without = run("fig9", {"avoidance.enabled=false"});
+  INFO("with: " << with.contacts << " contacts, clearance " << with.clearance << " m, goal at " << with.goal_time
+                << " s; without: " << without.contacts << " contacts");
+  CHECK(with.contacts == 0);
+  CHECK(with.clearance > 0.0);
+  CHECK(with.goal_time > 0.0);
+  CHECK(without.contacts > 0);
+  CHECK(without.clearance == 0.0);
+}
