@@ -38,6 +38,7 @@ find_package(CLI11 REQUIRED)
 # The folders are the architecture (see docs/DESIGN.md); one library each.
 add_subdirectory(agents)
 add_subdirectory(obstacles)
+add_subdirectory(planning)
 add_subdirectory(video)
 add_subdirectory(sandbox)
 

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 namespace carry::agents {
 
@@ -45,9 +46,27 @@ struct AvoidanceGains {
   Windup windup = Windup::None;
 };
 
+/// One goal line of a planned route: head along `heading` for `length` metres.
+struct GoalLine {
+  Eigen::Vector2d heading = Eigen::Vector2d::UnitX();  ///< unit, world frame
+  double length = 0.0;                                 ///< [m], > 0
+};
+
+/// What the robot's state does when it turns onto the next goal line.
+enum class CornerIntegral {
+  Carry,   ///< keep int s_i and Theta_i^ as they are: the paper's law, untouched
+  Reset,   ///< start int s_i afresh on each goal line
+  Rotate,  ///< turn int s_i and the Coulomb estimate a_if^ by the corner's angle: the
+           ///< resistance follows the motion (eq. 1), so does its estimate
+};
+
 struct TransportTask {
   double v_des = 0.1;                                   ///< target speed [m/s], > 0
   Eigen::Vector2d heading = Eigen::Vector2d::UnitX();   ///< unit target direction d (world frame)
+  /// Goal lines to follow in order instead of the one heading; the robot stops
+  /// (v_des -> 0) at the end of the last. Empty: the straight-heading task.
+  std::vector<GoalLine> route;
+  CornerIntegral corner = CornerIntegral::Carry;
 };
 
 struct AgentConfig {

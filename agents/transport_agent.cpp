@@ -35,7 +35,8 @@ inline void require(bool ok, const char* what, double value) {
 
 TransportAgent::TransportAgent(const AgentConfig& config)
     : config_(config),
-      target_velocity_(config.task.v_des * config.task.heading),
+      target_velocity_(config.task.v_des *
+                       (config.task.route.empty() ? config.task.heading : config.task.route.front().heading)),
       regressor_(config.gains.lambda),
       theta_(config.gains.theta0) {
   const Adaptation a = config.gains.adaptation;
@@ -61,6 +62,46 @@ TransportAgent::TransportAgent(const AgentConfig& config)
           "v_des must be finite and > 0", config.task.v_des);
   const double n = config.task.heading.norm();
   require(std::isfinite(n) && std::abs(n - 1.0) < 1e-9, "heading must be a unit vector, norm", n);
+  for (const auto& line : config.task.route) {
+    require(std::isfinite(line.length) && line.length > 0.0, "goal line lengths must be > 0", line.length);
+    require(std::abs(line.heading.norm() - 1.0) < 1e-9, "goal line headings must be unit vectors, norm",
+            line.heading.norm());
+  }
+}
+
+void TransportAgent::follow_route() {
+  const auto& route = config_.task.route;
+  const std::size_t before = segment_;
+  while (segment_ < route.size() &&
+         (odometry_ - segment_start_).dot(route[segment_].heading) >= route[segment_].length) {
+    segment_start_ += route[segment_].length * route[segment_].heading;  // the planned corner
+    ++segment_;
+  }
+  if (segment_ == before) return;
+  target_velocity_ = segment_ < route.size() ? Eigen::Vector2d(config_.task.v_des * route[segment_].heading)
+                                             : Eigen::Vector2d::Zero();
+  switch (config_.task.corner) {
+    case CornerIntegral::Carry:
+      break;
+    case CornerIntegral::Reset:
+      integral_.setZero();
+      s_prev_ = v_prev_ - target_velocity_;  // the trapezoid restarts from the new line's error
+      break;
+    case CornerIntegral::Rotate: {
+      if (segment_ >= route.size()) break;  // stopping: no new direction to turn to
+      const Eigen::Vector2d& a = route[before].heading;
+      const Eigen::Vector2d& b = route[segment_].heading;
+      // The rotation taking the old heading onto the new one.
+      const double c = a.dot(b), s = a.x() * b.y() - a.y() * b.x();
+      Eigen::Matrix2d r;
+      r << c, -s, s, c;
+      integral_ = r * integral_;
+      const Eigen::Vector2d af = r * theta_.segment<2>(1);
+      theta_.segment<2>(1) = af;
+      s_prev_ = v_prev_ - target_velocity_;
+      break;
+    }
+  }
 }
 
 Eigen::Vector2d TransportAgent::act(const Measurement& m) {
@@ -68,6 +109,16 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
   require(std::isfinite(v.x()) && std::isfinite(v.y()), "measured velocity must be finite, x", v.x());
   require(std::isfinite(m.last_force.x()) && std::isfinite(m.last_force.y()),
           "last force must be finite, x", m.last_force.x());
+
+  if (!started_) {
+    v_prev_ = v;
+  } else {
+    const double h = m.dt;
+    require(std::isfinite(h) && h > 0.0, "dt must be finite and > 0", h);
+    odometry_ += 0.5 * h * (v_prev_ + v);
+    v_prev_ = v;
+    follow_route();
+  }
 
   const Eigen::Vector2d s = v - target_velocity_;
   const double power = m.last_force.dot(v);  // input power u_i^T x_i', eq. (17)
@@ -77,7 +128,6 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
     started_ = true;
   } else {
     const double h = m.dt;
-    require(std::isfinite(h) && h > 0.0, "dt must be finite and > 0", h);
     if (adapts_) regressor_.update(v, power, h);
     if (!frozen_) {
       integral_ += 0.5 * h * (s_prev_ + s);  // trapezoidal int_0^t s_i

@@ -14,6 +14,11 @@
 // need this sign. (Eq. (4) writes a_if = eps_if f_f with f_f opposing the
 // motion; we use a_if = -eps_if f_f.) The same holds for a_iv >= 0.
 //
+// Goal lines (TransportTask::route): the robot integrates its own velocity
+// (odometry) and turns onto line k+1 once its progress along line k reaches the
+// line's length; the next line starts at the planned corner, so errors do not
+// accumulate. It never sees the payload's position. Past the last line v_des = 0.
+//
 // Ports: input Measurement (own velocity, own last force, dt, own range
 // readings); output the force u_i. No payload state, team size, teammates or
 // friction values. With Windup::Freeze the integral and Theta_i^ are held over
@@ -36,6 +41,11 @@ class TransportAgent {
   /// One control tick: integrates the state over m.dt and returns u_i [N].
   Eigen::Vector2d act(const Measurement& m);
 
+  /// The goal line being followed (route.size() once past the last).
+  std::size_t segment() const { return segment_; }
+  /// Own odometry: the integral of own velocity since the start [m].
+  const Eigen::Vector2d& odometry() const { return odometry_; }
+
   /// Theta_i^ = [m_i^ kg, a_ifx^ N, a_ify^ N, a_iv^ N s/m].
   const Eigen::Vector4d& estimates() const { return theta_; }
   /// The repulsive term included in the last force [N].
@@ -51,8 +61,14 @@ class TransportAgent {
   const AgentConfig& config() const { return config_; }
 
  private:
+  void follow_route();  // switch goal lines from own odometry
+
   AgentConfig config_;
-  Eigen::Vector2d target_velocity_;  // v_des d
+  Eigen::Vector2d target_velocity_;  // v_des d of the current goal line
+  std::size_t segment_ = 0;
+  Eigen::Vector2d segment_start_ = Eigen::Vector2d::Zero();  // where the current line starts, in odometry
+  Eigen::Vector2d odometry_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d v_prev_ = Eigen::Vector2d::Zero();
   PowerRegressor regressor_;
   Eigen::Vector4d theta_;
   Eigen::Vector4d theta_rate_ = Eigen::Vector4d::Zero();

@@ -7,6 +7,7 @@ add_library(carry_sandbox
   json_writer.cpp
   perimeter.cpp
   progress.cpp
+  route.cpp
   run.cpp
   scenario_loader.cpp
   scene_capture.cpp
@@ -20,7 +21,7 @@ add_library(carry::sandbox ALIAS carry_sandbox)
 target_include_directories(carry_sandbox PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
-target_link_libraries(carry_sandbox PUBLIC carry::agents carry::obstacles carry::video box2d::box2d yaml-cpp Eigen3::Eigen)
+target_link_libraries(carry_sandbox PUBLIC carry::agents carry::obstacles carry::planning carry::video box2d::box2d yaml-cpp Eigen3::Eigen)
 
 add_executable(carry carry_main.cpp)
 target_link_libraries(carry PRIVATE carry::sandbox CLI11::CLI11)

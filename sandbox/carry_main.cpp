@@ -13,6 +13,7 @@
 #include <iostream>
 
 #include "sandbox/input_error.h"
+#include "sandbox/route.h"
 #include "sandbox/run.h"
 #include "sandbox/scenario_loader.h"
 #include "sandbox/version.h"
@@ -87,6 +88,12 @@ int main(int argc, char** argv) {
   fig->add_option("--out", out_dir, "Output folder (created if missing); default out/<scenario name>");
   fig->add_option("--set", overrides, "Override a scenario value (repeatable)")->allow_extra_args(false);
 
+  auto* plan = app.add_subcommand(
+      "plan", "Plan the scenario's goal lines to task.goal with OMPL; write plan.json and plan.png into --out");
+  plan->add_option("scenario", scenario_path, "Scenario file (YAML) with task.goal and a planner block")->required();
+  plan->add_option("--out", out_dir, "Output folder (created if missing); default out/<scenario name>");
+  plan->add_option("--set", overrides, "Override a scenario value (repeatable)")->allow_extra_args(false);
+
   auto* validate = app.add_subcommand("validate", "Check a scenario file without running it");
   validate->add_option("scenario", scenario_path, "Scenario file (YAML)")->required();
   validate->add_option("--set", overrides, "Override a scenario value before checking (repeatable)")
@@ -105,6 +112,15 @@ int main(int argc, char** argv) {
       std::cout << scenario_path << ": ok (" << scenario.robots.attach.size() << " robots, "
                 << carry::agents::adaptation_name(scenario.controller.gains.adaptation)
                 << " controller, " << scenario.simulation.duration << " s)\n";
+      return 0;
+    }
+    if (plan->parsed()) {
+      if (!scenario.planner.enabled)
+        throw InputError(scenario_path + ": has no planner block (and task.goal) to plan with");
+      const carry::planning::Plan p = plan_route(scenario);
+      const std::string dir = out_dir.empty() ? default_out_dir(scenario_path) : out_dir;
+      std::cout << plan_json(p).dump() << "\n";
+      for (const auto& f : write_plan(scenario, p, dir)) std::cerr << "wrote " << f << "\n";
       return 0;
     }
     RunOptions options;
@@ -147,6 +163,9 @@ int main(int argc, char** argv) {
       return 128 + static_cast<int>(g_signal);
     }
     return 0;
+  } catch (const carry::planning::PlanningError& e) {
+    std::cerr << "error: planning " << scenario_path << ": " << e.what() << "\n";
+    return e.input_error() ? kBadInput : kRuntimeFailure;
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kBadInput;

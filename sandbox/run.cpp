@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "sandbox/progress.h"
+#include "sandbox/route.h"
 #include "sandbox/scene_capture.h"
 #include "sandbox/simulation.h"
 #include "sandbox/telemetry.h"
@@ -65,13 +66,18 @@ class VideoRecorder {
 
 }  // namespace
 
-RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
+RunResult run_scenario(const Scenario& unplanned, const RunOptions& options) {
   namespace fs = std::filesystem;
+  RunResult result;
+  Scenario scenario = unplanned;
+  if (scenario.planner.enabled && scenario.task.route.empty()) {
+    result.plan = plan_route(scenario);
+    scenario = with_route(scenario, *result.plan);
+  }
   std::error_code ec;
   fs::create_directories(options.out_dir, ec);
   if (ec) throw std::runtime_error(options.out_dir + ": cannot create the output folder: " + ec.message());
 
-  RunResult result;
   Simulation sim(scenario);
   SummaryRecorder summary;
   // The video first: if its writer cannot open, nothing else has been written.
@@ -127,7 +133,9 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
   result.info.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  result.summary_json = summary.to_json(sim, result.info).dump() + "\n";
+  JsonObject summary_json = summary.to_json(sim, result.info);
+  if (result.plan) summary_json.add("plan", plan_json(*result.plan));
+  result.summary_json = summary_json.dump() + "\n";
   if (!scenario.outputs.summary.empty()) {
     result.summary_path = (fs::path(options.out_dir) / scenario.outputs.summary).string();
     write_file_atomically(result.summary_path, result.summary_json);

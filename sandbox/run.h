@@ -9,6 +9,7 @@
 
 #include "sandbox/scenario.h"
 #include "sandbox/summary.h"
+#include "planning/planning_problem.h"
 #include "video/renderer.h"
 
 namespace carry::sandbox {
@@ -30,6 +31,7 @@ struct RunOptions {
 
 struct RunResult {
   RunInfo info;
+  std::optional<planning::Plan> plan;        ///< when the scenario has a planner
   std::string summary_json;                  ///< what summary.json holds
   std::string telemetry_path, summary_path;  ///< "" where not written
   std::string video_path;                    ///< "" where not written
@@ -40,7 +42,9 @@ struct RunResult {
 /// Frames of a video of `duration` simulated seconds: ceil(duration * fps / speed).
 int video_frame_count(double duration, double fps, double speed);
 
-/// Throws std::runtime_error (video::VideoError for the MP4) when an output cannot be written.
+/// Plans first when the scenario has a planner (planning::PlanningError when it
+/// cannot). Throws std::runtime_error (video::VideoError for the MP4) when an
+/// output cannot be written.
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
 
 }  // namespace carry::sandbox

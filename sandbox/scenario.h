@@ -11,6 +11,7 @@
 #include "agents/controller_config.h"
 #include "obstacles/obstacle.h"
 #include "obstacles/range_sensor.h"
+#include "planning/planning_problem.h"
 
 namespace carry::sandbox {
 
@@ -62,6 +63,17 @@ struct TaskDef {
   double v_des = 0.1;             ///< target speed [m/s], > 0
   double heading = 0.5235987756;  ///< target direction gamma, CCW from world x [rad]
   GoalDef goal;
+  /// The planned polyline of the centre of mass, start to goal, once planned
+  /// (never read from a file); its segments are the robots' goal lines.
+  std::vector<Eigen::Vector2d> route;
+};
+
+/// `planner:`: plan goal lines to task.goal through the course with OMPL.
+struct PlannerDef {
+  bool enabled = false;
+  planning::PlannerConfig config;
+  double clearance = 0.3;  ///< footprint margin [m], >= 0
+  agents::CornerIntegral corner = agents::CornerIntegral::Carry;
 };
 
 /// Static obstacles, given explicitly or produced by the generators (resolved at load).
@@ -108,6 +120,7 @@ struct Scenario {
   CourseDef course;
   SensingDef sensing;
   agents::AvoidanceGains avoidance;
+  PlannerDef planner;
   SimulationDef simulation;
   OutputsDef outputs;
 };

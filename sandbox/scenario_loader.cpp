@@ -150,6 +150,33 @@ void read_avoidance(Section sec, agents::AvoidanceGains& a) {
   sec.finish();
 }
 
+void read_planner(Section sec, const TaskDef& task, PlannerDef& p) {
+  p.enabled = sec.yaml().IsDefined() && !sec.yaml().IsNull();
+  auto& c = p.config;
+  c.planner = sec.choice("kind", c.planner, planning::planner_names());
+  c.time_limit = sec.number("time", c.time_limit, {0.0, 3600.0, true, false});
+  c.iterations = sec.integer("iterations", 0, 0, 100000000);
+  c.simplify = sec.boolean("simplify", c.simplify);
+  c.resolution = sec.number("resolution", c.resolution, {1e-4, 1.0});
+  p.clearance = sec.number("clearance", p.clearance, Range::non_negative());
+  if (sec.has("bounds")) {
+    Section b = sec.section("bounds");
+    c.explicit_bounds = true;
+    c.bounds_min = b.vec2("min", c.bounds_min, Range::any());
+    c.bounds_max = b.vec2("max", c.bounds_max, Range::any());
+    b.finish();
+    if (!(c.bounds_min.array() < c.bounds_max.array()).all()) sec.fail("bounds", "min must be below max on both axes");
+  } else {
+    sec.section("bounds");
+  }
+  const std::string corner = sec.choice("corner", "rotate", {"rotate", "carry", "reset"});
+  p.corner = corner == "carry"   ? agents::CornerIntegral::Carry
+             : corner == "reset" ? agents::CornerIntegral::Reset
+                                 : agents::CornerIntegral::Rotate;
+  if (p.enabled && !task.goal.enabled) sec.fail_here("a planner needs task.goal to plan to");
+  sec.finish();
+}
+
 void read_simulation(Section sec, SimulationDef& s) {
   s.dt = sec.number("dt", s.dt, {0.0, 0.1, true, false});
   s.duration = sec.number("duration", s.duration, {0.0, 1e7, true, false});
@@ -187,6 +214,8 @@ Scenario build(const YAML::Node& root, std::shared_ptr<const Origin> origin) {
   read_controller(top.section("controller"), s.simulation.dt, s.controller);
   read_task(top.section("task"), s.task);
   s.course = read_course(top, s);
+  read_planner(top.section("planner"), s.task, s.planner);
+  s.planner.config.seed = static_cast<std::uint32_t>(s.simulation.seed);
   read_avoidance(top.section("avoidance"), s.avoidance);
   const bool sensing = top.has("sensing");
   read_sensing(top.section("sensing"), sensing || s.avoidance.enabled, s.sensing);
@@ -245,6 +274,11 @@ agents::AgentConfig agent_config(const Scenario& s) {
   c.task.v_des = s.task.v_des;
   c.task.heading = Eigen::Vector2d(std::cos(s.task.heading), std::sin(s.task.heading));
   c.avoidance = s.avoidance;
+  for (std::size_t i = 0; i + 1 < s.task.route.size(); ++i) {
+    const Eigen::Vector2d d = s.task.route[i + 1] - s.task.route[i];
+    if (d.norm() > 1e-9) c.task.route.push_back({d.normalized(), d.norm()});
+  }
+  c.task.corner = s.planner.corner;
   return c;
 }
 

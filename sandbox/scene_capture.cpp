@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sandbox/route.h"
+
 namespace carry::sandbox {
 
 namespace {
@@ -55,6 +57,11 @@ video::SceneView SceneCapture::operator()(const Simulation& sim) const {
       if (r.hit) v.robots[i].ray_hits.push_back({v.robots[i].position + r.distance * r.direction});
   }
   v.obstacles = obstacles_;
+  v.route = sc.task.route;
+  if (!v.route.empty()) {
+    v.active_segment = static_cast<int>(sim.agents().front().segment());
+    v.route_deviation = distance_to_polyline(v.route, v.com);
+  }
   v.line_origin = sim.initial_com();
   v.line_direction = sim.heading();
   v.v_des = sc.task.v_des;

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "sandbox/route.h"
 #include "sandbox/version.h"
 
 namespace carry::sandbox {
@@ -24,6 +25,8 @@ void SummaryRecorder::observe(const Simulation& sim) {
   const Eigen::Vector2d& c = w.com_position();
   if (std::isfinite(last_com_.x())) path_length_ += (c - last_com_).norm();
   last_com_ = c;
+  if (!sim.scenario().task.route.empty())
+    max_route_deviation_ = std::max(max_route_deviation_, distance_to_polyline(sim.scenario().task.route, c));
   if (w.obstacle_count() > 0) min_clearance_ = std::min(min_clearance_, w.clearance(std::min(2.0, min_clearance_)));
   const double vd = sim.scenario().task.v_des;
   outside_now_ = std::abs(w.com_velocity().norm() - vd) > kSettleBand * vd;
@@ -95,6 +98,22 @@ JsonObject SummaryRecorder::to_json(const Simulation& sim, const RunInfo& info) 
   obs.add("avoidance", sc.avoidance.enabled);
   obs.add("windup", std::string(sc.avoidance.windup == agents::Windup::Freeze ? "freeze" : "none"));
   j.add("obstacles", obs);
+  if (!sc.task.route.empty()) {
+    JsonObject r;
+    r.add("goal_lines", static_cast<int>(sc.task.route.size()) - 1);
+    r.add("max_deviation", max_route_deviation_);
+    // Within the clearance the plan keeps all round, the footprint stays clear of obstacles.
+    r.add("deviation_bound", sc.planner.clearance);
+    r.add("within_bound", max_route_deviation_ < sc.planner.clearance);
+    r.add("final_deviation", distance_to_polyline(sc.task.route, w.com_position()));
+    r.add("corner", std::string(sc.planner.corner == agents::CornerIntegral::Carry   ? "carry"
+                                : sc.planner.corner == agents::CornerIntegral::Reset ? "reset"
+                                                                                     : "rotate"));
+    std::size_t lowest = sc.task.route.size(), highest = 0;
+    for (const auto& a : sim.agents()) lowest = std::min(lowest, a.segment()), highest = std::max(highest, a.segment());
+    r.add("segments_done_min", static_cast<long long>(lowest)).add("segments_done_max", static_cast<long long>(highest));
+    j.add("route", r);
+  }
   if (sc.task.goal.enabled) {
     JsonObject g;
     g.add("position", std::vector<double>{sc.task.goal.position.x(), sc.task.goal.position.y()});

@@ -33,6 +33,7 @@ class SummaryRecorder {
   double path_length_ = 0.0;           // distance travelled by the centre of mass [m]
   Eigen::Vector2d last_com_ = Eigen::Vector2d::Constant(NAN);
   double min_clearance_ = INFINITY;    // payload and robots to any obstacle [m]
+  double max_route_deviation_ = 0.0;   // centre of mass from the planned polyline [m]
   double max_rotation_ = 0.0;          // max |theta - theta(0)| [rad]
   double max_attachment_error_ = 0.0;  // [m]
   double last_outside_ = 0.0;          // last time the speed was outside the 5 % band [s]

@@ -3,11 +3,13 @@ include(Catch)
 
 add_executable(carry_tests
   agents/test_first_order_filter.cpp
+  agents/test_goal_lines.cpp
   agents/test_power_regressor.cpp
   agents/test_repulsive_term.cpp
   agents/test_transport_agent.cpp
   obstacles/test_obstacles.cpp
   obstacles/test_range_sensor.cpp
+  planning/test_planning.cpp
   sandbox/test_bad_input.cpp
   sandbox/test_courses.cpp
   sandbox/test_floor_friction.cpp

@@ -169,6 +169,56 @@ cv::Mat estimates(const FigureData& d) {
 
 }  // namespace
 
+void write_plan_png(const PlanFigureData& d, const std::string& path) {
+  cv::Mat img(900, 1500, CV_8UC3, palette::kBackground);
+  heading(img, d.title);
+  const cv::Rect view(70, 55, img.cols - 100, img.rows - 110);
+  const Camera cam = Camera::framing(view, d.bounds_min, d.bounds_max, 0.0);
+  auto P = [&](const Eigen::Vector2d& w) { return ipt(cam.to_pixel(w)); };
+  cv::rectangle(img, P({d.bounds_min.x(), d.bounds_max.y()}), P({d.bounds_max.x(), d.bounds_min.y()}),
+                cv::Scalar(255, 255, 255), cv::FILLED);
+  const double step = nice_step((d.bounds_max - d.bounds_min).maxCoeff(), 12);
+  int base = 0;
+  for (double x = std::ceil(d.bounds_min.x() / step) * step; x <= d.bounds_max.x(); x += step) {
+    cv::line(img, P({x, d.bounds_min.y()}), P({x, d.bounds_max.y()}), palette::kGrid, 1);
+    const std::string l = tick_label(x, step);
+    cv::putText(img, l, P({x, d.bounds_min.y()}) + cv::Point(-cv::getTextSize(l, kFont, 0.5, 1, &base).width / 2, 20),
+                kFont, 0.5, palette::kText, 1, cv::LINE_AA);
+  }
+  for (double y = std::ceil(d.bounds_min.y() / step) * step; y <= d.bounds_max.y(); y += step) {
+    cv::line(img, P({d.bounds_min.x(), y}), P({d.bounds_max.x(), y}), palette::kGrid, 1);
+    const std::string l = tick_label(y, step);
+    cv::putText(img, l, P({d.bounds_min.x(), y}) + cv::Point(-8 - cv::getTextSize(l, kFont, 0.5, 1, &base).width, 5),
+                kFont, 0.5, palette::kText, 1, cv::LINE_AA);
+  }
+  for (std::size_t i = 0; i < d.obstacles.size(); ++i) {
+    std::vector<cv::Point> pts;
+    for (const auto& p : d.obstacles[i]) pts.push_back(P(p));
+    if (d.closed[i] && pts.size() >= 3)
+      cv::fillPoly(img, std::vector<std::vector<cv::Point>>{pts}, palette::kObstacle, cv::LINE_AA);
+    else if (pts.size() >= 2)
+      cv::polylines(img, pts, false, palette::kObstacleEdge, 3, cv::LINE_AA);
+  }
+  const int r = std::max(2, int(std::lround((d.robot_radius + d.clearance) * cam.scale())));
+  for (const auto& f : d.footprints) {
+    if (f.size() < 4) continue;
+    std::vector<cv::Point> box = {P(f[0]), P(f[1]), P(f[2]), P(f[3])};
+    cv::polylines(img, box, true, palette::kPayloadEdge, 1, cv::LINE_AA);
+    for (std::size_t k = 4; k < f.size(); ++k) cv::circle(img, P(f[k]), r, palette::kPayloadEdge, 1, cv::LINE_AA);
+  }
+  cv::circle(img, P(d.goal), std::max(3, int(std::lround(d.goal_tolerance * cam.scale()))), palette::kDesiredLine, 2,
+             cv::LINE_AA);
+  std::vector<cv::Point> poly;
+  for (const auto& p : d.polyline) poly.push_back(P(p));
+  if (poly.size() >= 2) cv::polylines(img, poly, false, palette::kRouteActive, 3, cv::LINE_AA);
+  for (const auto& p : poly) cv::circle(img, p, 5, palette::kRouteActive, cv::FILLED, cv::LINE_AA);
+  cv::putText(img, "violet: planned path of the centre of mass (goal lines); outlines: the footprint at the start and "
+                   "at each corner; green: the goal region; axes in metres",
+              {20, img.rows - 15}, kFont, 0.5, palette::kText, 1, cv::LINE_AA);
+  std::vector<std::string> written;
+  save(path, img, written);
+}
+
 std::vector<std::string> write_figures(const FigureData& data, const std::string& dir) {
   namespace fs = std::filesystem;
   std::vector<std::string> written;

@@ -36,6 +36,23 @@ struct FigureData {
   std::vector<Eigen::Vector2d> trail;  ///< centre of mass over the run
 };
 
+/// A map with a planned path, for plan.png.
+struct PlanFigureData {
+  std::string title;
+  std::vector<std::vector<Eigen::Vector2d>> obstacles;  ///< outlines, world [m]
+  std::vector<bool> closed;                             ///< per obstacle: polygon or line
+  std::vector<Eigen::Vector2d> polyline;                ///< the plan, centre of mass [m]
+  /// The footprint (payload box corners, then robot centres) at the start and at each vertex.
+  std::vector<std::vector<Eigen::Vector2d>> footprints;
+  double robot_radius = 0.03, clearance = 0.0;
+  Eigen::Vector2d bounds_min{0, 0}, bounds_max{1, 1};
+  Eigen::Vector2d goal{0, 0};
+  double goal_tolerance = 0.5;
+};
+
+/// Writes the map with obstacles, the path, its vertices and the footprint along it.
+void write_plan_png(const PlanFigureData& data, const std::string& path);
+
 /// Writes snapshots.png, timeseries.png and estimates.png into `dir` (which must
 /// exist); returns their paths. Throws std::runtime_error when a file cannot be written.
 std::vector<std::string> write_figures(const FigureData& data, const std::string& dir);

@@ -17,6 +17,8 @@ inline const cv::Scalar kPayloadEdge(40, 80, 120);
 inline const cv::Scalar kDesiredLine(60, 140, 60);
 inline const cv::Scalar kTrail(150, 110, 60);
 inline const cv::Scalar kVelocity(20, 20, 20);          // black: no robot of the first nine
+inline const cv::Scalar kRoute(200, 120, 160);        // planned goal lines (violet)
+inline const cv::Scalar kRouteActive(160, 40, 120);
 inline const cv::Scalar kObstacle(120, 120, 120);
 inline const cv::Scalar kObstacleEdge(60, 60, 60);
 inline const cv::Scalar kSeriesX(180, 90, 20);         // x components (blue)

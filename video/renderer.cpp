@@ -120,10 +120,11 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
   cv::Mat view = img(v);
   auto P = [&](const Eigen::Vector2d& w) { return ipt(camera_.to_pixel(w)) - v.tl(); };
 
-  // Desired line: through the start along the target heading, dashed, across the view.
+  // Desired line: through the start along the target heading, dashed, across the
+  // view; with planned goal lines those are the task instead.
   const double reach = 4.0 * (v.width + v.height) / camera_.scale();
   const Eigen::Vector2d a = sc.line_origin - reach * sc.line_direction;
-  const int dashes = 400;
+  const int dashes = sc.route.size() >= 2 ? 0 : 400;
   for (int k = 0; k < dashes; k += 2) {
     const Eigen::Vector2d p0 = a + (2.0 * reach * k / dashes) * sc.line_direction;
     const Eigen::Vector2d p1 = a + (2.0 * reach * (k + 1) / dashes) * sc.line_direction;
@@ -143,6 +144,16 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
         cv::polylines(view, pts, false, palette::kObstacleEdge, 3, cv::LINE_AA);
       }
     }
+
+  // Planned goal lines; the one robot 1 follows now drawn bold.
+  if (sc.route.size() >= 2) {
+    for (std::size_t k = 0; k + 1 < sc.route.size(); ++k) {
+      const bool active = static_cast<int>(k) == sc.active_segment;
+      cv::line(view, P(sc.route[k]), P(sc.route[k + 1]), active ? palette::kRouteActive : palette::kRoute,
+               active ? 3 : 1, cv::LINE_AA);
+    }
+    for (const auto& p : sc.route) cv::circle(view, P(p), 3, palette::kRoute, cv::FILLED, cv::LINE_AA);
+  }
 
   // Trail of the centre of mass.
   if (trail_.size() >= 2) {
@@ -199,7 +210,11 @@ void Renderer::draw_hud(cv::Mat& img, const SceneView& sc) const {
       controller_title(sc.controller) + ", N = " + std::to_string(sc.robots.size()),
       format("speed %.4f m/s", speed) + format(" (v_des %.3f)", sc.v_des) +
           format(", error %+.2f %%", 100.0 * (speed - sc.v_des) / sc.v_des),
-      format("drift sigma_y %+.1f mm", 1000.0 * sc.sigma.y()),
+      sc.route.size() >= 2
+          ? format("off the planned path %.1f mm", 1000.0 * sc.route_deviation) +
+                " (goal line " + std::to_string(std::min<int>(sc.active_segment + 1, int(sc.route.size()) - 1)) + "/" +
+                std::to_string(sc.route.size() - 1) + ")"
+          : format("drift sigma_y %+.1f mm", 1000.0 * sc.sigma.y()),
       format("rotation theta %+.2f deg", sc.rotation * 180.0 / kPi),
   };
   const double fs = 0.5;

@@ -39,6 +39,9 @@ struct SceneView {
   double omega = 0.0;                                      ///< [rad/s]
   std::vector<RobotView> robots;
   std::shared_ptr<const std::vector<ObstacleView>> obstacles;  ///< shared: static between frames
+  std::vector<Eigen::Vector2d> route;  ///< planned goal lines as a polyline; empty without a plan
+  int active_segment = -1;             ///< the goal line robot 1 follows now
+  double route_deviation = 0.0;        ///< centre of mass from the planned polyline [m]
   bool draw_rays = true;
 
   // The task: the desired line through line_origin along line_direction (unit).

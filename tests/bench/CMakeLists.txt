@@ -10,3 +10,7 @@ target_compile_definitions(carry_bench_video PRIVATE CARRY_SOURCE_DIR="${PROJECT
 add_executable(carry_bench_sensing bench_sensing.cpp)
 target_link_libraries(carry_bench_sensing PRIVATE carry::sandbox)
 target_compile_definitions(carry_bench_sensing PRIVATE CARRY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(carry_bench_planning bench_planning.cpp)
+target_link_libraries(carry_bench_planning PRIVATE carry::sandbox carry::planning)
+target_compile_definitions(carry_bench_planning PRIVATE CARRY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,15 @@
+#pragma once
+// The OMPL adapter: the footprint's centre of mass in a bounded plane
+// (RealVectorStateSpace(2)), validity from FootprintChecker, the planner chosen
+// by name, a time or iteration budget, ompl::RNG::setSeed so a plan repeats,
+// deterministic simplification. An approximate solution is refused.
+
+#include "planning/planning_problem.h"
+
+namespace carry::planning {
+
+/// Throws PlanningError (start or goal in collision, goal off the map, no exact
+/// solution within the budget, unknown planner).
+Plan plan(const PlanningProblem& problem);
+
+}  // namespace carry::planning

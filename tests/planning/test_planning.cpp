@@ -1,0 +1,127 @@
+// Plans on the shipped cluttered maps: collision-free when checked densely with
+// the footprint, the same for the same seed; clear errors for impossible tasks;
+// and the closed loop: the team follows the goal lines from its own odometry.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <regex>
+
+#include "planning/footprint_checker.h"
+#include "planning/planner.h"
+#include "sandbox/route.h"
+#include "sandbox/run.h"
+#include "sandbox/scenario_loader.h"
+#include "test_support.h"
+
+using namespace carry;
+using carry::test::read_text;
+using carry::test::run_carry;
+using carry::test::source_path;
+using carry::test::temp_dir;
+
+namespace {
+
+
+std::string polyline_of(const std::string& json) {
+  std::smatch m;
+  std::regex_search(json, m, std::regex("\"polyline\": \\{[^}]*\\}"));
+  return m.str();
+}
+
+}  // namespace
+
+TEST_CASE("planning: plans are collision-free when checked densely with the footprint", "[planning]") {
+  const std::string map = GENERATE(as<std::string>{}, "planned_clutter", "planned_gap");
+  const sandbox::Scenario sc = sandbox::load_scenario(source_path("assets/courses/" + map + ".yaml"));
+  const planning::Plan plan = sandbox::plan_route(sc);
+  REQUIRE(plan.polyline.size() >= 2);
+  CHECK(plan.segments.size() + 1 == plan.polyline.size());
+  // The footprint grown by the planner's clearance, every centimetre along the path.
+  const planning::PlanningProblem problem = sandbox::planning_problem(sc);
+  const planning::FootprintChecker checker(problem);
+  for (std::size_t i = 0; i + 1 < plan.polyline.size(); ++i)
+    CHECK(checker.motion_valid(plan.polyline[i], plan.polyline[i + 1], 0.01));
+  CHECK((plan.polyline.front() - problem.start).norm() < 1e-9);
+  CHECK((plan.polyline.back() - problem.goal).norm() < 1e-3);
+  // The checker itself is not blind: the straight line to the goal is blocked on both maps.
+  CHECK_FALSE(checker.motion_valid(problem.start, problem.goal, 0.01));
+  double length = 0;
+  for (const auto& s : plan.segments) {
+    length += s.length;
+    CHECK(std::abs(s.heading.norm() - 1.0) < 1e-12);
+  }
+  CHECK(std::abs(length - plan.length) < 1e-9);
+}
+
+TEST_CASE("planning: the same seed gives the same plan", "[planning]") {
+  const std::string map = GENERATE(as<std::string>{}, "planned_clutter", "planned_gap");
+  const std::string file = "'" + source_path("assets/courses/" + map + ".yaml") + "'";
+  const std::string a = temp_dir("plan_a"), b = temp_dir("plan_b"), c = temp_dir("plan_c");
+  REQUIRE(run_carry("plan " + file + " --out " + a).exit_code == 0);
+  REQUIRE(run_carry("plan " + file + " --out " + b).exit_code == 0);
+  REQUIRE(run_carry("plan " + file + " --out " + c + " --set simulation.seed=77").exit_code == 0);
+  const std::string pa = polyline_of(read_text(a + "/plan.json")), pb = polyline_of(read_text(b + "/plan.json"));
+  REQUIRE(!pa.empty());
+  CHECK(pa == pb);
+  CHECK(pa != polyline_of(read_text(c + "/plan.json")));  // and the seed matters
+  CHECK(read_text(a + "/plan.png").size() > 1000);
+}
+
+TEST_CASE("planning: impossible tasks end with a clear error and a non-zero exit", "[planning][cli]") {
+  const auto unreachable = run_carry("plan '" + source_path("tests/data/planning/unreachable.yaml") + "'");
+  CHECK(unreachable.exit_code == 1);
+  CHECK(unreachable.output.find("no collision-free path") != std::string::npos);
+  CHECK(unreachable.output.find("approximate path is never followed") != std::string::npos);
+  const auto start = run_carry("run '" + source_path("tests/data/planning/start_in_collision.yaml") + "' --out " +
+                               temp_dir("plan_start"));
+  CHECK(start.exit_code == 2);
+  CHECK(start.output.find("the start (") != std::string::npos);
+  CHECK(start.output.find("in collision") != std::string::npos);
+  const auto off = run_carry("plan '" + source_path("tests/data/planning/goal_off_map.yaml") + "'");
+  CHECK(off.exit_code == 2);
+  CHECK(off.output.find("off the map") != std::string::npos);
+  const auto bad = run_carry("validate '" + source_path("assets/courses/planned_gap.yaml") + "' --set planner.kind=astar");
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.output.find("planner.kind") != std::string::npos);
+}
+
+TEST_CASE("planning: the team follows the goal lines to the goal without contacts", "[planning][slow]") {
+  const std::string map = GENERATE(as<std::string>{}, "planned_clutter", "planned_gap");
+  const sandbox::Scenario sc = sandbox::load_scenario(source_path("assets/courses/" + map + ".yaml"));
+  REQUIRE(sc.avoidance.enabled);  // with the repulsive term on
+  sandbox::RunOptions o;
+  o.out_dir = temp_dir("plan_loop");
+  o.progress = false;
+  const sandbox::RunResult r = sandbox::run_scenario(sc, o);
+  const std::string& j = r.summary_json;
+  INFO(j);
+  CHECK(j.find("\"reached\": true") != std::string::npos);
+  CHECK(j.find("\"contacts\": 0,") != std::string::npos);
+  // The summary reports the largest distance of the centre of mass from the polyline,
+  // and the bound it must stay under: the clearance the plan keeps all round.
+  std::smatch m;
+  REQUIRE(std::regex_search(j, m, std::regex("\"max_deviation\": ([0-9.e+-]+)")));
+  const double deviation = std::stod(m[1]);
+  REQUIRE(std::regex_search(j, m, std::regex("\"deviation_bound\": ([0-9.e+-]+)")));
+  const double bound = std::stod(m[1]);
+  CHECK(bound == sc.planner.clearance);
+  CHECK(deviation > 0.0);
+  CHECK(deviation < bound);
+  CHECK(j.find("\"within_bound\": true") != std::string::npos);
+  // Every robot turned onto every goal line from its own odometry (the run ends on
+  // entering the goal region, on the last line).
+  REQUIRE(r.plan);
+  REQUIRE(std::regex_search(j, m, std::regex("\"segments_done_min\": ([0-9]+)")));
+  CHECK(std::stoul(m[1]) + 1 >= r.plan->segments.size());
+}
+
+TEST_CASE("planning: every offered planner plans without crashing", "[planning][cli]") {
+  const std::string file = "'" + source_path("assets/courses/planned_gap.yaml") + "'";
+  for (const auto& name : planning::planner_names()) {
+    const auto r = run_carry("plan " + file + " --out " + temp_dir("planners") + " --set planner.kind=" + name +
+                             " --set planner.time=0.5");
+    INFO(name << ": " << r.output);
+    CHECK(r.signal == 0);
+    CHECK(r.exit_code == 0);
+  }
+}
