@@ -11,6 +11,7 @@ packages=(
   libopencv-dev ffmpeg   # drawing, H.264 MP4 through FFmpeg; ffprobe for the tests
   libompl-dev            # planning
   chromium               # the test that plays an MP4 in a browser
+  xvfb xdotool imagemagick  # the test that drives carry view with real X input
 )
 
 missing=()

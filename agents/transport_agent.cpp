@@ -69,6 +69,24 @@ TransportAgent::TransportAgent(const AgentConfig& config)
   }
 }
 
+void TransportAgent::set_config(const AgentConfig& config) {
+  TransportAgent check(config);  // validates exactly as the constructor does
+  const bool lambda_changed = config.gains.lambda != config_.gains.lambda;
+  config_ = config;
+  tracking_term_ = check.tracking_term_;
+  prediction_term_ = check.prediction_term_;
+  adapts_ = check.adapts_;
+  if (lambda_changed) {
+    regressor_ = PowerRegressor(config.gains.lambda);  // a new filter starts from the next sample
+    started_ = false;
+  }
+  const auto& route = config_.task.route;
+  const Eigen::Vector2d d = route.empty() ? config_.task.heading
+                            : segment_ < route.size() ? route[segment_].heading
+                                                      : Eigen::Vector2d::Zero();
+  target_velocity_ = config_.task.v_des * d;
+}
+
 void TransportAgent::follow_route() {
   const auto& route = config_.task.route;
   const std::size_t before = segment_;

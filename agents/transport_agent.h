@@ -38,6 +38,10 @@ class TransportAgent {
   /// Throws std::invalid_argument naming the offending value.
   explicit TransportAgent(const AgentConfig& config);
 
+  /// New gains, task or avoidance (the interactive window's sliders); the state
+  /// (integral, estimates, filters, odometry, goal line) carries on.
+  void set_config(const AgentConfig& config);
+
   /// One control tick: integrates the state over m.dt and returns u_i [N].
   Eigen::Vector2d act(const Measurement& m);
 

@@ -10,10 +10,12 @@ add_library(carry_sandbox
   route.cpp
   run.cpp
   scenario_loader.cpp
+  scenario_writer.cpp
   scene_capture.cpp
   simulation.cpp
   summary.cpp
   telemetry.cpp
+  viewer.cpp
   world.cpp
   yaml_reader.cpp
 )

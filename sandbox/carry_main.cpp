@@ -15,6 +15,7 @@
 #include "sandbox/input_error.h"
 #include "sandbox/route.h"
 #include "sandbox/run.h"
+#include "sandbox/viewer.h"
 #include "sandbox/scenario_loader.h"
 #include "sandbox/version.h"
 
@@ -94,6 +95,23 @@ int main(int argc, char** argv) {
   plan->add_option("--out", out_dir, "Output folder (created if missing); default out/<scenario name>");
   plan->add_option("--set", overrides, "Override a scenario value (repeatable)")->allow_extra_args(false);
 
+  auto* view = app.add_subcommand("view", "Open the interactive sandbox window on a scenario (press h for help)");
+  view->add_option("scenario", scenario_path, "Scenario file (YAML)")->required();
+  view->add_option("--set", overrides, "Override a scenario value (repeatable)")->allow_extra_args(false);
+  carry::sandbox::ViewOptions view_options;
+  std::string view_size = "1280x720", view_center;
+  view->add_option("--size", view_size, "Window frame size WIDTHxHEIGHT")->default_val("1280x720");
+  view->add_option("--speed", view_options.time_scale, "Simulated seconds per wall-clock second at the start")
+      ->default_val(10.0)->check(CLI::PositiveNumber);
+  view->add_option("--save", view_options.save_path, "Where 's' saves the edited scenario (default NAME_edited.yaml)");
+  view->add_option("--record", view_options.record_prefix, "Prefix of the MP4s 'm' records (default NAME_view)");
+  view->add_option("--center", view_center, "Camera centre X,Y in metres at the start (default: fit the course)");
+  view->add_option("--scale", view_options.scale, "Camera pixels per metre at the start (default: fit the course)")
+      ->check(CLI::PositiveNumber);
+  view->add_option("--quit-after", view_options.quit_after, "Close after this many wall seconds (for benchmarks)")
+      ->check(CLI::NonNegativeNumber);
+  view->add_flag("--report-fps", view_options.report_fps, "Print the frames per second drawn on exit");
+
   auto* validate = app.add_subcommand("validate", "Check a scenario file without running it");
   validate->add_option("scenario", scenario_path, "Scenario file (YAML)")->required();
   validate->add_option("--set", overrides, "Override a scenario value before checking (repeatable)")
@@ -113,6 +131,20 @@ int main(int argc, char** argv) {
                 << carry::agents::adaptation_name(scenario.controller.gains.adaptation)
                 << " controller, " << scenario.simulation.duration << " s)\n";
       return 0;
+    }
+    if (view->parsed()) {
+      const cv::Size size = parse_size(view_size);
+      view_options.width = size.width;
+      view_options.height = size.height;
+      if (!view_center.empty()) {
+        double x = 0, y = 0;
+        char extra = 0;
+        if (std::sscanf(view_center.c_str(), "%lf,%lf%c", &x, &y, &extra) != 2)
+          throw InputError("--center " + view_center + ": expected X,Y in metres, e.g. 10,0");
+        view_options.has_center = true;
+        view_options.center = {x, y};
+      }
+      return carry::sandbox::run_viewer(scenario, view_options);
     }
     if (plan->parsed()) {
       if (!scenario.planner.enabled)

@@ -24,6 +24,19 @@ Simulation::Simulation(const Scenario& scenario) : world_(scenario) {
   control_period_ = control_every_ * scenario.simulation.dt;
 }
 
+void Simulation::set_agent_config(const agents::AgentConfig& config) {
+  for (auto& a : agents_) a.set_config(config);
+}
+
+void Simulation::set_sensing(const SensingDef& sensing) {
+  sensors_.clear();
+  for (auto& r : rays_) r.clear();
+  for (auto& m : measurements_) m.ranges.clear();
+  if (!sensing.enabled) return;
+  for (int i = 0; i < world_.robot_count(); ++i)
+    sensors_.emplace_back(sensing.sensor, obstacles::substream(scenario().simulation.seed, 1000 + i));
+}
+
 void Simulation::control_tick() {
   const double t = world_.time();
   for (int i = 0; i < world_.robot_count(); ++i) {

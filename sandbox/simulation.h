@@ -42,6 +42,12 @@ class Simulation {
   const Scenario& scenario() const { return world_.scenario(); }
   TrackingErrors tracking() const;
   const Eigen::Vector2d& heading() const { return heading_; }
+
+  /// Interactive changes (the window): every agent gets `config` (its state carries
+  /// on); sensors are made when avoidance or sensing is switched on.
+  void set_agent_config(const agents::AgentConfig& config);
+  void set_sensing(const SensingDef& sensing);
+  World& world_mut() { return world_; }
   double initial_angle() const { return angle0_; }
   /// The system's centre of mass at t = 0: the desired line passes through it.
   const Eigen::Vector2d& initial_com() const { return com0_; }

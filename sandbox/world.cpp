@@ -95,6 +95,46 @@ World::World(const Scenario& scenario)
   build_obstacles();
 }
 
+void World::set_obstacles(const std::vector<obstacles::ObstacleDef>& list) {
+  if (obstacle_body_) world_->DestroyBody(obstacle_body_);  // and its fixtures and contacts
+  obstacle_body_ = nullptr;
+  obstacle_fixtures_.clear();
+  scenario_.course.obstacles = list;
+  build_obstacles();
+}
+
+int World::obstacle_at(const Eigen::Vector2d& p, double reach) const {
+  const b2Vec2 q(float(p.x()), float(p.y()));
+  const auto& list = scenario_.course.obstacles;
+  for (int i = static_cast<int>(obstacle_fixtures_.size()) - 1; i >= 0; --i) {  // topmost first
+    if (obstacles::is_closed(list[i].shape)) {
+      for (const b2Fixture* f : obstacle_fixtures_[i])
+        if (f->TestPoint(q)) return i;
+    } else {
+      const auto& pts = list[i].points;
+      for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+        const Eigen::Vector2d a = pts[k], d = pts[k + 1] - a;
+        const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+        if ((p - (a + t * d)).norm() <= reach) return i;
+      }
+    }
+  }
+  return -1;
+}
+
+void World::set_floor(double mu_f, double mu_v) {
+  scenario_.floor.mu_f = mu_f;
+  scenario_.floor.mu_v = mu_v;
+  coulomb_limit_ = mu_f * mass_ * scenario_.floor.g;
+  moment_limit_ = coulomb_limit_ * scenario_.floor.coulomb_moment_arm;
+  const float damping = static_cast<float>(mu_v / mass_);
+  for (b2Body* b = world_->GetBodyList(); b; b = b->GetNext())
+    if (b->GetType() == b2_dynamicBody) {
+      b->SetLinearDamping(damping);
+      b->SetAngularDamping(damping);
+    }
+}
+
 void World::build_obstacles() {
   const auto& list = scenario_.course.obstacles;
   if (list.empty()) return;

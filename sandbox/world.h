@@ -63,6 +63,13 @@ class World {
   long long contact_count() const { return contacts_.begun; }
   /// Sum of the normal impulses of those contacts [N s].
   double contact_impulse() const { return contacts_.impulse; }
+  /// Interactive edits (the window): the obstacles are rebuilt from `list`.
+  void set_obstacles(const std::vector<obstacles::ObstacleDef>& list);
+  /// The obstacle whose shape contains p (walls: within `reach` metres); -1 if none.
+  int obstacle_at(const Eigen::Vector2d& p, double reach = 0.1) const;
+  /// New floor coefficients from now on (the window's sliders).
+  void set_floor(double mu_f, double mu_v);
+
   /// Smallest distance from the payload or a robot to any obstacle now [m];
   /// `horizon` (or more) when nothing is that close.
   double clearance(double horizon = 2.0) const;

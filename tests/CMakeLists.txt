@@ -36,6 +36,12 @@ add_test(NAME "video: the MP4 plays in a browser video element"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video/browser_plays_mp4.sh $<TARGET_FILE:carry> ${PROJECT_SOURCE_DIR})
 set_tests_properties("video: the MP4 plays in a browser video element" PROPERTIES LABELS integration TIMEOUT 120)
 
+# Integration: the interactive window under Xvfb with real X input (runs in CI too).
+add_test(NAME "sandbox: carry view under Xvfb: pause, step, add, drag, toggle, save, quit"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/view_under_xvfb.sh $<TARGET_FILE:carry> ${PROJECT_SOURCE_DIR})
+set_tests_properties("sandbox: carry view under Xvfb: pause, step, add, drag, toggle, save, quit"
+                     PROPERTIES LABELS integration TIMEOUT 120)
+
 # Decentralization: agents/ may include Eigen and its own headers only.
 add_test(NAME "agents: includes no Box2D, OpenCV, OMPL or sandbox header"
          COMMAND ${CMAKE_COMMAND} -DAGENTS_DIR=${PROJECT_SOURCE_DIR}/agents

@@ -1,6 +1,6 @@
 # Drawing, strip charts, MP4 writing and PNG figures: OpenCV and a read-only
 # SceneView; no Box2D, no sandbox/ headers.
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui)
 
 add_library(carry_video
   camera.cpp
@@ -9,7 +9,8 @@ add_library(carry_video
   palette.cpp
   plot.cpp
   renderer.cpp
+  window.cpp
 )
 add_library(carry::video ALIAS carry_video)
 target_include_directories(carry_video PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(carry_video PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio Eigen3::Eigen)
+target_link_libraries(carry_video PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_highgui Eigen3::Eigen ${CMAKE_DL_LIBS})

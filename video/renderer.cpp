@@ -58,6 +58,15 @@ Renderer::Renderer(const RenderOptions& options, const Eigen::Vector2d& lo, cons
                      world_viewport(options.size, options.charts).width / options.follow_width);
 }
 
+void Renderer::set_camera(const Eigen::Vector2d& center, double scale) {
+  camera_ = Camera(world_viewport(options_.size, options_.charts), center, scale);
+}
+
+void Renderer::set_charts(bool charts) {
+  options_.charts = charts;
+  set_camera(camera_.center(), camera_.scale());
+}
+
 void Renderer::record(const SceneView& sc) {
   trail_.push_back(sc.com);
   t_.push_back(sc.t);
@@ -107,7 +116,7 @@ void Renderer::draw_floor(cv::Mat& img) const {
   }
   // Scale bar, bottom left: one grid step.
   const int len = static_cast<int>(std::lround(step * camera_.scale()));
-  const cv::Point a(v.x + 16, v.y + v.height - 20), b(a.x + len, a.y);
+  const cv::Point a(v.x + 16, v.y + v.height - 20 - options_.bottom_reserved), b(a.x + len, a.y);
   cv::line(img, a, b, palette::kText, 2);
   cv::line(img, {a.x, a.y - 5}, {a.x, a.y + 5}, palette::kText, 2);
   cv::line(img, {b.x, b.y - 5}, {b.x, b.y + 5}, palette::kText, 2);
@@ -232,7 +241,7 @@ void Renderer::draw_hud(cv::Mat& img, const SceneView& sc) const {
 
   // Arrow legend, bottom right of the world view.
   const cv::Rect v = camera_.viewport();
-  const int y = v.y + v.height - 40;
+  const int y = v.y + v.height - 40 - options_.bottom_reserved;
   const int x = v.x + v.width - 230;
   cv::arrowedLine(img, {x, y}, {x + int(kForceArrowPx), y}, palette::robot(0), 2, cv::LINE_AA, 0, 0.25);
   cv::putText(img, format("robot force %.2g N", options_.typical_force), {x + int(kForceArrowPx) + 8, y + 5},

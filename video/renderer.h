@@ -21,6 +21,7 @@ struct RenderOptions {
   double follow_width = 8.0;   ///< floor shown across the world view when following [m]
   bool charts = true;          ///< strip charts on the right
   double typical_force = 0.2;  ///< a force drawn as a 35 px arrow [N]
+  int bottom_reserved = 0;     ///< pixels kept free at the bottom of the world view (the window's status line)
 };
 
 class Renderer {
@@ -35,6 +36,10 @@ class Renderer {
 
   /// The camera of the last frame drawn.
   const Camera& camera() const { return camera_; }
+  /// The window's controls: zoom and pan, follow, charts (the view keeps its centre and scale).
+  void set_camera(const Eigen::Vector2d& center, double scale);
+  void set_follow(bool follow) { options_.follow = follow; }
+  void set_charts(bool charts);
   const RenderOptions& options() const { return options_; }
 
  private:

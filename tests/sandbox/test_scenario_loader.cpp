@@ -7,6 +7,7 @@
 #include "sandbox/input_error.h"
 #include "sandbox/perimeter.h"
 #include "sandbox/scenario_loader.h"
+#include "sandbox/scenario_writer.h"
 #include "test_support.h"
 
 using namespace carry::sandbox;
@@ -79,4 +80,31 @@ TEST_CASE("sandbox: errors carry 1-based line and column", "[sandbox][scenario]"
   CHECK_THROWS_WITH(parse_scenario(text, "x.yaml"), Contains("x.yaml:3:9: payload.mass: must be > 0"));
   CHECK_THROWS_AS(parse_scenario("", "x.yaml"), InputError);
   CHECK_THROWS_AS(parse_scenario("- 1\n- 2\n", "x.yaml"), InputError);
+}
+
+TEST_CASE("sandbox: a saved scenario reads back to the same scenario", "[sandbox][scenario]") {
+  const std::string name = GENERATE("scenarios/paper_n3", "courses/clutter", "courses/planned_gap");
+  const Scenario a = load_scenario(source_path("assets/" + name + ".yaml"));
+  const std::string path = carry::test::temp_dir("saved") + "/saved.yaml";
+  save_scenario(a, path);
+  const Scenario b = load_scenario(path);
+  CHECK(b.name == a.name);
+  CHECK(b.payload.size == a.payload.size);
+  CHECK(b.robots.attach == a.robots.attach);
+  CHECK(b.controller.gains.gamma == a.controller.gains.gamma);
+  CHECK(b.controller.gains.adaptation == a.controller.gains.adaptation);
+  CHECK(b.task.heading == a.task.heading);
+  CHECK(b.task.goal.position == a.task.goal.position);
+  REQUIRE(b.course.obstacles.size() == a.course.obstacles.size());
+  for (std::size_t i = 0; i < a.course.obstacles.size(); ++i) {
+    CHECK(b.course.obstacles[i].shape == a.course.obstacles[i].shape);
+    CHECK(b.course.obstacles[i].center == a.course.obstacles[i].center);
+    CHECK(b.course.obstacles[i].size == a.course.obstacles[i].size);
+    CHECK(b.course.obstacles[i].angle == a.course.obstacles[i].angle);
+    CHECK(b.course.obstacles[i].points == a.course.obstacles[i].points);
+  }
+  CHECK(b.avoidance.gain == a.avoidance.gain);
+  CHECK(b.planner.enabled == a.planner.enabled);
+  CHECK(b.planner.config.bounds_max == a.planner.config.bounds_max);
+  CHECK(b.simulation.seed == a.simulation.seed);
 }

@@ -1,0 +1,84 @@
+#include "video/window.h"
+
+#include <dlfcn.h>
+#include <opencv2/highgui.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cstdlib>
+
+namespace carry::video {
+
+std::string Window::display_problem() {
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) return "no display: DISPLAY is not set (run under X11, or xvfb-run)";
+  // Ask Xlib directly: Qt would abort the whole process on failure.
+  void* x11 = dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
+  if (!x11) return "no display: libX11 is not available";
+  using Open = void* (*)(const char*);
+  using Close = int (*)(void*);
+  auto open = reinterpret_cast<Open>(dlsym(x11, "XOpenDisplay"));
+  auto close = reinterpret_cast<Close>(dlsym(x11, "XCloseDisplay"));
+  std::string problem;
+  if (!open || !close) {
+    problem = "no display: libX11 lacks XOpenDisplay";
+  } else if (void* d = open(nullptr)) {
+    close(d);
+  } else {
+    problem = std::string("no display: cannot open X display '") + display + "'";
+  }
+  dlclose(x11);
+  return problem;
+}
+
+Window::Window(const std::string& title, const cv::Size& size)
+    : title_(title), controls_(title + " - controls"), width_(size.width) {
+  cv::namedWindow(title_, cv::WINDOW_AUTOSIZE | cv::WINDOW_GUI_NORMAL);
+  cv::resizeWindow(title_, size.width, size.height);
+  cv::setMouseCallback(title_, &Window::on_mouse, this);
+}
+
+Window::~Window() { cv::destroyAllWindows(); }
+
+void Window::show(const cv::Mat& frame) { cv::imshow(title_, frame); }
+
+int Window::wait_key(int ms) { return cv::waitKeyEx(ms); }
+
+std::vector<MouseEvent> Window::take_mouse_events() {
+  std::vector<MouseEvent> out;
+  out.swap(events_);
+  return out;
+}
+
+void Window::on_mouse(int event, int x, int y, int flags, void* self) {
+  static_cast<Window*>(self)->events_.push_back({event, {x, y}, flags});
+}
+
+void Window::on_slider(int position, void* slider) {
+  auto* s = static_cast<Slider*>(slider);
+  s->position = position;
+  if (s->on_change) s->on_change(position);
+}
+
+void Window::add_slider(const std::string& name, int steps, int position, std::function<void(int)> on_change) {
+  if (sliders_.empty()) {
+    cv::namedWindow(controls_, cv::WINDOW_AUTOSIZE | cv::WINDOW_GUI_NORMAL);
+    cv::moveWindow(controls_, width_ + 8, 0);  // beside the main window, not over it
+    cv::Mat title(36, 320, CV_8UC3, cv::Scalar(245, 245, 245));
+    cv::putText(title, "sliders: drag to change live", {8, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(40, 40, 40), 1,
+                cv::LINE_AA);
+    cv::imshow(controls_, title);
+  }
+  sliders_.push_back(std::make_unique<Slider>(Slider{std::move(on_change), position}));
+  cv::createTrackbar(name, controls_, nullptr, steps, &Window::on_slider, sliders_.back().get());
+  cv::setTrackbarPos(name, controls_, position);
+}
+
+bool Window::open() const {
+  try {
+    return cv::getWindowProperty(title_, cv::WND_PROP_VISIBLE) >= 1.0;
+  } catch (const cv::Exception&) {
+    return false;
+  }
+}
+
+}  // namespace carry::video

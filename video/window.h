@@ -1,0 +1,54 @@
+#pragma once
+// The interactive window: an OpenCV (Qt) window for the frames the renderer
+// draws, a second window for the sliders, and the keys and mouse events.
+
+#include <opencv2/core.hpp>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace carry::video {
+
+struct MouseEvent {
+  int event = 0;  ///< cv::EVENT_LBUTTONDOWN, EVENT_MOUSEMOVE, EVENT_MOUSEWHEEL, ...
+  cv::Point position;
+  int flags = 0;
+};
+
+class Window {
+ public:
+  /// "" when a display can be opened, else why not (checked without touching Qt,
+  /// which aborts the process when it cannot connect).
+  static std::string display_problem();
+
+  Window(const std::string& title, const cv::Size& size);
+  ~Window();
+  Window(const Window&) = delete;
+  Window& operator=(const Window&) = delete;
+
+  void show(const cv::Mat& frame);
+  /// The next key (cv::waitKeyEx), or -1 after `ms` milliseconds.
+  int wait_key(int ms);
+  std::vector<MouseEvent> take_mouse_events();
+  /// A slider 0..steps in the controls window; `on_change` gets the position.
+  void add_slider(const std::string& name, int steps, int position, std::function<void(int)> on_change);
+  /// False once the user closed the window.
+  bool open() const;
+
+ private:
+  struct Slider {
+    std::function<void(int)> on_change;
+    int position = 0;
+  };
+  static void on_mouse(int event, int x, int y, int flags, void* self);
+  static void on_slider(int position, void* slider);
+
+  std::string title_, controls_;
+  int width_ = 0;
+  std::vector<MouseEvent> events_;
+  std::vector<std::unique_ptr<Slider>> sliders_;
+};
+
+}  // namespace carry::video
