@@ -167,13 +167,17 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
 
   // eq. (20)
   const Eigen::RowVector4d w = regressor_.w();
-  prediction_error_ = w.dot(theta_) - regressor_.zeta();
+  const double e = w(0) * theta_(0) + w(1) * theta_(1) + w(2) * theta_(2) + w(3) * theta_(3) - regressor_.zeta();
+  prediction_error_ = e;
 
-  // eq. (21)-(22): Y_i^T s_i = [0, s_x, s_y, x_i'^T s_i].
-  Eigen::Vector4d drive = Eigen::Vector4d::Zero();
-  if (tracking_term_) drive += Eigen::Vector4d(0.0, s.x(), s.y(), v.dot(s));
-  if (prediction_term_) drive += w.transpose() * prediction_error_;
-  theta_rate_ = -g.gamma.cwiseProduct(drive);
+  // eq. (21)-(22): Y_i^T s_i = [0, s_x, s_y, x_i'^T s_i]. Written out element by
+  // element: Eigen's temporaries here cost a third of the controller's time.
+  const double t = tracking_term_ ? 1.0 : 0.0, p = prediction_term_ ? e : 0.0;
+  const auto& gm = g.gamma;
+  theta_rate_(0) = -gm(0) * (p * w(0));
+  theta_rate_(1) = -gm(1) * (t * s.x() + p * w(1));
+  theta_rate_(2) = -gm(2) * (t * s.y() + p * w(2));
+  theta_rate_(3) = -gm(3) * (t * (v.x() * s.x() + v.y() * s.y()) + p * w(3));
   return u;
 }
 

@@ -282,21 +282,23 @@ class Viewer {
   }
 
   // --- sliders ---------------------------------------------------------------
+  // A slider over [lo, hi] in 100 steps, labelled with its range; the status line shows the value.
   void slider(const std::string& name, double lo, double hi, double value, std::function<void(double)> set) {
     const int pos = static_cast<int>(std::lround(100.0 * (value - lo) / (hi - lo)));
-    window_.add_slider(name, 100, std::clamp(pos, 0, 100), [=](int p) { set(lo + (hi - lo) * p / 100.0); });
+    window_.add_slider(name + " " + number(lo) + ".." + number(hi), 100, std::clamp(pos, 0, 100),
+                       [=](int p) { set(lo + (hi - lo) * p / 100.0); });
   }
 
   void add_sliders() {
     auto& g = scenario_.controller.gains;
-    slider("k x0.01", 0.01, 1.0, g.k, [this](double v) { scenario_.controller.gains.k = v; apply_agents(); status("k = " + number(v)); });
-    slider("k_I x0.001", 0.0, 0.1, g.k_i, [this](double v) { scenario_.controller.gains.k_i = v; apply_agents(); status("k_I = " + number(v)); });
-    slider("Gamma x0.03", 0.03, 3.0, g.gamma(1), [this](double v) { scenario_.controller.gains.gamma.setConstant(v); apply_agents(); status("Gamma = " + number(v) + " I"); });
-    slider("v_des x0.005", 0.01, 0.5, scenario_.task.v_des, [this](double v) { scenario_.task.v_des = v; apply_agents(); status("v_des = " + number(v)); });
-    slider("mu_f x0.005", 0.0, 0.5, scenario_.floor.mu_f, [this](double v) { scenario_.floor.mu_f = v; sim_->world_mut().set_floor(v, scenario_.floor.mu_v); status("mu_f = " + number(v)); });
-    slider("mu_v x0.01", 0.0, 1.0, scenario_.floor.mu_v, [this](double v) { scenario_.floor.mu_v = v; sim_->world_mut().set_floor(scenario_.floor.mu_f, v); status("mu_v = " + number(v)); });
-    slider("rep. gain x0.05", 0.01, 5.0, scenario_.avoidance.gain, [this](double v) { scenario_.avoidance.gain = v; apply_agents(); status("repulsive gain = " + number(v)); });
-    slider("rep. range x0.03", 0.1, 3.1, scenario_.avoidance.influence, [this](double v) {
+    slider("k", 0.01, 1.0, g.k, [this](double v) { scenario_.controller.gains.k = v; apply_agents(); status("k = " + number(v)); });
+    slider("k_I", 0.0, 0.1, g.k_i, [this](double v) { scenario_.controller.gains.k_i = v; apply_agents(); status("k_I = " + number(v)); });
+    slider("Gamma", 0.03, 3.0, g.gamma(1), [this](double v) { scenario_.controller.gains.gamma.setConstant(v); apply_agents(); status("Gamma = " + number(v) + " I"); });
+    slider("v_des", 0.01, 0.5, scenario_.task.v_des, [this](double v) { scenario_.task.v_des = v; apply_agents(); status("v_des = " + number(v)); });
+    slider("mu_f", 0.0, 0.5, scenario_.floor.mu_f, [this](double v) { scenario_.floor.mu_f = v; sim_->world_mut().set_floor(v, scenario_.floor.mu_v); status("mu_f = " + number(v)); });
+    slider("mu_v", 0.0, 1.0, scenario_.floor.mu_v, [this](double v) { scenario_.floor.mu_v = v; sim_->world_mut().set_floor(scenario_.floor.mu_f, v); status("mu_v = " + number(v)); });
+    slider("rep. gain", 0.01, 5.0, scenario_.avoidance.gain, [this](double v) { scenario_.avoidance.gain = v; apply_agents(); status("repulsive gain = " + number(v)); });
+    slider("rep. range", 0.1, 3.1, scenario_.avoidance.influence, [this](double v) {
       scenario_.avoidance.influence = v;
       if (scenario_.sensing.sensor.range < v) {
         scenario_.sensing.sensor.range = v;
