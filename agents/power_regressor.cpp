@@ -15,8 +15,9 @@ void PowerRegressor::start(const Eigen::Vector2d& velocity, double power) {
 }
 
 void PowerRegressor::update(const Eigen::Vector2d& velocity, double power, double h) {
-  q_ = 0.5 * velocity.squaredNorm();
-  filter_.step(signals(velocity, power), h);
+  const double speed2 = velocity.squaredNorm();
+  q_ = 0.5 * speed2;
+  filter_.step(Eigen::Vector4d(velocity.x(), velocity.y(), speed2, power), h);
   if (initial_ != 0.0) initial_ *= filter_.step_decay();  // robots starting at rest skip this
 }
 

@@ -133,9 +133,11 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
   } else {
     const double h = m.dt;
     require(std::isfinite(h) && h > 0.0, "dt must be finite and > 0", h);
-    odometry_ += 0.5 * h * (v_prev_ + v);
+    if (!config_.task.route.empty()) {  // odometry serves only to follow goal lines
+      odometry_ += 0.5 * h * (v_prev_ + v);
+      follow_route();
+    }
     v_prev_ = v;
-    follow_route();
   }
 
   const Eigen::Vector2d s = v - target_velocity_;

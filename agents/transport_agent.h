@@ -47,7 +47,7 @@ class TransportAgent {
 
   /// The goal line being followed (route.size() once past the last).
   std::size_t segment() const { return segment_; }
-  /// Own odometry: the integral of own velocity since the start [m].
+  /// Own odometry: the integral of own velocity since the start [m] (kept with goal lines only).
   const Eigen::Vector2d& odometry() const { return odometry_; }
 
   /// Theta_i^ = [m_i^ kg, a_ifx^ N, a_ify^ N, a_iv^ N s/m].
