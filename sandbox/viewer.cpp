@@ -51,7 +51,8 @@ bool is_key(int key, std::initializer_list<int> codes) {
 
 class Viewer {
  public:
-  Viewer(const Scenario& s, const ViewOptions& o) : o_(o), scenario_(s), window_("carry view", {o.width, o.height}) {
+  Viewer(const Scenario& s, const ViewOptions& o)
+      : o_(o), scenario_(s), window_("carry view", {o.width, o.height}), time_scale_(o.time_scale) {
     if (scenario_.planner.enabled && scenario_.task.route.empty()) replan();
     restart();
     fit_camera();
@@ -367,21 +368,18 @@ class Viewer {
   ViewOptions o_;
   Scenario scenario_;  // the scenario with every edit so far
   video::Window window_;
+  double time_scale_;  // simulated seconds per wall second
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<SceneCapture> capture_;
   std::unique_ptr<video::Renderer> renderer_;
   std::unique_ptr<video::Mp4Writer> recorder_;
   cv::Mat frame_;
-  double time_scale_ = 10.0;
   bool paused_ = false, follow_ = false, charts_ = true, rays_ = true, help_ = false, add_box_ = false;
   int dragging_ = -1, recordings_ = 0;
   bool dragging_goal_ = false, moved_ = false;
   cv::Point press_, panning_from_;
   Eigen::Vector2d drag_from_ = Eigen::Vector2d::Zero(), mouse_world_ = Eigen::Vector2d::Zero();
   std::string status_ = "h: help";
-
- public:
-  void set_time_scale(double s) { time_scale_ = s; }
 };
 
 }  // namespace
@@ -393,7 +391,6 @@ int run_viewer(const Scenario& scenario, const ViewOptions& options) {
     return 1;
   }
   Viewer viewer(scenario, options);
-  viewer.set_time_scale(options.time_scale);
   return viewer.run();
 }
 
