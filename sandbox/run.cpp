@@ -104,6 +104,7 @@ RunResult run_scenario(const Scenario& unplanned, const RunOptions& options) {
     progress = std::make_unique<Progress>(scenario.simulation.duration, video ? video->total() : 0);
 
   const auto start = std::chrono::steady_clock::now();
+  long long since_row = 0;
   if (csv) csv->write(sim);
   if (video) video->observe(sim);
   if (figures) figures->observe(sim);
@@ -118,7 +119,10 @@ RunResult run_scenario(const Scenario& unplanned, const RunOptions& options) {
       result.info.diverged = true;
       break;
     }
-    if (csv && sim.steps() % rows_every == 0) csv->write(sim);
+    if (csv && ++since_row == rows_every) {
+      since_row = 0;
+      csv->write(sim);
+    }
     if (video) video->observe(sim);
     if (figures) figures->observe(sim);
     if (progress && sim.steps() % 256 == 0) progress->update(sim.world().time(), video ? video->frames() : 0);

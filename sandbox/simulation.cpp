@@ -56,7 +56,11 @@ void Simulation::control_tick() {
 }
 
 void Simulation::step() {
-  if (steps_ % control_every_ == 0) control_tick();
+  if (until_tick_ == 0) {  // a countdown: a 64-bit modulo each step costs more than it seems
+    control_tick();
+    until_tick_ = control_every_;
+  }
+  --until_tick_;
   world_.step();
   ++steps_;
   const GoalDef& goal = scenario().task.goal;

@@ -65,6 +65,7 @@ class Simulation {
   double angle0_ = 0.0;
   long long steps_ = 0, total_steps_ = 0;
   int control_every_ = 1;
+  int until_tick_ = 0;  // steps until the next control tick
   double control_period_ = 0.0;  // [s]
 };
 

@@ -50,10 +50,14 @@ void measure(const std::string& label, const Scenario& sc, double seconds) {
     Simulation sim(sc);
     SummaryRecorder rec;
     TelemetryCsv csv("/dev/null", sim.world().robot_count());
+    long long since_row = 0;
     for (long long k = 0; k < n; ++k) {
       sim.step();
       rec.observe(sim);
-      if (sim.steps() % rows_every == 0) csv.write(sim);
+      if (++since_row == rows_every) {  // as run_scenario does
+        since_row = 0;
+        csv.write(sim);
+      }
     }
   });
   // The bare world: the same bodies and joints, no friction (so no damping either),
