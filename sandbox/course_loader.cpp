@@ -182,15 +182,7 @@ CourseDef read_course(Section& top, const Scenario& s) {
   buf << in.rdbuf();
   auto origin = std::make_shared<Origin>();
   origin->file = path.string();
-  YAML::Node root;
-  try {
-    root = YAML::Load(buf.str());
-  } catch (const YAML::ParserException& e) {
-    std::ostringstream msg;
-    msg << path.string() << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": YAML syntax: " << e.msg;
-    throw InputError(msg.str());
-  }
-  return read_course_section(Section(origin, root, ""), s, path.string());
+  return read_course_section(Section(origin, load_yaml(buf.str(), path.string()), ""), s, path.string());
 }
 
 }  // namespace carry::sandbox

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
+#include "obstacles/random.h"
 
 namespace carry::sandbox {
 
@@ -38,14 +38,10 @@ std::vector<Eigen::Vector2d> even_placement(const Eigen::Vector2d& size, int n, 
 
 std::vector<Eigen::Vector2d> random_placement(const Eigen::Vector2d& size, int n,
                                               std::uint64_t seed) {
-  // mt19937_64's output is fixed by the standard; the mapping to [0, 1) is ours,
-  // so placements are the same with every standard library.
-  std::mt19937_64 rng(seed);
+  // The same placements with every standard library (obstacles/random.h).
+  obstacles::Rng rng(seed);
   std::vector<Eigen::Vector2d> pts;
-  for (int i = 0; i < n; ++i) {
-    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-    pts.push_back(perimeter_point(size, u * perimeter_length(size)));
-  }
+  for (int i = 0; i < n; ++i) pts.push_back(perimeter_point(size, obstacles::uniform01(rng) * perimeter_length(size)));
   return pts;
 }
 

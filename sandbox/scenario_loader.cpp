@@ -238,14 +238,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
                         const std::vector<std::string>& overrides) {
   auto origin = std::make_shared<Origin>();
   origin->file = name;
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    std::ostringstream msg;
-    msg << name << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": YAML syntax: " << e.msg;
-    throw InputError(msg.str());
-  }
+  YAML::Node root = load_yaml(text, name);
   if (root.IsDefined() && !root.IsNull() && !root.IsMap())
     origin->fail(root, "", "expected a map of sections at the top level");
   if (!root.IsDefined() || root.IsNull()) origin->fail(root, "", "the scenario is empty");

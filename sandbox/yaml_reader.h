@@ -91,6 +91,9 @@ class Section {
   std::set<std::string> known_;
 };
 
+/// Parses YAML text; a syntax error is an InputError "file:line:column: YAML syntax: ...".
+YAML::Node load_yaml(const std::string& text, const std::string& file);
+
 /// Applies "a.b.c=value" (value parsed as YAML) to `root`. Throws InputError
 /// for a malformed override. Returns the key path.
 std::string apply_override(YAML::Node& root, const std::string& assignment);
