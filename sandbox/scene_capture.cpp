@@ -107,6 +107,11 @@ FigureRecorder::FigureRecorder(const Scenario& sc, int samples, int snapshots) {
   data_.payload_size = sc.payload.size;
   data_.robot_radius = sc.robots.radius;
   data_.line_direction = Eigen::Vector2d(std::cos(sc.task.heading), std::sin(sc.task.heading));
+  for (const auto& o : sc.course.obstacles) {
+    data_.obstacles.push_back(obstacles::outline(o));
+    data_.obstacle_closed.push_back(obstacles::is_closed(o.shape));
+  }
+  data_.route = sc.task.route;
   data_.title = sc.name + " (" + agents::adaptation_name(sc.controller.gains.adaptation) +
                 ", N = " + std::to_string(sc.robots.attach.size()) + ")";
 }

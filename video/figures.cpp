@@ -65,12 +65,27 @@ cv::Mat snapshots(const FigureData& d) {
     cv::putText(img, l, {view.x - 10 - cv::getTextSize(l, kFont, 0.5, 1, &base).width, py + 6}, kFont, 0.5,
                 palette::kText, 1, cv::LINE_AA);
   }
-  cv::putText(img, "x [m]", {view.x + view.width / 2, img.rows - 18}, kFont, 0.55, palette::kText, 1, cv::LINE_AA);
-  cv::putText(img, "y [m]", {12, view.y + view.height / 2}, kFont, 0.55, palette::kText, 1, cv::LINE_AA);
+  cv::putText(img, "x [m]", {view.x + view.width / 2, view.y + view.height + 44}, kFont, 0.55, palette::kText, 1,
+              cv::LINE_AA);
+  cv::putText(img, "y [m]", {12, view.y - 8}, kFont, 0.55, palette::kText, 1, cv::LINE_AA);
 
-  const double reach = 2.0 * (whi - wlo).norm();
-  cv::line(img, ipt(cam.to_pixel(d.line_origin - reach * d.line_direction)),
-           ipt(cam.to_pixel(d.line_origin + reach * d.line_direction)), palette::kDesiredLine, 1, cv::LINE_AA);
+  for (std::size_t i = 0; i < d.obstacles.size(); ++i) {
+    std::vector<cv::Point> pts;
+    for (const auto& p : d.obstacles[i]) pts.push_back(ipt(cam.to_pixel(p)));
+    if (d.obstacle_closed[i] && pts.size() >= 3)
+      cv::fillPoly(img, std::vector<std::vector<cv::Point>>{pts}, palette::kObstacle, cv::LINE_AA);
+    else if (pts.size() >= 2)
+      cv::polylines(img, pts, false, palette::kObstacleEdge, 3, cv::LINE_AA);
+  }
+  if (d.route.size() >= 2) {
+    std::vector<cv::Point> pts;
+    for (const auto& p : d.route) pts.push_back(ipt(cam.to_pixel(p)));
+    cv::polylines(img, pts, false, palette::kRoute, 2, cv::LINE_AA);
+  } else {
+    const double reach = 2.0 * (whi - wlo).norm();
+    cv::line(img, ipt(cam.to_pixel(d.line_origin - reach * d.line_direction)),
+             ipt(cam.to_pixel(d.line_origin + reach * d.line_direction)), palette::kDesiredLine, 1, cv::LINE_AA);
+  }
   std::vector<cv::Point> trail;
   for (const auto& p : d.trail) trail.push_back(ipt(cam.to_pixel(p)));
   if (trail.size() >= 2) cv::polylines(img, trail, false, palette::kTrail, 2, cv::LINE_AA);
@@ -97,7 +112,7 @@ cv::Mat snapshots(const FigureData& d) {
     const int top = std::min({box[0].y, box[1].y, box[2].y, box[3].y});
     cv::putText(img, label, {c.x - 25, top - 8}, kFont, 0.5, palette::kText, 1, cv::LINE_AA);
   }
-  cv::putText(img, "green: desired line; blue: path of the centre of mass; robots in their colours", {view.x, view.y + view.height + 48},
+  cv::putText(img, "green: desired line (violet: planned goal lines); blue: path of the centre of mass; grey: obstacles", {view.x, img.rows - 8},
               kFont, 0.5, palette::kText, 1, cv::LINE_AA);
   return img;
 }

@@ -34,6 +34,9 @@ struct FigureData {
   std::vector<FigureSample> samples;
   std::vector<FigureSnapshot> snapshots;
   std::vector<Eigen::Vector2d> trail;  ///< centre of mass over the run
+  std::vector<std::vector<Eigen::Vector2d>> obstacles;  ///< outlines, world [m]
+  std::vector<bool> obstacle_closed;                    ///< per obstacle: polygon or line
+  std::vector<Eigen::Vector2d> route;                   ///< planned goal lines, if any
 };
 
 /// A map with a planned path, for plan.png.
