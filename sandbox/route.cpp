@@ -19,10 +19,7 @@ planning::PlanningProblem planning_problem(const Scenario& s) {
   p.footprint.angle = s.payload.angle;
   p.footprint.robots = s.robots.attach;
   p.footprint.robot_radius = s.robots.radius;
-  const double m = s.payload.mass + s.robots.mass * s.robots.attach.size();
-  Eigen::Vector2d c = Eigen::Vector2d::Zero();
-  for (const auto& a : s.robots.attach) c += s.robots.mass * a;
-  p.footprint.com_local = c / m;
+  p.footprint.com_local = system_com_local(s);
   p.footprint.clearance = s.planner.clearance;
   p.obstacles = s.course.obstacles;
   const double ca = std::cos(s.payload.angle), sa = std::sin(s.payload.angle);

@@ -125,6 +125,11 @@ struct Scenario {
   OutputsDef outputs;
 };
 
+/// m of eq. (2): payload and robots [kg].
+double system_mass(const Scenario& s);
+/// The system's centre of mass in the payload frame [m].
+Eigen::Vector2d system_com_local(const Scenario& s);
+
 /// The agent configuration that every robot of the scenario receives.
 agents::AgentConfig agent_config(const Scenario& s);
 

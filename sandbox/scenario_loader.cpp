@@ -261,6 +261,16 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   return parse_scenario(buf.str(), path, overrides);
 }
 
+double system_mass(const Scenario& s) {
+  return s.payload.mass + s.robots.mass * static_cast<double>(s.robots.attach.size());
+}
+
+Eigen::Vector2d system_com_local(const Scenario& s) {
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();  // the payload's own centre is the origin
+  for (const auto& a : s.robots.attach) c += s.robots.mass * a;
+  return c / system_mass(s);
+}
+
 agents::AgentConfig agent_config(const Scenario& s) {
   agents::AgentConfig c;
   c.gains = s.controller.gains;

@@ -74,8 +74,7 @@ video::SceneView SceneCapture::operator()(const Simulation& sim) const {
 }
 
 double typical_robot_force(const Scenario& sc) {
-  const double m = sc.payload.mass + sc.robots.mass * sc.robots.attach.size();
-  const double resistance = sc.floor.mu_f * m * sc.floor.g + sc.floor.mu_v * sc.task.v_des;
+  const double resistance = sc.floor.mu_f * system_mass(sc) * sc.floor.g + sc.floor.mu_v * sc.task.v_des;
   return std::max(resistance / sc.robots.attach.size(), 1e-3);
 }
 

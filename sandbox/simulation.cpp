@@ -10,9 +10,7 @@ Simulation::Simulation(const Scenario& scenario) : world_(scenario) {
   for (int i = 0; i < world_.robot_count(); ++i) agents_.emplace_back(config);
   rays_.resize(world_.robot_count());
   measurements_.resize(world_.robot_count());
-  if (scenario.sensing.enabled)
-    for (int i = 0; i < world_.robot_count(); ++i)  // each robot's noise from its own substream
-      sensors_.emplace_back(scenario.sensing.sensor, obstacles::substream(scenario.simulation.seed, 1000 + i));
+  set_sensing(scenario.sensing);
   heading_ = config.task.heading;
   normal_ = Eigen::Vector2d(-heading_.y(), heading_.x());
   com0_ = world_.com_position();

@@ -23,7 +23,6 @@ class SummaryRecorder {
   /// All metrics, computed from the state now and what was observed.
   JsonObject to_json(const Simulation& sim, const RunInfo& info) const;
 
-  double max_drift() const { return max_drift_; }
   double max_attachment_error() const { return max_attachment_error_; }
   /// The earliest time from which |‖v‖ - v_des| stayed within 5 % of v_des; < 0 if never.
   double settle_time(const Simulation& sim) const;

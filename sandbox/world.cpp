@@ -45,10 +45,8 @@ World::World(const Scenario& scenario)
 
   // System mass, centre of mass (payload frame) and inertia J about it, eq. (2).
   const double robot_inertia = 0.5 * r.mass * r.radius * r.radius;  // a disc; Box2D needs > 0
-  mass_ = p.mass + n * r.mass;
-  com_local_.setZero();
-  for (const auto& a : r.attach) com_local_ += r.mass * a;
-  com_local_ /= mass_;
+  mass_ = system_mass(scenario_);
+  com_local_ = system_com_local(scenario_);
   inertia_ = p.inertia + p.mass * com_local_.squaredNorm();
   for (const auto& a : r.attach) inertia_ += robot_inertia + r.mass * (a - com_local_).squaredNorm();
 
