@@ -20,16 +20,11 @@ using namespace carry::sandbox;
 
 namespace {
 
-// Best of three timings of `steps` calls, in steps per second.
-double rate(long long steps, const std::function<void(long long)>& run) {
-  double best = 0.0;
-  for (int rep = 0; rep < 3; ++rep) {
-    const auto t0 = std::chrono::steady_clock::now();
-    run(steps);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    best = std::max(best, steps / s);
-  }
-  return best;
+// Seconds taken by one call of run(steps).
+double seconds_for(long long steps, const std::function<void(long long)>& run) {
+  const auto t0 = std::chrono::steady_clock::now();
+  run(steps);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void measure(const std::string& label, const Scenario& sc, double seconds) {
@@ -46,7 +41,8 @@ void measure(const std::string& label, const Scenario& sc, double seconds) {
     steps = std::max(1000LL, static_cast<long long>(seconds / s * steps));
   }
 
-  const double full = rate(steps, [&](long long n) {
+  double final_angle = 0.0;  // of the controlled payload, at the end of a full run
+  auto full_loop = [&](long long n) {
     Simulation sim(sc);
     SummaryRecorder rec;
     TelemetryCsv csv("/dev/null", sim.world().robot_count());
@@ -59,25 +55,41 @@ void measure(const std::string& label, const Scenario& sc, double seconds) {
         csv.write(sim);
       }
     }
-  });
+    final_angle = sim.world().payload_angle();
+  };
+  seconds_for(steps, full_loop);  // sets final_angle for the bare world below
+
   // The bare world: the same bodies and joints, no friction (so no damping either),
   // sliding at v_des along the heading as the controlled team does, so that Box2D
-  // does the same broadphase work for moving bodies in both measurements.
+  // does the same broadphase work for moving bodies in both measurements, and
+  // turned to the angle the controlled payload settles at. The angle matters:
+  // Box2D takes sin and cos of every body's angle each step, and libm answers
+  // |angle| < 2^-12 rad without its polynomial, so a bare world at exactly 0 rad
+  // steps about 7 % faster than the same world at paper_n6's -5.9 mrad.
   Scenario bare_sc = sc;
   bare_sc.floor.mu_f = 0.0;
   bare_sc.floor.mu_v = 0.0;
+  bare_sc.payload.angle = final_angle;
   bare_sc.payload.velocity = sc.task.v_des * Eigen::Vector2d(std::cos(sc.task.heading), std::sin(sc.task.heading));
-  const double bare = rate(steps, [&](long long n) {
+  auto bare_loop = [&](long long n) {
     World w(bare_sc);  // Step() alone: no controllers, friction or telemetry
     for (long long k = 0; k < n; ++k)
       w.box2d().Step(static_cast<float>(dt), sc.simulation.velocity_iterations,
                      sc.simulation.position_iterations);
-  });
+  };
+
+  // Interleaved, best of five each, so that a slow spell of the machine hits both.
+  double full_s = INFINITY, bare_s = INFINITY;
+  for (int rep = 0; rep < 5; ++rep) {
+    full_s = std::min(full_s, seconds_for(steps, full_loop));
+    bare_s = std::min(bare_s, seconds_for(steps, bare_loop));
+  }
+  const double full = steps / full_s, bare = steps / bare_s;
   const double wall_for_300s = 300.0 / dt / full;
   std::printf("%-28s %6zu robots  full %10.0f steps/s  bare Box2D %10.0f steps/s  overhead %5.1f %%"
-              "  300 s simulated in %.3f s wall (%.0fx real time)\n",
+              "  300 s simulated in %.3f s wall (%.0fx real time)  [bare world at %.1f mrad]\n",
               label.c_str(), sc.robots.attach.size(), full, bare, 100.0 * (bare / full - 1.0),
-              wall_for_300s, 300.0 / wall_for_300s);
+              wall_for_300s, 300.0 / wall_for_300s, 1e3 * final_angle);
 }
 
 }  // namespace
