@@ -66,7 +66,7 @@ video::SceneView SceneCapture::operator()(const Simulation& sim) const {
   v.line_direction = sim.heading();
   v.v_des = sc.task.v_des;
   v.controller = agents::adaptation_name(sc.controller.gains.adaptation);
-  const TrackingErrors e = sim.tracking();
+  const TrackingErrors e = sim.path_tracking();  // eq. (6), per goal line with a plan
   v.sigma = e.sigma;
   v.s = e.s;
   v.rotation = w.payload_angle() - sim.initial_angle();
@@ -122,7 +122,7 @@ void FigureRecorder::observe(const Simulation& sim) {
   if (k % sample_every_ == 0 || sim.finished()) {
     video::FigureSample s;
     s.t = w.time();
-    const TrackingErrors e = sim.tracking();
+    const TrackingErrors e = sim.path_tracking();  // eq. (6), per goal line with a plan
     s.sigma = e.sigma;
     s.s = e.s;
     s.rotation = w.payload_angle() - sim.initial_angle();

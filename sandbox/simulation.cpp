@@ -1,5 +1,6 @@
 #include "sandbox/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace carry::sandbox {
@@ -20,6 +21,17 @@ Simulation::Simulation(const Scenario& scenario) : world_(scenario) {
     control_every_ = static_cast<int>(
         std::llround(scenario.controller.control_dt / scenario.simulation.dt));
   control_period_ = control_every_ * scenario.simulation.dt;
+  // The goal lines' corners, skipping degenerate segments as agent_config() does.
+  const auto& lines = config.task.route;
+  if (!lines.empty()) {
+    Eigen::Vector2d corner = scenario.task.route.front();
+    for (const auto& line : lines) {
+      line_start_.push_back(corner);
+      line_arc_.push_back(route_length_);
+      corner += line.length * line.heading;
+      route_length_ += line.length;
+    }
+  }
 }
 
 void Simulation::set_agent_config(const agents::AgentConfig& config) {
@@ -73,6 +85,21 @@ TrackingErrors Simulation::tracking() const {
   TrackingErrors e;
   e.sigma = {dx.dot(heading_) - vd * world_.time(), dx.dot(normal_)};
   e.s = {v.dot(heading_) - vd, v.dot(normal_)};
+  return e;
+}
+
+TrackingErrors Simulation::path_tracking() const {
+  if (line_start_.empty()) return tracking();
+  const auto& lines = agents_.front().config().task.route;
+  const std::size_t seg = agents_.front().segment();
+  const std::size_t k = std::min(seg, lines.size() - 1);
+  const Eigen::Vector2d d = lines[k].heading, n(-d.y(), d.x());
+  const Eigen::Vector2d dx = world_.com_position() - line_start_[k];
+  const Eigen::Vector2d v = world_.com_velocity();
+  const double vd = seg < lines.size() ? scenario().task.v_des : 0.0;
+  TrackingErrors e;
+  e.sigma = {line_arc_[k] + dx.dot(d) - std::min(scenario().task.v_des * world_.time(), route_length_), dx.dot(n)};
+  e.s = {v.dot(d) - vd, v.dot(n)};
   return e;
 }
 

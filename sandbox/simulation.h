@@ -41,6 +41,13 @@ class Simulation {
   const std::vector<agents::TransportAgent>& agents() const { return agents_; }
   const Scenario& scenario() const { return world_.scenario(); }
   TrackingErrors tracking() const;
+  /// With a planned route, eq. (6) per goal line: the errors in the frame of the line
+  /// robot 1 follows now (d_k along it, n_k to its left): sigma = [arc length of the
+  /// plan's progress - min(v_des t, plan length), (x_o - corner_k).n_k] and
+  /// s = [x_o'.d_k - v_des_k, x_o'.n_k], v_des_k = 0 past the last line (then the last
+  /// line's frame). Equals tracking() for a one-line route from the start along the
+  /// heading. Without a route, tracking().
+  TrackingErrors path_tracking() const;
   const Eigen::Vector2d& heading() const { return heading_; }
 
   /// Interactive changes (the window): every agent gets `config` (its state carries
@@ -60,6 +67,9 @@ class Simulation {
   std::vector<obstacles::RangeSensor> sensors_;           // one per robot, when sensing
   std::vector<std::vector<obstacles::RangeRay>> rays_;    // each robot's latest rays
   std::vector<agents::Measurement> measurements_;         // reused each tick
+  std::vector<Eigen::Vector2d> line_start_;  // each goal line's corner, in the world
+  std::vector<double> line_arc_;             // the plan's arc length at each corner [m]
+  double route_length_ = 0.0;                // [m]
   double goal_time_ = -1.0;
   Eigen::Vector2d heading_, normal_, com0_;
   double angle0_ = 0.0;

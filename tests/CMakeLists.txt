@@ -14,6 +14,7 @@ add_executable(carry_tests
   sandbox/test_courses.cpp
   sandbox/test_floor_friction.cpp
   sandbox/test_paper_behaviour.cpp
+  sandbox/test_path_tracking.cpp
   sandbox/test_perimeter.cpp
   sandbox/test_scenario_loader.cpp
   sandbox/test_world.cpp

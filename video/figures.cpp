@@ -134,14 +134,18 @@ cv::Mat timeseries(const FigureData& d) {
   spec.x_label = "t [s]";
   const int w = (img.cols - 60) / 2, h = (img.rows - 70) / 2;
   auto cell = [&](int i, int j) { return cv::Rect(20 + j * (w + 20), 55 + i * (h + 5), w, h); };
-  spec.title = "sigma [m]";
+  // With a planned route the samples are in the frame of the active goal line.
+  const bool per_line = d.route.size() >= 2;
+  spec.title = per_line ? "sigma, goal line frame [m]" : "sigma [m]";
   draw_plot(img, cell(0, 0), spec,
-            {{"sigma_x", palette::kSeriesX, t, column(d, [](const FigureSample& s) { return s.sigma.x(); }), 2},
-             {"sigma_y = drift", palette::kSeriesY, t, column(d, [](const FigureSample& s) { return s.sigma.y(); }), 2}});
-  spec.title = "velocity error [m/s]";
+            {{per_line ? "along (lag)" : "sigma_x", palette::kSeriesX, t,
+              column(d, [](const FigureSample& s) { return s.sigma.x(); }), 2},
+             {per_line ? "across" : "sigma_y = drift", palette::kSeriesY, t,
+              column(d, [](const FigureSample& s) { return s.sigma.y(); }), 2}});
+  spec.title = per_line ? "velocity error, goal line frame [m/s]" : "velocity error [m/s]";
   draw_plot(img, cell(0, 1), spec,
-            {{"s_x", palette::kSeriesX, t, column(d, [](const FigureSample& s) { return s.s.x(); }), 2},
-             {"s_y", palette::kSeriesY, t, column(d, [](const FigureSample& s) { return s.s.y(); }), 2}});
+            {{per_line ? "along" : "s_x", palette::kSeriesX, t, column(d, [](const FigureSample& s) { return s.s.x(); }), 2},
+             {per_line ? "across" : "s_y", palette::kSeriesY, t, column(d, [](const FigureSample& s) { return s.s.y(); }), 2}});
   spec.title = "payload rotation theta [deg]";
   draw_plot(img, cell(1, 0), spec,
             {{"", palette::kText, t, column(d, [](const FigureSample& s) { return s.rotation * 180.0 / kPi; }), 2}});

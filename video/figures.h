@@ -11,6 +11,7 @@ namespace carry::video {
 
 struct FigureSample {
   double t = 0.0;
+  /// Eq. (6); with a planned route, in the frame of the active goal line.
   Eigen::Vector2d sigma = Eigen::Vector2d::Zero(), s = Eigen::Vector2d::Zero();
   double rotation = 0.0, omega = 0.0;
   /// Per robot a_if^ - a_if [N], with a_if = mu_f m g e_v / N (equal shares, world frame).

@@ -70,6 +70,7 @@ void Renderer::set_charts(bool charts) {
 void Renderer::record(const SceneView& sc) {
   trail_.push_back(sc.com);
   t_.push_back(sc.t);
+  goal_line_frame_ = sc.route.size() >= 2;
   sx_.push_back(sc.sigma.x());
   sy_.push_back(sc.sigma.y());
   vx_.push_back(sc.s.x());
@@ -260,10 +261,14 @@ void Renderer::draw_charts(cv::Mat& img, const cv::Rect& area) const {
   spec.x_max = duration_;
   spec.font_scale = 0.4;
 
-  spec.title = "sigma [m]";
-  draw_plot(img, cell(0), spec, {{"x", palette::kSeriesX, t_, sx_}, {"y (drift)", palette::kSeriesY, t_, sy_}});
-  spec.title = "s [m/s]";
-  draw_plot(img, cell(1), spec, {{"x", palette::kSeriesX, t_, vx_}, {"y", palette::kSeriesY, t_, vy_}});
+  spec.title = goal_line_frame_ ? "sigma, goal line frame [m]" : "sigma [m]";
+  draw_plot(img, cell(0), spec,
+            {{goal_line_frame_ ? "along" : "x", palette::kSeriesX, t_, sx_},
+             {goal_line_frame_ ? "across" : "y (drift)", palette::kSeriesY, t_, sy_}});
+  spec.title = goal_line_frame_ ? "s, goal line frame [m/s]" : "s [m/s]";
+  draw_plot(img, cell(1), spec,
+            {{goal_line_frame_ ? "along" : "x", palette::kSeriesX, t_, vx_},
+             {goal_line_frame_ ? "across" : "y", palette::kSeriesY, t_, vy_}});
   spec.title = "theta [deg]";
   draw_plot(img, cell(2), spec, {{"", palette::kText, t_, theta_deg_}});
   spec.title = "omega [rad/s]";

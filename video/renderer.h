@@ -56,6 +56,7 @@ class Renderer {
   // History, one entry per drawn frame.
   std::vector<Eigen::Vector2d> trail_;
   std::vector<double> t_, sx_, sy_, vx_, vy_, theta_deg_, omega_, total_error_;
+  bool goal_line_frame_ = false;  // sigma and s are per goal line (a planned route)
   std::vector<std::vector<double>> robot_error_;  // per robot: |a_if^ - a_if| [N]
 };
 

@@ -50,7 +50,8 @@ struct SceneView {
   double v_des = 0.1;
   std::string controller;  ///< e.g. "composite"
 
-  // Eq. (6) in the task frame, and the rotation theta - theta(0).
+  // Eq. (6) in the task frame (with a route: in the frame of the active goal line,
+  // Simulation::path_tracking), and the rotation theta - theta(0).
   Eigen::Vector2d sigma = Eigen::Vector2d::Zero();  ///< [m]
   Eigen::Vector2d s = Eigen::Vector2d::Zero();      ///< [m/s]
   double rotation = 0.0;                            ///< [rad]
