@@ -7,6 +7,8 @@
 #include <opencv2/core.hpp>
 
 #include <atomic>
+#include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <csignal>
 #include <filesystem>
@@ -44,6 +46,26 @@ cv::Size parse_size(const std::string& text) {
   return {w, h};
 }
 
+// CLI11's PositiveNumber names the range up to DBL_MAX in its message; say it plainly.
+const CLI::Validator kPositive(
+    [](std::string& text) {
+      double v = 0.0;
+      char extra = 0;
+      if (std::sscanf(text.c_str(), "%lf%c", &v, &extra) != 1 || !(v > 0.0) || !std::isfinite(v))
+        return "must be a number > 0, got " + text;
+      return std::string();
+    },
+    "POSITIVE");
+
+// The writer makes H.264 in an MP4 container; another extension would make FFmpeg
+// pick another container, which browsers and slides do not play.
+void require_mp4(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".mp4")
+    throw carry::sandbox::InputError("--video " + path + ": the video is an H.264 MP4; give a file name ending in .mp4");
+}
+
 std::string default_out_dir(const std::string& scenario) {
   return (std::filesystem::path("out") / std::filesystem::path(scenario).stem()).string();
 }
@@ -73,11 +95,11 @@ int main(int argc, char** argv) {
   std::string video_path, size_text = "1280x720";
   double fps = 30.0, speed = 10.0;
   bool follow = false, no_charts = false, figures = false;
-  run->add_option("--video", video_path, "Also write an annotated H.264 MP4 to this file");
+  run->add_option("--video", video_path, "Also write an annotated H.264 MP4 to this file (name ending in .mp4)");
   run->add_option("--fps", fps, "Video frames per second")->default_val(30.0)->check(CLI::Range(0.1, 240.0));
   run->add_option("--size", size_text, "Video frame size WIDTHxHEIGHT")->default_val("1280x720");
   run->add_option("--speed", speed, "Simulated seconds per second of video")
-      ->default_val(10.0)->check(CLI::PositiveNumber);
+      ->default_val(10.0)->check(kPositive);
   run->add_flag("--follow", follow, "Video camera follows the payload instead of framing the whole run");
   run->add_flag("--no-charts", no_charts, "Video without the strip charts");
   run->add_flag("--figures", figures,
@@ -102,12 +124,12 @@ int main(int argc, char** argv) {
   std::string view_size = "1280x720", view_center;
   view->add_option("--size", view_size, "Window frame size WIDTHxHEIGHT")->default_val("1280x720");
   view->add_option("--speed", view_options.time_scale, "Simulated seconds per wall-clock second at the start")
-      ->default_val(10.0)->check(CLI::PositiveNumber);
+      ->default_val(10.0)->check(kPositive);
   view->add_option("--save", view_options.save_path, "Where 's' saves the edited scenario (default NAME_edited.yaml)");
   view->add_option("--record", view_options.record_prefix, "Prefix of the MP4s 'm' records (default NAME_view)");
   view->add_option("--center", view_center, "Camera centre X,Y in metres at the start (default: fit the course)");
   view->add_option("--scale", view_options.scale, "Camera pixels per metre at the start (default: fit the course)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   view->add_option("--quit-after", view_options.quit_after, "Close after this many wall seconds (for benchmarks)")
       ->check(CLI::NonNegativeNumber);
   view->add_flag("--report-fps", view_options.report_fps, "Print the frames per second drawn on exit");
@@ -117,6 +139,19 @@ int main(int argc, char** argv) {
   validate->add_option("--set", overrides, "Override a scenario value before checking (repeatable)")
       ->allow_extra_args(false);
 
+  // "carry bogus" would otherwise read "A subcommand is required".
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "error: unknown command '" << argv[1] << "' (commands: " << names << "; see carry --help)\n";
+      return kBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -166,6 +201,7 @@ int main(int argc, char** argv) {
     } else {
       options.figures = figures;
       if (!video_path.empty()) {
+        require_mp4(video_path);
         VideoOptions v;
         v.path = video_path;
         v.fps = fps;

@@ -71,7 +71,9 @@ TEST_CASE("sandbox: the command line reports usage errors with exit code 2", "[s
   CHECK(run_carry("--help").exit_code == 0);
   CHECK(run_carry("run --help").exit_code == 0);
   CHECK(run_carry("").exit_code == 2);
-  CHECK(run_carry("fly").exit_code == 2);
+  const auto fly = run_carry("fly");
+  CHECK(fly.exit_code == 2);
+  CHECK(fly.output.find("unknown command 'fly'") != std::string::npos);
   CHECK(run_carry("run").exit_code == 2);
   CHECK(run_carry("run " + good + " --bogus").exit_code == 2);
   const auto missing = run_carry("validate /nonexistent/x.yaml");
@@ -81,6 +83,14 @@ TEST_CASE("sandbox: the command line reports usage errors with exit code 2", "[s
   CHECK(set.exit_code == 2);
   CHECK(set.output.find("--set simulation.dt") != std::string::npos);
   CHECK(run_carry("validate " + good).exit_code == 0);
+  const auto speed = run_carry("run " + good + " --speed -1");
+  CHECK(speed.exit_code == 2);
+  CHECK(speed.output.find("--speed: must be a number > 0, got -1") != std::string::npos);
+  const std::string dir = temp_dir("cli_avi");
+  const auto avi = run_carry("run " + good + " --out '" + dir + "' --video '" + dir + "/x.avi'");
+  CHECK(avi.exit_code == 2);
+  CHECK(avi.output.find("ending in .mp4") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir + "/telemetry.csv"));  // refused before running
 }
 
 TEST_CASE("sandbox: an unwritable output folder is a runtime failure, not a crash", "[sandbox][cli]") {
