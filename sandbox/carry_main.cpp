@@ -19,6 +19,7 @@
 #include "sandbox/run.h"
 #include "sandbox/viewer.h"
 #include "sandbox/scenario_loader.h"
+#include "sandbox/summary.h"
 #include "sandbox/version.h"
 
 namespace {
@@ -221,6 +222,14 @@ int main(int argc, char** argv) {
     if (!r.video_path.empty())
       std::cerr << "wrote " << r.video_path << " (" << r.video_frames << " frames)\n";
     for (const auto& f : r.figure_paths) std::cerr << "wrote " << f << "\n";
+    if (r.info.welds_failed) {
+      std::cerr << "error: the welds came apart at t = " << r.info.stopped_at << " s (a robot more than "
+                << kWeldFailure << " m from its attachment point): Box2D's solver did not hold "
+                << scenario.robots.attach.size() << " welded robots with " << scenario.simulation.velocity_iterations
+                << " velocity iterations; set simulation.attachment: rigid (exact for a rigid team), or raise "
+                   "simulation.velocity_iterations (16 holds 200 robots on the paper's payload)\n";
+      return kRuntimeFailure;
+    }
     if (r.info.diverged) {
       std::cerr << "error: the simulation diverged (non-finite state) at t = " << r.info.stopped_at
                 << " s; reduce simulation.dt or the gains\n";

@@ -119,6 +119,10 @@ RunResult run_scenario(const Scenario& unplanned, const RunOptions& options) {
       result.info.diverged = true;
       break;
     }
+    if (summary.max_attachment_error() > kWeldFailure) {
+      result.info.welds_failed = true;
+      break;
+    }
     if (csv && ++since_row == rows_every) {
       since_row = 0;
       csv->write(sim);
@@ -144,7 +148,7 @@ RunResult run_scenario(const Scenario& unplanned, const RunOptions& options) {
     result.summary_path = (fs::path(options.out_dir) / scenario.outputs.summary).string();
     write_file_atomically(result.summary_path, result.summary_json);
   }
-  if (figures && !result.info.diverged)
+  if (figures && !result.info.diverged && !result.info.welds_failed)
     result.figure_paths = video::write_figures(figures->data(), options.out_dir);
   return result;
 }

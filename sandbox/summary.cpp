@@ -73,8 +73,8 @@ JsonObject SummaryRecorder::to_json(const Simulation& sim, const RunInfo& info) 
   j.add("controller", agents::adaptation_name(sc.controller.gains.adaptation));
   j.add("robots", w.robot_count());
   j.add("simulated_time", w.time()).add("steps", sim.steps()).add("dt", w.dt());
-  j.add("completed", sim.finished() && !info.interrupted && !info.diverged);
-  j.add("interrupted", info.interrupted).add("diverged", info.diverged);
+  j.add("completed", sim.finished() && !info.interrupted && !info.diverged && !info.welds_failed);
+  j.add("interrupted", info.interrupted).add("diverged", info.diverged).add("welds_failed", info.welds_failed);
   j.add("final_drift", e.sigma.y()).add("max_drift", max_drift_);
   j.add("final_sigma_x", e.sigma.x());
   j.add("total_rotation", w.payload_angle() - sim.initial_angle());

@@ -12,9 +12,15 @@ namespace carry::sandbox {
 struct RunInfo {
   bool interrupted = false;  ///< stopped early by a signal
   bool diverged = false;     ///< stopped early: the state became non-finite
+  bool welds_failed = false; ///< stopped early: a robot left its attachment point (kWeldFailure)
   double wall_seconds = 0.0;
   double stopped_at = 0.0;   ///< simulated time at the end [s]
 };
+
+/// A welded robot this far from its attachment point [m] means Box2D's solver has
+/// failed (too few velocity iterations for the number of welds): the run stops.
+/// Healthy runs flex by microns, 1e-5 m even through obstacle contacts.
+constexpr double kWeldFailure = 0.01;
 
 class SummaryRecorder {
  public:

@@ -100,3 +100,22 @@ TEST_CASE("sandbox: an unwritable output folder is a runtime failure, not a cras
   CHECK(r.exit_code == 1);
   CHECK(r.output.find("error: ") != std::string::npos);
 }
+
+TEST_CASE("sandbox: welds that come apart stop the run with a clear error", "[sandbox][cli]") {
+  // 200 welded robots on the paper's 1 kg payload are more than Box2D's solver holds
+  // with 8 velocity iterations: the welds tear within a few dozen steps.
+  const std::string good = "'" + source_path("assets/scenarios/paper_n3.yaml") + "'";
+  const std::string team = " --set 'robots={count: 200, placement: even}' --set simulation.duration=2";
+  const std::string dir = temp_dir("weld_failure");
+  const auto torn = run_carry("run " + good + team + " --out '" + dir + "'");
+  CHECK(torn.signal == 0);
+  CHECK(torn.exit_code == 1);
+  CHECK(torn.output.find("the welds came apart") != std::string::npos);
+  CHECK(torn.output.find("simulation.attachment: rigid") != std::string::npos);
+  const std::string summary = carry::test::read_text(dir + "/summary.json");
+  CHECK(summary.find("\"welds_failed\": true") != std::string::npos);
+  CHECK(summary.find("\"completed\": false") != std::string::npos);
+  // Either remedy the message names holds the same team.
+  CHECK(run_carry("run " + good + team + " --out '" + dir + "' --set simulation.attachment=rigid").exit_code == 0);
+  CHECK(run_carry("run " + good + team + " --out '" + dir + "' --set simulation.velocity_iterations=16").exit_code == 0);
+}
