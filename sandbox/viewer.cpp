@@ -15,6 +15,7 @@
 #include "sandbox/scenario_writer.h"
 #include "sandbox/scene_capture.h"
 #include "sandbox/simulation.h"
+#include "sandbox/summary.h"
 #include "video/mp4_writer.h"
 #include "video/palette.h"
 #include "video/renderer.h"
@@ -71,7 +72,7 @@ class Viewer {
       const auto now = clock::now();
       const double wall = std::min(0.1, std::chrono::duration<double>(now - last).count());
       last = now;
-      if (!paused_) advance(wall * time_scale_);
+      if (!paused_ && frames > 0) advance(wall * time_scale_);  // the first frame shows t = 0
       if (sim_->finished()) paused_ = true;
       draw();
       window_.show(frame_);
@@ -91,6 +92,7 @@ class Viewer {
   // --- the run -------------------------------------------------------------
   void restart() {
     sim_ = std::make_unique<Simulation>(scenario_);
+    broken_ = false;
     capture_ = std::make_unique<SceneCapture>(scenario_);
     video::RenderOptions r;
     r.size = {o_.width, o_.height};
@@ -106,8 +108,22 @@ class Viewer {
   }
 
   void advance(double seconds) {
+    if (broken_) return;  // nothing sensible to step until a reset
     const long long steps = std::llround(seconds / scenario_.simulation.dt);
-    for (long long k = 0; k < steps && !sim_->finished(); ++k) sim_->step();
+    const World& w = sim_->world();
+    for (long long k = 0; k < steps && !sim_->finished(); ++k) {
+      sim_->step();
+      // As carry run stops; checked every step so that the last frame drawn is finite.
+      if (!w.com_velocity().allFinite() || !std::isfinite(w.payload_angle()) ||
+          w.max_attachment_error() > kWeldFailure) {
+        broken_ = true;
+        break;
+      }
+    }
+    if (broken_) {
+      paused_ = true;
+      status("broke down at t = " + number(w.time()) + " s (gains? torn welds?): r resets");
+    }
   }
 
   void fit_camera() {
@@ -325,7 +341,7 @@ class Viewer {
   }
   void status(const std::string& s) { status_ = s; }
 
-  void draw() {
+  void draw_world() {
     video::SceneView scene = (*capture_)(*sim_);
     scene.draw_rays = rays_;
     renderer_->draw(scene, frame_);
@@ -342,6 +358,12 @@ class Viewer {
                  video::palette::kDesiredLine, 2, cv::LINE_AA);
       cv::drawMarker(world, g, video::palette::kDesiredLine, cv::MARKER_CROSS, 14, 2);
     }
+  }
+
+  void draw() {
+    const video::Camera& cam = renderer_->camera();
+    const cv::Rect v = cam.viewport();
+    if (!broken_ || frame_.empty()) draw_world();  // a broken state is not drawn: the last frame stays
     const std::string line = std::string(paused_ ? "PAUSED" : "running") + "  x" + number(time_scale_) +
                              "  repulsive " + (scenario_.avoidance.enabled ? "on" : "off") + "  click adds " +
                              (add_box_ ? "box" : "circle") + "  |  " + status_ + "   (h: help)";
@@ -349,7 +371,8 @@ class Viewer {
                   cv::FILLED);
     cv::line(frame_, {v.x, v.y + v.height - kStatusHeight}, {v.x + v.width, v.y + v.height - kStatusHeight},
              cv::Scalar(200, 200, 200), 1);
-    cv::putText(frame_, line, {v.x + 8, v.y + v.height - 8}, kFont, 0.45, video::palette::kText, 1, cv::LINE_AA);
+    cv::Mat world_view = frame_(v);  // a long line is clipped at the charts, not drawn over them
+    cv::putText(world_view, line, {8, v.height - 8}, kFont, 0.45, video::palette::kText, 1, cv::LINE_AA);
     if (help_) {  // two columns of key and action
       const int rows = (int(kHelp.size()) + 1) / 2, col = (v.width - 60) / 2;
       const cv::Rect box(v.x + 30, v.y + 120, v.width - 60, 36 + 20 * rows);
@@ -374,6 +397,7 @@ class Viewer {
   std::unique_ptr<video::Renderer> renderer_;
   std::unique_ptr<video::Mp4Writer> recorder_;
   cv::Mat frame_;
+  bool broken_ = false;  // diverged or welds torn: stepping stops until a reset
   bool paused_ = false, follow_ = false, charts_ = true, rays_ = true, help_ = false, add_box_ = false;
   int dragging_ = -1, recordings_ = 0;
   bool dragging_goal_ = false, moved_ = false;
