@@ -14,9 +14,9 @@
 namespace carry::sandbox {
 
 /// Errors of the system's centre of mass in the task frame (x along the target
-/// heading d, y to its left), eq. (6): s = [x_o'.d - v_des, x_o'.n], sigma = int s,
-/// computed exactly from the displacement: sigma = [(x_o - x_o(0)).d - v_des t,
-/// (x_o - x_o(0)).n]; sigma_y is the drift from the desired line.
+/// heading d, y to its left), eq. (6): s = [x_o'.d - v_des, x_o'.n], sigma = int s;
+/// sigma_y is the drift from the desired line. x_o is World::integrated_com(), free
+/// of Box2D's float round-off.
 struct TrackingErrors {
   Eigen::Vector2d sigma = Eigen::Vector2d::Zero();  ///< [m]
   Eigen::Vector2d s = Eigen::Vector2d::Zero();      ///< [m/s]
@@ -43,7 +43,8 @@ class Simulation {
   TrackingErrors tracking() const;
   /// With a planned route, eq. (6) per goal line: the errors in the frame of the line
   /// robot 1 follows now (d_k along it, n_k to its left): sigma = [arc length of the
-  /// plan's progress - min(v_des t, plan length), (x_o - corner_k).n_k] and
+  /// plan's progress - min(v_des t, plan length), (x_o - corner_k).n_k] (x_o from
+  /// World::integrated_com()) and
   /// s = [x_o'.d_k - v_des_k, x_o'.n_k], v_des_k = 0 past the last line (then the last
   /// line's frame). Equals tracking() for a one-line route from the start along the
   /// heading. Without a route, tracking().

@@ -90,6 +90,8 @@ World::World(const Scenario& scenario)
   set_motion(payload_);
   for (b2Body* b : robots_) set_motion(b);
   update_com();
+  integrated_com_ = com_position_;
+  integrated_angle_ = payload_->GetAngle();
   build_obstacles();
 }
 
@@ -334,6 +336,8 @@ void World::step() {
                scenario_.simulation.position_iterations);
   time_ = static_cast<double>(++steps_) * dt_;  // no round-off drift over long runs
   update_com();
+  integrated_com_ += dt_ * com_velocity_;  // the velocities Box2D has just moved the bodies with
+  integrated_angle_ += dt_ * payload_->GetAngularVelocity();
 }
 
 }  // namespace carry::sandbox

@@ -42,9 +42,18 @@ class World {
   double total_mass() const { return mass_; }
   /// J, about the system's centre of mass.
   double total_inertia() const { return inertia_; }
-  /// The system's centre of mass and its velocity, as of the last step.
+  /// The system's centre of mass and its velocity, as of the last step, from
+  /// Box2D's bodies: what is drawn, sensed and collided.
   const Eigen::Vector2d& com_position() const { return com_position_; }
   const Eigen::Vector2d& com_velocity() const { return com_velocity_; }
+  /// The centre of mass and the payload angle integrated in double from Box2D's own
+  /// velocities, as Box2D integrates them (x += h v after each step), for the metrics.
+  /// Box2D keeps positions and angles in float, and its increments h v round off
+  /// against them: paper_n6's centre of mass ends 3 cm (0.1 % of its 30 m) from the
+  /// integral of its velocity, ten times its drift, and paper_n3's angle stops turning
+  /// once h w falls below half an ulp (w < 1.5e-5 rad/s), 3.5 mrad short after 300 s.
+  const Eigen::Vector2d& integrated_com() const { return integrated_com_; }
+  double integrated_angle() const { return integrated_angle_; }
   Eigen::Vector2d payload_position() const;
   double payload_angle() const;
   double payload_angular_velocity() const;
@@ -104,6 +113,8 @@ class World {
   double coulomb_limit_ = 0.0, moment_limit_ = 0.0;
   Eigen::Vector2d coulomb_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d com_position_ = Eigen::Vector2d::Zero(), com_velocity_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d integrated_com_ = Eigen::Vector2d::Zero();
+  double integrated_angle_ = 0.0;
   double dt_ = 0.0, time_ = 0.0;
   long long steps_ = 0;
 };

@@ -42,7 +42,7 @@ Outcome simulate(const std::string& name, const std::vector<std::string>& overri
   o.velocity = sim.world().com_velocity();
   o.sigma = sim.tracking().sigma;
   o.omega = sim.world().payload_angular_velocity();
-  o.rotation = sim.world().payload_angle() - sim.initial_angle();
+  o.rotation = sim.world().integrated_angle() - sim.initial_angle();
   o.max_attachment_error = rec.max_attachment_error();
   o.settle = rec.settle_time(sim);
   o.mass = sim.world().total_mass();

@@ -138,3 +138,25 @@ TEST_CASE("sandbox: with a Coulomb moment arm the spin stops at the closed-form 
   }
   CHECK_THAT(stopped, WithinRel(t_star, 0.01));
 }
+
+TEST_CASE("sandbox: the integrated centre of mass and angle keep what Box2D's floats round off",
+          "[sandbox][world]") {
+  // No friction: the team glides at constant velocity and spin, so the exact motion is
+  // x(t) = x(0) + v t, theta(t) = theta(0) + w t. Far from the origin, and turning slowly,
+  // Box2D's float position and angle cannot follow it step by step.
+  const std::string mode = GENERATE("weld", "rigid");
+  const double w0 = 1e-5;  // rad/s: h w = 2e-8 rad per step, below half an ulp of 0.7 rad
+  Scenario sc = floor_scenario(mode, 0.002, 0.0, 0.0,
+                               "position: [30.0, 20.0], angle: 0.7, velocity: [0.1, 0.0], angular_velocity: 1e-5");
+  World w(sc);
+  const Eigen::Vector2d x0 = w.integrated_com(), v0 = w.com_velocity();
+  const double a0 = w.integrated_angle();
+  for (int k = 0; k < 10000; ++k) w.step();
+  const double t = w.time();
+  CHECK((w.integrated_com() - (x0 + v0 * t)).norm() < 1e-6);
+  CHECK_THAT(w.integrated_angle(), WithinAbs(a0 + w0 * t, 1e-9));
+  // What the integration repairs: Box2D's own angle has all but stalled (the 0.2 mrad
+  // turn is lost), and its position has drifted.
+  CHECK(std::abs(w.payload_angle() - a0) < 0.01 * w0 * t);
+  CHECK((w.com_position() - (x0 + v0 * t)).norm() > 1e-4);
+}
