@@ -17,6 +17,7 @@ add_executable(carry_tests
   sandbox/test_path_tracking.cpp
   sandbox/test_perimeter.cpp
   sandbox/test_scenario_loader.cpp
+  sandbox/test_steady_state.cpp
   sandbox/test_world.cpp
   test_support.cpp
   video/test_camera_plot.cpp

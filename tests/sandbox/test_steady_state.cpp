@@ -1,0 +1,107 @@
+// The paper's Section IV relations checked from first principles on the Box2D runs:
+// the closed forms of eq. (11) for the rotation's share of each robot's velocity
+// integral, and the steady state that eqs. (29)-(31) describe: the team's forces
+// balance the floor's resistance with no moment, and what is left of sigma follows
+// from the rotation and from the part of the resistance the estimates do not carry.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "sandbox/scenario_loader.h"
+#include "sandbox/simulation.h"
+#include "test_support.h"
+
+using namespace carry::sandbox;
+using carry::test::source_path;
+
+namespace {
+
+Eigen::Matrix2d rotation(double a) {
+  Eigen::Matrix2d r;
+  r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+  return r;
+}
+
+// sigma of eq. (6) in the world frame: x_o - x_o(0) - v_des d t, with x_o and theta
+// integrated in double (world.h: Box2D's float positions drift by centimetres).
+Eigen::Vector2d sigma_world(const Simulation& sim) {
+  return sim.world().integrated_com() - sim.initial_com() -
+         sim.scenario().task.v_des * sim.world().time() * sim.heading();
+}
+
+}  // namespace
+
+TEST_CASE("paper: each robot's velocity integral is sigma plus the closed form of eq. (11)", "[paper]") {
+  // Robot i sits at r_i from the centre of mass; with the payload turned by theta,
+  // int s_i = x_i - x_i(0) - v_des d t = sigma + (R(theta) - I) r_i(0). In the task frame
+  // the second term is [-eta_is, eta_ic] of eq. (11). The agents integrate their own
+  // velocities (trapezoid); the right side comes from the bodies' positions alone.
+  for (const char* name : {"paper_n3", "paper_n6"}) {
+    Simulation sim(load_scenario(source_path(std::string("assets/scenarios/") + name + ".yaml")));
+    const int n = sim.world().robot_count();
+    std::vector<Eigen::Vector2d> r0;
+    for (int i = 0; i < n; ++i) r0.push_back(sim.world().robot_position(i) - sim.initial_com());
+    double worst = 0.0, largest_rotation_term = 0.0;
+    while (!sim.finished()) {
+      sim.step();
+      if (sim.steps() % 500 != 0) continue;
+      const Eigen::Matrix2d turn = rotation(sim.world().integrated_angle() - sim.initial_angle()) - Eigen::Matrix2d::Identity();
+      const Eigen::Vector2d sigma = sigma_world(sim);
+      for (int i = 0; i < n; ++i) {
+        const Eigen::Vector2d expected = sigma + turn * r0[i];
+        worst = std::max(worst, (sim.agents()[i].error_integral() - expected).norm());
+        largest_rotation_term = std::max(largest_rotation_term, (turn * r0[i]).norm());
+      }
+    }
+    // The agents' trapezoid and Box2D's x += h v differ by at most h (|s(0)| + 2 |s|) / 2
+    // over the whole run (the sums telescope); every robot starts at rest, |s| <= v_des.
+    const double tol = 2.0 * sim.world().dt() * sim.scenario().task.v_des;
+    INFO(name << ": largest |(R - I) r_i| " << largest_rotation_term << " m, worst mismatch " << worst
+              << " m, bound " << tol << " m");
+    CHECK(worst < tol);
+    if (std::string(name) == "paper_n3") CHECK(largest_rotation_term > 100.0 * tol);  // it turns 40 degrees
+  }
+}
+
+TEST_CASE("paper: at steady state the forces balance the floor, with no moment, and set sigma", "[paper]") {
+  // The PI team takes far longer to settle (its integral must grow to the whole
+  // resistance): 3000 s.
+  for (const std::string kind : {"composite", "pi"}) {
+    Simulation sim(load_scenario(source_path("assets/scenarios/paper_n3.yaml"),
+                                 {"controller.kind=" + kind, kind == "pi" ? "simulation.duration=3000" : "simulation.duration=300"}));
+    const World& w = sim.world();
+    const int n = w.robot_count();
+    std::vector<Eigen::Vector2d> r0;
+    for (int i = 0; i < n; ++i) r0.push_back(w.robot_position(i) - sim.initial_com());
+    while (!sim.finished()) sim.step();
+
+    const Scenario& sc = sim.scenario();
+    const double resistance = sc.floor.mu_f * w.total_mass() * sc.floor.g + sc.floor.mu_v * sc.task.v_des;
+    Eigen::Vector2d force = Eigen::Vector2d::Zero(), carried = Eigen::Vector2d::Zero();
+    double moment = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d u = w.robot_force(i), r = w.robot_position(i) - w.com_position();
+      force += u;
+      moment += r.x() * u.y() - r.y() * u.x();
+      const Eigen::Vector4d& th = sim.agents()[i].estimates();
+      carried += th.segment<2>(1) + th(3) * w.robot_velocity(i);  // a_if^ + a_iv^ x_i'
+    }
+    INFO(kind << ": force " << force.transpose() << ", resistance " << resistance << ", moment " << moment);
+    // Newton at steady state: the team pushes exactly against the floor, eq. (1).
+    CHECK((force - resistance * sim.heading()).norm() < 1e-3 * resistance);
+    CHECK(std::abs(moment) < 1e-3 * resistance);
+    // With s_i = 0, sum_i u_i = -k_I sum_i int s_i + carried; with the kinematics above,
+    // N sigma = (carried - resistance d) / k_I - (R(theta) - I) sum_i r_i(0): what the
+    // estimates leave of the resistance is held by the integral. With carried = resistance d
+    // this is |sigma| = sqrt(2 (1 - cos theta)) |sum_i r_i| / N, the counterpart of eq. (31)
+    // derived here from the kinematics directly (|sum_i r_i|^2 = rho^2 + D of eq. (30)).
+    Eigen::Vector2d sum_r = Eigen::Vector2d::Zero();
+    for (const auto& r : r0) sum_r += r;
+    const Eigen::Matrix2d turn = rotation(w.integrated_angle() - sim.initial_angle()) - Eigen::Matrix2d::Identity();
+    const double k_i = sc.controller.gains.k_i;
+    const Eigen::Vector2d expected = ((carried - resistance * sim.heading()) / k_i - turn * sum_r) / n;
+    const Eigen::Vector2d sigma = sigma_world(sim);
+    INFO("sigma " << sigma.transpose() << ", expected " << expected.transpose());
+    CHECK((sigma - expected).norm() < 0.01 * std::max(sigma.norm(), 0.01));
+  }
+}
