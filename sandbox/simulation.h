@@ -41,13 +41,13 @@ class Simulation {
   const std::vector<agents::TransportAgent>& agents() const { return agents_; }
   const Scenario& scenario() const { return world_.scenario(); }
   TrackingErrors tracking() const;
-  /// With a planned route, eq. (6) per goal line: the errors in the frame of the line
-  /// robot 1 follows now (d_k along it, n_k to its left): sigma = [arc length of the
-  /// plan's progress - min(v_des t, plan length), (x_o - corner_k).n_k] (x_o from
-  /// World::integrated_com()) and
-  /// s = [x_o'.d_k - v_des_k, x_o'.n_k], v_des_k = 0 past the last line (then the last
-  /// line's frame). Equals tracking() for a one-line route from the start along the
-  /// heading. Without a route, tracking().
+  /// With a planned route, eq. (6) per goal line, in the frame of the line robot 1
+  /// follows now (d_k along it, n_k to its left; past the last line, the last line's):
+  ///   sigma = [plan's arc length to corner_k + (x_o - corner_k).d_k - min(v_des t, L),
+  ///            (x_o - corner_k).n_k],   s = [x_o'.d_k - v_des_k, x_o'.n_k],
+  /// with L the plan's length, v_des_k = 0 past the last line, x_o integrated_com().
+  /// Equals tracking() for a one-line route from the start along the heading, and is
+  /// tracking() without a route.
   TrackingErrors path_tracking() const;
   const Eigen::Vector2d& heading() const { return heading_; }
 
