@@ -96,6 +96,31 @@ TEST_CASE("paper: without adaptation the PI controller lags by the friction over
   CHECK(adaptive.settle < 30.0);
 }
 
+TEST_CASE("paper: controllers at their own rate hold their forces between ticks", "[paper]") {
+  // control_dt = 10 dt: a zero-order hold. Forces change only on the ticks, every tenth
+  // step counted from the first; the team still converges to v_des along the heading.
+  Simulation sim(load_scenario(source_path("assets/scenarios/paper_n6.yaml"), {"controller.control_dt=0.02"}));
+  const int n = sim.world().robot_count();
+  std::vector<Eigen::Vector2d> held(n, Eigen::Vector2d::Zero());
+  int changed_off_tick = 0, ticks_with_change = 0;
+  while (!sim.finished()) {
+    const long long k = sim.steps();
+    sim.step();
+    bool changed = false;
+    for (int i = 0; i < n; ++i) {
+      changed = changed || sim.world().robot_force(i) != held[i];
+      held[i] = sim.world().robot_force(i);
+    }
+    if (changed && k % 10 != 0) ++changed_off_tick;
+    if (changed && k % 10 == 0) ++ticks_with_change;
+  }
+  CHECK(changed_off_tick == 0);
+  CHECK(ticks_with_change > 0.9 * sim.steps() / 10);
+  const Eigen::Vector2d v = sim.world().com_velocity();
+  CHECK(std::abs(v.norm() - kVdes) < 0.01 * kVdes);
+  CHECK(std::abs(std::atan2(v.y(), v.x()) - kGamma) < 0.01);
+}
+
 TEST_CASE("paper: welded and rigid robots give the same run", "[paper]") {
   const Outcome weld = simulate("paper_n3"), rigid = simulate("paper_n3", {"simulation.attachment=rigid"});
   CHECK(std::abs(weld.sigma.y() - rigid.sigma.y()) < 2e-3);
