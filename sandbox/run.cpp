@@ -115,12 +115,10 @@ RunResult run_scenario(const Scenario& unplanned, const RunOptions& options) {
     }
     sim.step();
     summary.observe(sim);
-    if (!sim.world().com_velocity().allFinite() || !std::isfinite(sim.world().payload_angle())) {
-      result.info.diverged = true;
-      break;
-    }
-    if (summary.max_attachment_error() > kWeldFailure) {
-      result.info.welds_failed = true;
+    const Breakdown broken = breakdown(sim.world(), summary.max_attachment_error());  // observe computed it
+    if (broken != Breakdown::None) {
+      result.info.diverged = broken == Breakdown::Diverged;
+      result.info.welds_failed = broken == Breakdown::WeldsFailed;
       break;
     }
     if (csv && ++since_row == rows_every) {

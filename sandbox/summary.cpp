@@ -36,6 +36,12 @@ void SummaryRecorder::observe(const Simulation& sim) {
   }
 }
 
+Breakdown breakdown(const World& w, double attachment_error) {
+  if (!w.com_velocity().allFinite() || !std::isfinite(w.payload_angle())) return Breakdown::Diverged;
+  if (attachment_error > kWeldFailure) return Breakdown::WeldsFailed;
+  return Breakdown::None;
+}
+
 double SummaryRecorder::settle_time(const Simulation& sim) const {
   if (outside_now_) return -1.0;
   return ever_outside_ ? last_outside_ + sim.world().dt() : 0.0;

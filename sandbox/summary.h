@@ -22,6 +22,13 @@ struct RunInfo {
 /// Healthy runs flex by microns, 1e-5 m even through obstacle contacts.
 constexpr double kWeldFailure = 0.01;
 
+/// Why a run's state can no longer be trusted, checked after every step (carry run
+/// stops, the window pauses): Diverged, a non-finite centre-of-mass velocity or payload
+/// angle; WeldsFailed, a welded robot `attachment_error` metres (> kWeldFailure) from
+/// its attachment point.
+enum class Breakdown { None, Diverged, WeldsFailed };
+Breakdown breakdown(const World& w, double attachment_error);
+
 class SummaryRecorder {
  public:
   /// Call after every physics step.

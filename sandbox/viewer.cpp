@@ -113,9 +113,8 @@ class Viewer {
     const World& w = sim_->world();
     for (long long k = 0; k < steps && !sim_->finished(); ++k) {
       sim_->step();
-      // As carry run stops; checked every step so that the last frame drawn is finite.
-      if (!w.com_velocity().allFinite() || !std::isfinite(w.payload_angle()) ||
-          w.max_attachment_error() > kWeldFailure) {
+      // Checked every step, as carry run does, so that the last frame drawn is finite.
+      if (breakdown(w, w.max_attachment_error()) != Breakdown::None) {
         broken_ = true;
         break;
       }
@@ -361,8 +360,7 @@ class Viewer {
   }
 
   void draw() {
-    const video::Camera& cam = renderer_->camera();
-    const cv::Rect v = cam.viewport();
+    const cv::Rect v = renderer_->camera().viewport();
     if (!broken_ || frame_.empty()) draw_world();  // a broken state is not drawn: the last frame stays
     const std::string line = std::string(paused_ ? "PAUSED" : "running") + "  x" + number(time_scale_) +
                              "  repulsive " + (scenario_.avoidance.enabled ? "on" : "off") + "  click adds " +

@@ -31,17 +31,7 @@ void measure(const std::string& label, const Scenario& sc, double seconds) {
   const double dt = sc.simulation.dt;
   const long long rows_every = std::max(1LL, std::llround(sc.outputs.telemetry_interval / dt));
 
-  // Calibrate the step count to about `seconds` of the full loop.
-  long long steps = 1000;
-  {
-    Simulation probe(sc);
-    const auto t0 = std::chrono::steady_clock::now();
-    for (long long k = 0; k < steps; ++k) probe.step();
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    steps = std::max(1000LL, static_cast<long long>(seconds / s * steps));
-  }
-
-  double final_angle = 0.0;  // of the controlled payload, at the end of a full run
+  double final_angle = 0.0;  // of the controlled payload, at the end of the last full run
   auto full_loop = [&](long long n) {
     Simulation sim(sc);
     SummaryRecorder rec;
@@ -57,28 +47,29 @@ void measure(const std::string& label, const Scenario& sc, double seconds) {
     }
     final_angle = sim.world().payload_angle();
   };
-  seconds_for(steps, full_loop);  // sets final_angle for the bare world below
+  // About `seconds` of the full loop per measurement.
+  const long long steps = std::max(1000LL, static_cast<long long>(seconds / seconds_for(1000, full_loop) * 1000));
 
   // The bare world: the same bodies and joints, no friction (so no damping either),
   // sliding at v_des along the heading as the controlled team does, so that Box2D
   // does the same broadphase work for moving bodies in both measurements, and
-  // turned to the angle the controlled payload settles at. The angle matters:
-  // Box2D takes sin and cos of every body's angle each step, and libm answers
-  // |angle| < 2^-12 rad without its polynomial, so a bare world at exactly 0 rad
-  // steps about 7 % faster than the same world at paper_n6's -5.9 mrad.
+  // turned to the angle the controlled payload ended the full run just timed at. The
+  // angle matters: Box2D takes sin and cos of every body's angle each step, and libm
+  // answers |angle| < 2^-12 rad without its polynomial, so a bare world at exactly
+  // 0 rad steps about 7 % faster than the same world at paper_n6's -5.9 mrad.
   Scenario bare_sc = sc;
   bare_sc.floor.mu_f = 0.0;
   bare_sc.floor.mu_v = 0.0;
-  bare_sc.payload.angle = final_angle;
   bare_sc.payload.velocity = sc.task.v_des * Eigen::Vector2d(std::cos(sc.task.heading), std::sin(sc.task.heading));
   auto bare_loop = [&](long long n) {
+    bare_sc.payload.angle = final_angle;
     World w(bare_sc);  // Step() alone: no controllers, friction or telemetry
     for (long long k = 0; k < n; ++k)
       w.box2d().Step(static_cast<float>(dt), sc.simulation.velocity_iterations,
                      sc.simulation.position_iterations);
   };
 
-  // Interleaved, best of five each, so that a slow spell of the machine hits both.
+  // Interleaved, full first, best of five each, so that a slow spell of the machine hits both.
   double full_s = INFINITY, bare_s = INFINITY;
   for (int rep = 0; rep < 5; ++rep) {
     full_s = std::min(full_s, seconds_for(steps, full_loop));
