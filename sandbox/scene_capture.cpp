@@ -60,7 +60,7 @@ video::SceneView SceneCapture::operator()(const Simulation& sim) const {
   v.route = sc.task.route;
   if (!v.route.empty()) {
     v.active_segment = static_cast<int>(sim.agents().front().segment());
-    v.route_deviation = distance_to_polyline(v.route, w.integrated_com());
+    v.route_deviation = distance_to_polyline(v.route, w.com_position());
   }
   v.line_origin = sim.initial_com();
   v.line_direction = sim.heading();
@@ -69,7 +69,7 @@ video::SceneView SceneCapture::operator()(const Simulation& sim) const {
   const TrackingErrors e = sim.path_tracking();  // eq. (6), per goal line with a plan
   v.sigma = e.sigma;
   v.s = e.s;
-  v.rotation = w.integrated_angle() - sim.initial_angle();  // the metric; the drawing is Box2D's
+  v.rotation = w.payload_angle() - sim.initial_angle();
   return v;
 }
 
@@ -125,7 +125,7 @@ void FigureRecorder::observe(const Simulation& sim) {
     const TrackingErrors e = sim.path_tracking();  // eq. (6), per goal line with a plan
     s.sigma = e.sigma;
     s.s = e.s;
-    s.rotation = w.integrated_angle() - sim.initial_angle();
+    s.rotation = w.payload_angle() - sim.initial_angle();
     s.omega = w.payload_angular_velocity();
     s.coulomb_error = coulomb_errors(sim);
     for (const auto& x : s.coulomb_error) s.coulomb_total_error += x;

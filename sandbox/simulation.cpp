@@ -74,12 +74,12 @@ void Simulation::step() {
   world_.step();
   ++steps_;
   const GoalDef& goal = scenario().task.goal;
-  if (goal.enabled && goal_time_ < 0.0 && (world_.integrated_com() - goal.position).norm() <= goal.tolerance)
+  if (goal.enabled && goal_time_ < 0.0 && (world_.com_position() - goal.position).norm() <= goal.tolerance)
     goal_time_ = world_.time();
 }
 
 TrackingErrors Simulation::tracking() const {
-  const Eigen::Vector2d dx = world_.integrated_com() - com0_;
+  const Eigen::Vector2d dx = world_.com_position() - com0_;
   const Eigen::Vector2d v = world_.com_velocity();
   const double vd = scenario().task.v_des;
   TrackingErrors e;
@@ -94,7 +94,7 @@ TrackingErrors Simulation::path_tracking() const {
   const std::size_t seg = agents_.front().segment();
   const std::size_t k = std::min(seg, lines.size() - 1);
   const Eigen::Vector2d d = lines[k].heading, n(-d.y(), d.x());
-  const Eigen::Vector2d dx = world_.integrated_com() - line_start_[k];
+  const Eigen::Vector2d dx = world_.com_position() - line_start_[k];
   const Eigen::Vector2d v = world_.com_velocity();
   const double vd = seg < lines.size() ? scenario().task.v_des : 0.0;
   TrackingErrors e;

@@ -15,8 +15,8 @@ namespace carry::sandbox {
 
 /// Errors of the system's centre of mass in the task frame (x along the target
 /// heading d, y to its left), eq. (6): s = [x_o'.d - v_des, x_o'.n], sigma = int s;
-/// sigma_y is the drift from the desired line. x_o is World::integrated_com(), free
-/// of Box2D's float round-off.
+/// sigma_y is the drift from the desired line. x_o is World::com_position(), kept
+/// in double.
 struct TrackingErrors {
   Eigen::Vector2d sigma = Eigen::Vector2d::Zero();  ///< [m]
   Eigen::Vector2d s = Eigen::Vector2d::Zero();      ///< [m/s]
@@ -45,7 +45,7 @@ class Simulation {
   /// follows now (d_k along it, n_k to its left; past the last line, the last line's):
   ///   sigma = [plan's arc length to corner_k + (x_o - corner_k).d_k - min(v_des t, L),
   ///            (x_o - corner_k).n_k],   s = [x_o'.d_k - v_des_k, x_o'.n_k],
-  /// with L the plan's length, v_des_k = 0 past the last line, x_o integrated_com().
+  /// with L the plan's length, v_des_k = 0 past the last line, x_o com_position().
   /// Equals tracking() for a one-line route from the start along the heading, and is
   /// tracking() without a route.
   TrackingErrors path_tracking() const;

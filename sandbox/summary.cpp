@@ -20,9 +20,9 @@ void SummaryRecorder::observe(const Simulation& sim) {
   const World& w = sim.world();
   const TrackingErrors e = sim.tracking();
   max_drift_ = std::max(max_drift_, std::abs(e.sigma.y()));
-  max_rotation_ = std::max(max_rotation_, std::abs(w.integrated_angle() - sim.initial_angle()));
+  max_rotation_ = std::max(max_rotation_, std::abs(w.payload_angle() - sim.initial_angle()));
   max_attachment_error_ = std::max(max_attachment_error_, w.max_attachment_error());
-  const Eigen::Vector2d& c = w.integrated_com();
+  const Eigen::Vector2d& c = w.com_position();
   if (std::isfinite(last_com_.x())) path_length_ += (c - last_com_).norm();
   last_com_ = c;
   if (!sim.scenario().task.route.empty())
@@ -83,8 +83,8 @@ JsonObject SummaryRecorder::to_json(const Simulation& sim, const RunInfo& info) 
   j.add("interrupted", info.interrupted).add("diverged", info.diverged).add("welds_failed", info.welds_failed);
   j.add("final_drift", e.sigma.y()).add("max_drift", max_drift_);
   j.add("final_sigma_x", e.sigma.x());
-  j.add("total_rotation", w.integrated_angle() - sim.initial_angle());
-  j.add("total_rotation_deg", (w.integrated_angle() - sim.initial_angle()) * 180.0 / M_PI);
+  j.add("total_rotation", w.payload_angle() - sim.initial_angle());
+  j.add("total_rotation_deg", (w.payload_angle() - sim.initial_angle()) * 180.0 / M_PI);
   j.add("max_rotation", max_rotation_);
   j.add("final_speed", v.norm());
   j.add("final_speed_error", std::abs(v.norm() - vd));
@@ -111,7 +111,7 @@ JsonObject SummaryRecorder::to_json(const Simulation& sim, const RunInfo& info) 
     // Within the clearance the plan keeps all round, the footprint stays clear of obstacles.
     r.add("deviation_bound", sc.planner.clearance);
     r.add("within_bound", max_route_deviation_ < sc.planner.clearance);
-    r.add("final_deviation", distance_to_polyline(sc.task.route, w.integrated_com()));
+    r.add("final_deviation", distance_to_polyline(sc.task.route, w.com_position()));
     r.add("corner", std::string(sc.planner.corner == agents::CornerIntegral::Carry   ? "carry"
                                 : sc.planner.corner == agents::CornerIntegral::Reset ? "reset"
                                                                                      : "rotate"));

@@ -54,10 +54,10 @@ void TelemetryCsv::flush() {
 
 void TelemetryCsv::write(const Simulation& sim) {
   const World& w = sim.world();
-  const Eigen::Vector2d c = w.integrated_com(), v = w.com_velocity();  // world.h: why integrated
+  const Eigen::Vector2d c = w.com_position(), v = w.com_velocity();  // the double pose (world.h)
   const TrackingErrors e = sim.tracking();
   row_.clear();
-  for (double x : {w.time(), c.x(), c.y(), w.integrated_angle(), v.x(), v.y(),
+  for (double x : {w.time(), c.x(), c.y(), w.payload_angle(), v.x(), v.y(),
                    w.payload_angular_velocity(), e.sigma.x(), e.sigma.y(), e.s.x(), e.s.y()})
     append(row_, x);
   for (int i = 0; i < w.robot_count(); ++i) {

@@ -48,11 +48,19 @@ World::World(const Scenario& scenario)
   mass_ = system_mass(scenario_);
   com_local_ = system_com_local(scenario_);
   inertia_ = p.inertia + p.mass * com_local_.squaredNorm();
-  for (const auto& a : r.attach) inertia_ += robot_inertia + r.mass * (a - com_local_).squaredNorm();
+  for (const auto& a : r.attach) {
+    inertia_ += robot_inertia + r.mass * (a - com_local_).squaredNorm();
+    arm_local_.push_back(a - com_local_);
+  }
 
   coulomb_limit_ = scenario_.floor.mu_f * mass_ * scenario_.floor.g;
   moment_limit_ = coulomb_limit_ * scenario_.floor.coulomb_moment_arm;
   const double damping = scenario_.floor.mu_v / mass_;  // eq. (1) viscous part, see header
+
+  // The pose in double; the bodies are placed from it below.
+  angle_ = p.angle;
+  set_rotation();
+  com_ = p.position + rotation_ * com_local_;
 
   b2BodyDef def;
   def.type = b2_dynamicBody;
@@ -72,26 +80,23 @@ World::World(const Scenario& scenario)
   team_filter(fd);
   team_fixtures_.push_back(payload_->CreateFixture(&fd));
 
-  const b2Vec2 c = to_b2(com_local_);
   if (scenario_.simulation.attachment == Attachment::Weld)
     build_weld(robot_inertia, damping);
   else
-    build_rigid(c);
+    build_rigid(to_b2(com_local_));
+  place_payload();
+  for (std::size_t i = 0; i < robots_.size(); ++i)
+    robots_[i]->SetTransform(to_b2(attachment_position(i)), static_cast<float>(angle_));
 
   // Initial rigid-body motion about the system's centre of mass.
-  update_com();
-  const Eigen::Vector2d com = com_position_;
-  auto set_motion = [&](b2Body* b) {
-    const Eigen::Vector2d r = from_b2(b->GetWorldCenter()) - com;
-    const Eigen::Vector2d v = p.velocity + p.angular_velocity * Eigen::Vector2d(-r.y(), r.x());
+  auto set_motion = [&](b2Body* b, const Eigen::Vector2d& arm) {
+    const Eigen::Vector2d v = p.velocity + p.angular_velocity * Eigen::Vector2d(-arm.y(), arm.x());
     b->SetLinearVelocity(to_b2(v));
     b->SetAngularVelocity(static_cast<float>(p.angular_velocity));
   };
-  set_motion(payload_);
-  for (b2Body* b : robots_) set_motion(b);
-  update_com();
-  integrated_com_ = com_position_;
-  integrated_angle_ = payload_->GetAngle();
+  set_motion(payload_, robots_.empty() ? Eigen::Vector2d::Zero() : Eigen::Vector2d(-rotation_ * com_local_));
+  for (int i = 0; i < static_cast<int>(robots_.size()); ++i) set_motion(robots_[i], arm(i));
+  update_com_velocity();
   build_obstacles();
 }
 
@@ -151,7 +156,13 @@ bool World::ContactCounter::team_obstacle(b2Contact* c) {
 }
 
 void World::ContactCounter::BeginContact(b2Contact* c) {
-  if (team_obstacle(c)) ++begun;
+  if (!team_obstacle(c)) return;
+  ++begun;
+  ++touching;
+}
+
+void World::ContactCounter::EndContact(b2Contact* c) {
+  if (team_obstacle(c)) --touching;
 }
 
 void World::ContactCounter::PostSolve(b2Contact* c, const b2ContactImpulse* imp) {
@@ -240,8 +251,14 @@ void World::build_weld(double robot_inertia, double damping) {
     rm.I = static_cast<float>(robot_inertia);
     body->SetMassData(&rm);
 
-    b2WeldJointDef jd;  // stiffness 0: a rigid weld, up to the solver's flex
-    jd.Initialize(payload_, body, body->GetWorldCenter());
+    // Stiffness 0: a rigid weld, up to the solver's flex. The anchors are given in the
+    // bodies' frames, not found from their float world positions (Initialize would).
+    b2WeldJointDef jd;
+    jd.bodyA = payload_;
+    jd.bodyB = body;
+    jd.localAnchorA = to_b2(a);
+    jd.localAnchorB = b2Vec2(0.0f, 0.0f);
+    jd.referenceAngle = 0.0f;
     jd.collideConnected = false;
     world_->CreateJoint(&jd);
     robots_.push_back(body);
@@ -271,8 +288,11 @@ void World::build_rigid(const b2Vec2& c) {
 void World::set_robot_force(int i, const Eigen::Vector2d& force) { forces_.at(i) = force; }
 
 Eigen::Vector2d World::robot_velocity(int i) const {
-  if (robots_.empty())
-    return from_b2(payload_->GetLinearVelocityFromLocalPoint(to_b2(scenario_.robots.attach[i])));
+  if (robots_.empty()) {  // rigid: the payload body's centre is the system's centre of mass
+    const Eigen::Vector2d r = arm(i);
+    return from_b2(payload_->GetLinearVelocity()) +
+           static_cast<double>(payload_->GetAngularVelocity()) * Eigen::Vector2d(-r.y(), r.x());
+  }
   return from_b2(robots_[i]->GetLinearVelocity());
 }
 
@@ -281,63 +301,87 @@ Eigen::Vector2d World::robot_position(int i) const {
   return from_b2(robots_[i]->GetPosition());
 }
 
-Eigen::Vector2d World::attachment_position(int i) const {
-  return from_b2(payload_->GetWorldPoint(to_b2(scenario_.robots.attach[i])));
-}
+Eigen::Vector2d World::payload_position() const { return com_ - rotation_ * com_local_; }
+double World::payload_angular_velocity() const { return payload_->GetAngularVelocity(); }
 
-void World::update_com() {
+void World::update_com_velocity() {
   if (robots_.empty()) {
-    com_position_ = from_b2(payload_->GetWorldCenter());
     com_velocity_ = from_b2(payload_->GetLinearVelocity());
     return;
   }
-  Eigen::Vector2d c = scenario_.payload.mass * from_b2(payload_->GetWorldCenter());
   Eigen::Vector2d v = scenario_.payload.mass * from_b2(payload_->GetLinearVelocity());
-  for (const b2Body* b : robots_) {
-    c += scenario_.robots.mass * from_b2(b->GetWorldCenter());
-    v += scenario_.robots.mass * from_b2(b->GetLinearVelocity());
-  }
-  com_position_ = c / mass_;
+  for (const b2Body* b : robots_) v += scenario_.robots.mass * from_b2(b->GetLinearVelocity());
   com_velocity_ = v / mass_;
 }
 
-Eigen::Vector2d World::payload_position() const { return from_b2(payload_->GetPosition()); }
-double World::payload_angle() const { return payload_->GetAngle(); }
-double World::payload_angular_velocity() const { return payload_->GetAngularVelocity(); }
+void World::set_rotation() {
+  const double c = std::cos(angle_), s = std::sin(angle_);
+  rotation_ << c, -s, s, c;
+}
 
-double World::max_attachment_error() const {
+void World::place_payload() {
+  payload_->SetTransform(to_b2(payload_position()), static_cast<float>(angle_));
+}
+
+void World::adopt_box2d_pose() {
+  angle_ = payload_->GetAngle();
+  if (robots_.empty()) {
+    com_ = from_b2(payload_->GetWorldCenter());
+  } else {
+    Eigen::Vector2d c = scenario_.payload.mass * from_b2(payload_->GetWorldCenter());
+    for (const b2Body* b : robots_) c += scenario_.robots.mass * from_b2(b->GetWorldCenter());
+    com_ = c / mass_;
+  }
+  set_rotation();
+}
+
+double World::weld_flex() const {
   double worst2 = 0.0;  // squared: one square root per call, not one per robot
-  for (int i = 0; i < static_cast<int>(robots_.size()); ++i)
-    worst2 = std::max(worst2, (robot_position(i) - attachment_position(i)).squaredNorm());
+  const auto& attach = scenario_.robots.attach;
+  for (std::size_t i = 0; i < robots_.size(); ++i)
+    worst2 = std::max(worst2, (from_b2(robots_[i]->GetPosition()) -
+                               from_b2(payload_->GetWorldPoint(to_b2(attach[i])))).squaredNorm());
   return std::sqrt(worst2);
 }
 
 void World::step() {
+  // Forces and their moments about the system's centre of mass, from the double pose.
   Eigen::Vector2d total = Eigen::Vector2d::Zero();
-  const Eigen::Vector2d com = com_position_;
   double moment = 0.0;
+  const bool moments = robots_.empty() || moment_limit_ > 0.0;  // the welds carry them otherwise
   for (int i = 0; i < robot_count(); ++i) {
     const Eigen::Vector2d& f = forces_[i];
     total += f;
-    if (robots_.empty())
-      payload_->ApplyForce(to_b2(f), payload_->GetWorldPoint(to_b2(scenario_.robots.attach[i])), true);
-    else
-      robots_[i]->ApplyForceToCenter(to_b2(f), true);
-    if (moment_limit_ > 0.0) moment += cross(robot_position(i) - com, f);
+    if (moments) moment += cross(arm(i), f);
+    if (!robots_.empty()) robots_[i]->ApplyForceToCenter(to_b2(f), true);
   }
   // eq. (1): Coulomb force at the system's centre of mass, so it exerts no moment.
   coulomb_ = sandbox::coulomb_force(mass_, coulomb_limit_, com_velocity_, total, dt_);
-  payload_->ApplyForce(to_b2(coulomb_), to_b2(com), true);
+  double torque = 0.0;  // on the payload body, about its own centre
+  if (robots_.empty()) {  // rigid: the body's centre is the system's centre of mass
+    payload_->ApplyForceToCenter(to_b2(total + coulomb_), true);
+    torque = moment;
+  } else {  // weld: the payload's centre sits at -R c from the system's centre of mass
+    payload_->ApplyForceToCenter(to_b2(coulomb_), true);
+    torque = cross(rotation_ * com_local_, coulomb_);
+  }
   if (moment_limit_ > 0.0)
-    payload_->ApplyTorque(static_cast<float>(coulomb_moment(inertia_, moment_limit_,
-                                                            payload_angular_velocity(), moment, dt_)),
-                          true);
+    torque += coulomb_moment(inertia_, moment_limit_, payload_angular_velocity(), moment, dt_);
+  if (torque != 0.0) payload_->ApplyTorque(static_cast<float>(torque), true);
   world_->Step(static_cast<float>(dt_), scenario_.simulation.velocity_iterations,
                scenario_.simulation.position_iterations);
   time_ = static_cast<double>(++steps_) * dt_;  // no round-off drift over long runs
-  update_com();
-  integrated_com_ += dt_ * com_velocity_;  // the velocities Box2D has just moved the bodies with
-  integrated_angle_ += dt_ * payload_->GetAngularVelocity();
+  update_com_velocity();
+  flex_ = weld_flex();
+  if (contacts_.touching > 0) {  // Box2D's position solver may be pushing the team out
+    adopt_box2d_pose();
+    return;
+  }
+  // Box2D has just moved the bodies with these velocities: x += h v, in double.
+  com_ += dt_ * com_velocity_;
+  angle_ += dt_ * payload_angular_velocity();
+  set_rotation();
+  place_payload();
 }
 
 }  // namespace carry::sandbox

@@ -7,6 +7,17 @@
 //  - Coulomb force -mu_f m g e_v at the system's centre of mass with stiction
 //    (floor_friction.h), no Coulomb moment in the paper's mode.
 // Sleeping is off: a sleeping body would silently drop the robots' forces.
+//
+// The pose in double: Box2D keeps positions and angles in float and advances them as
+// float(x + float(h v)), which rounds every increment against the coordinate. The
+// system's pose (centre of mass and payload angle) is integrated here in double from
+// Box2D's velocities, and after every step the payload body is placed from it, so
+// rounding never accumulates into the geometry that the forces' moments and the welds'
+// lever arms come from (a weld's velocity constraint depends on the payload's angle
+// only; the welded robots follow the payload through the welds' position correction).
+// Moments are computed in double from the pose, never from differences of Box2D's float
+// coordinates. While the team touches an obstacle, Box2D's position solver pushes it
+// out, and the pose is taken from Box2D as it is (docs/model.md).
 
 #include <box2d/box2d.h>
 
@@ -34,7 +45,7 @@ class World {
   Eigen::Vector2d robot_velocity(int i) const;
   Eigen::Vector2d robot_position(int i) const;
   /// Where robot i was designed to sit: its attachment point on the payload, in the world.
-  Eigen::Vector2d attachment_position(int i) const;
+  Eigen::Vector2d attachment_position(int i) const { return com_ + arm(i); }
 
   /// One fixed step of dt.
   void step();
@@ -42,23 +53,18 @@ class World {
   double total_mass() const { return mass_; }
   /// J, about the system's centre of mass.
   double total_inertia() const { return inertia_; }
-  /// The system's centre of mass and its velocity, as of the last step, from
-  /// Box2D's bodies: what is drawn, sensed and collided.
-  const Eigen::Vector2d& com_position() const { return com_position_; }
+  /// The system's centre of mass [m] and the payload angle [rad], in double (see above).
+  const Eigen::Vector2d& com_position() const { return com_; }
+  double payload_angle() const { return angle_; }
+  /// The velocity of the system's centre of mass [m/s], from Box2D's bodies.
   const Eigen::Vector2d& com_velocity() const { return com_velocity_; }
-  /// The centre of mass and the payload angle integrated in double from Box2D's own
-  /// velocities, as Box2D integrates them (x += h v after each step), for the metrics.
-  /// Box2D keeps positions and angles in float, and its increments h v round off
-  /// against them: paper_n6's centre of mass ends 3 cm (0.1 % of its 30 m) from the
-  /// integral of its velocity, ten times its drift, and paper_n3's angle stops turning
-  /// once h w falls below half an ulp (w < 1.5e-5 rad/s), 3.5 mrad short after 300 s.
-  const Eigen::Vector2d& integrated_com() const { return integrated_com_; }
-  double integrated_angle() const { return integrated_angle_; }
-  Eigen::Vector2d payload_position() const;
-  double payload_angle() const;
   double payload_angular_velocity() const;
-  /// Largest distance of a robot from its attachment point now [m].
-  double max_attachment_error() const;
+  /// The payload's own centre (the origin of its frame) in the world [m].
+  Eigen::Vector2d payload_position() const;
+  /// How far the last step moved a welded robot from its attachment point [m]: the
+  /// welds' flex over one step, before the bodies are placed from the pose again (0 in
+  /// rigid mode). Where the team touches an obstacle, the flex accumulated since contact.
+  double max_attachment_error() const { return flex_; }
   /// The Coulomb force applied over the last step [N].
   const Eigen::Vector2d& coulomb_force() const { return coulomb_; }
   const Scenario& scenario() const { return scenario_; }
@@ -86,14 +92,21 @@ class World {
  private:
   void build_weld(double robot_inertia, double damping);
   void build_rigid(const b2Vec2& com_local);
-  void update_com();  // from the bodies, once per step
+  void update_com_velocity();  // from the bodies, once per step
+  void set_rotation();         // rotation_ from angle_
+  void place_payload();        // the payload's Box2D transform from the double pose
+  Eigen::Vector2d arm(int i) const { return rotation_ * arm_local_[i]; }  // robot i from the com
+  void adopt_box2d_pose();     // the double pose from Box2D's bodies (in contact)
+  double weld_flex() const;    // robots from their attachment points, in Box2D's floats
 
   // Counts team-obstacle contacts; Box2D calls it during Step.
   struct ContactCounter : b2ContactListener {
     long long begun = 0;
+    int touching = 0;  // team-obstacle contacts touching now
     double impulse = 0.0;
     static bool team_obstacle(b2Contact* c);
     void BeginContact(b2Contact* c) override;
+    void EndContact(b2Contact* c) override;
     void PostSolve(b2Contact* c, const b2ContactImpulse* impulse) override;
   };
 
@@ -109,12 +122,14 @@ class World {
   std::vector<b2Body*> robots_;  // empty in rigid mode: robots are payload fixtures
   std::vector<Eigen::Vector2d> forces_;
   Eigen::Vector2d com_local_;  // system centre of mass in the payload frame
+  std::vector<Eigen::Vector2d> arm_local_;  // each robot from the centre of mass, payload frame
+  Eigen::Matrix2d rotation_ = Eigen::Matrix2d::Identity();  // R(angle_)
   double mass_ = 0.0, inertia_ = 0.0;
   double coulomb_limit_ = 0.0, moment_limit_ = 0.0;
   Eigen::Vector2d coulomb_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d com_position_ = Eigen::Vector2d::Zero(), com_velocity_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d integrated_com_ = Eigen::Vector2d::Zero();
-  double integrated_angle_ = 0.0;
+  Eigen::Vector2d com_ = Eigen::Vector2d::Zero(), com_velocity_ = Eigen::Vector2d::Zero();
+  double angle_ = 0.0;
+  double flex_ = 0.0;
   double dt_ = 0.0, time_ = 0.0;
   long long steps_ = 0;
 };

@@ -11,7 +11,9 @@ add_executable(carry_tests
   obstacles/test_range_sensor.cpp
   planning/test_planning.cpp
   sandbox/test_bad_input.cpp
+  sandbox/reduced_model.cpp
   sandbox/test_courses.cpp
+  sandbox/test_double_precision.cpp
   sandbox/test_floor_friction.cpp
   sandbox/test_paper_behaviour.cpp
   sandbox/test_path_tracking.cpp

@@ -60,7 +60,7 @@ TEST_CASE("sandbox: after a corner, path errors are measured from the next goal 
   while (!sim.finished()) {
     sim.step();
     const std::size_t seg = sim.agents().front().segment();
-    const Eigen::Vector2d x = sim.world().integrated_com(), v = sim.world().com_velocity();
+    const Eigen::Vector2d x = sim.world().com_position(), v = sim.world().com_velocity();
     const TrackingErrors e = sim.path_tracking();
     const double t = sim.world().time();
     if (seg == 0) {

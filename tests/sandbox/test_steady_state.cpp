@@ -23,9 +23,9 @@ Eigen::Matrix2d rotation(double a) {
 }
 
 // sigma of eq. (6) in the world frame: x_o - x_o(0) - v_des d t, with x_o and theta
-// integrated in double (world.h: Box2D's float positions drift by centimetres).
+// kept in double (world.h).
 Eigen::Vector2d sigma_world(const Simulation& sim) {
-  return sim.world().integrated_com() - sim.initial_com() -
+  return sim.world().com_position() - sim.initial_com() -
          sim.scenario().task.v_des * sim.world().time() * sim.heading();
 }
 
@@ -45,7 +45,7 @@ TEST_CASE("paper: each robot's velocity integral is sigma plus the closed form o
     while (!sim.finished()) {
       sim.step();
       if (sim.steps() % 500 != 0) continue;
-      const Eigen::Matrix2d turn = rotation(sim.world().integrated_angle() - sim.initial_angle()) - Eigen::Matrix2d::Identity();
+      const Eigen::Matrix2d turn = rotation(sim.world().payload_angle() - sim.initial_angle()) - Eigen::Matrix2d::Identity();
       const Eigen::Vector2d sigma = sigma_world(sim);
       for (int i = 0; i < n; ++i) {
         const Eigen::Vector2d expected = sigma + turn * r0[i];
@@ -97,7 +97,7 @@ TEST_CASE("paper: at steady state the forces balance the floor, with no moment, 
     // derived here from the kinematics directly (|sum_i r_i|^2 = rho^2 + D of eq. (30)).
     Eigen::Vector2d sum_r = Eigen::Vector2d::Zero();
     for (const auto& r : r0) sum_r += r;
-    const Eigen::Matrix2d turn = rotation(w.integrated_angle() - sim.initial_angle()) - Eigen::Matrix2d::Identity();
+    const Eigen::Matrix2d turn = rotation(w.payload_angle() - sim.initial_angle()) - Eigen::Matrix2d::Identity();
     const double k_i = sc.controller.gains.k_i;
     const Eigen::Vector2d expected = ((carried - resistance * sim.heading()) / k_i - turn * sum_r) / n;
     const Eigen::Vector2d sigma = sigma_world(sim);

@@ -139,24 +139,37 @@ TEST_CASE("sandbox: with a Coulomb moment arm the spin stops at the closed-form 
   CHECK_THAT(stopped, WithinRel(t_star, 0.01));
 }
 
-TEST_CASE("sandbox: the integrated centre of mass and angle keep what Box2D's floats round off",
+TEST_CASE("sandbox: far from the origin and turning slowly the pose in double follows uniform motion",
           "[sandbox][world]") {
   // No friction: the team glides at constant velocity and spin, so the exact motion is
   // x(t) = x(0) + v t, theta(t) = theta(0) + w t. Far from the origin, and turning slowly,
-  // Box2D's float position and angle cannot follow it step by step.
+  // Box2D's own float integration could not follow it step by step (h w = 2e-8 rad is
+  // below half an ulp of 0.7 rad): the pose is kept in double and Box2D's payload is
+  // placed from it after every step.
   const std::string mode = GENERATE("weld", "rigid");
-  const double w0 = 1e-5;  // rad/s: h w = 2e-8 rad per step, below half an ulp of 0.7 rad
+  const double w0 = 1e-5;
   Scenario sc = floor_scenario(mode, 0.002, 0.0, 0.0,
                                "position: [30.0, 20.0], angle: 0.7, velocity: [0.1, 0.0], angular_velocity: 1e-5");
   World w(sc);
-  const Eigen::Vector2d x0 = w.integrated_com(), v0 = w.com_velocity();
-  const double a0 = w.integrated_angle();
+  const Eigen::Vector2d x0 = w.com_position(), v0 = w.com_velocity();
+  const double a0 = w.payload_angle();
   for (int k = 0; k < 10000; ++k) w.step();
   const double t = w.time();
-  CHECK((w.integrated_com() - (x0 + v0 * t)).norm() < 1e-6);
-  CHECK_THAT(w.integrated_angle(), WithinAbs(a0 + w0 * t, 1e-9));
-  // What the integration repairs: Box2D's own angle has all but stalled (the 0.2 mrad
-  // turn is lost), and its position has drifted.
-  CHECK(std::abs(w.payload_angle() - a0) < 0.01 * w0 * t);
-  CHECK((w.com_position() - (x0 + v0 * t)).norm() > 1e-4);
+  CHECK((w.com_position() - (x0 + v0 * t)).norm() < 1e-6);
+  if (mode == "rigid") {
+    CHECK_THAT(w.payload_angle(), WithinAbs(a0 + w0 * t, 1e-9));
+  } else {
+    // The welds' velocity solve works in float on velocities of 0.1 m/s (ulp 7e-9 m/s), in
+    // which the rotation's share w r = 5e-6 m/s has about ten bits: the spin drifts by
+    // about 1e-4 of itself over the run (docs/model.md), but it is integrated exactly.
+    CHECK_THAT(w.payload_angle(), WithinAbs(a0 + w0 * t, 1e-3 * w0 * t));
+  }
+  // Box2D's body is where the pose says, to float resolution (ulp 6e-8 rad, 2e-6 m), where
+  // its own integration would have lost the 0.2 mrad turn.
+  const b2Body* payload = w.box2d().GetBodyList();
+  while (payload->GetNext()) payload = payload->GetNext();  // created first, listed last
+  CHECK_THAT(payload->GetAngle(), WithinAbs(w.payload_angle(), 1e-7));
+  CHECK((Eigen::Vector2d(payload->GetPosition().x, payload->GetPosition().y) - w.payload_position()).norm() < 5e-6);
+  // ... and the welded robots follow it.
+  for (int i = 0; i < w.robot_count(); ++i) CHECK((w.robot_position(i) - w.attachment_position(i)).norm() < 1e-5);
 }
