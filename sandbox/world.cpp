@@ -45,6 +45,8 @@ World::World(const Scenario& scenario)
 
   // System mass, centre of mass (payload frame) and inertia J about it, eq. (2).
   const double robot_inertia = 0.5 * r.mass * r.radius * r.radius;  // a disc; Box2D needs > 0
+  robot_mass_ = r.mass;
+  robot_inertia_ = robot_inertia;
   mass_ = system_mass(scenario_);
   com_local_ = system_com_local(scenario_);
   inertia_ = p.inertia + p.mass * com_local_.squaredNorm();
@@ -53,9 +55,7 @@ World::World(const Scenario& scenario)
     arm_local_.push_back(a - com_local_);
   }
 
-  coulomb_limit_ = scenario_.floor.mu_f * mass_ * scenario_.floor.g;
-  moment_limit_ = coulomb_limit_ * scenario_.floor.coulomb_moment_arm;
-  const double damping = scenario_.floor.mu_v / mass_;  // eq. (1) viscous part, see header
+  set_floor(scenario_.floor.mu_f, scenario_.floor.mu_v);  // eq. (1): the Coulomb limits, the viscous rate
 
   // The pose in double; the bodies are placed from it below.
   angle_ = p.angle;
@@ -67,8 +67,6 @@ World::World(const Scenario& scenario)
   def.position = to_b2(p.position);
   def.angle = static_cast<float>(p.angle);
   def.allowSleep = false;
-  def.linearDamping = static_cast<float>(damping);
-  def.angularDamping = static_cast<float>(damping);
   payload_ = world_->CreateBody(&def);
 
   b2PolygonShape box;
@@ -81,7 +79,7 @@ World::World(const Scenario& scenario)
   team_fixtures_.push_back(payload_->CreateFixture(&fd));
 
   if (scenario_.simulation.attachment == Attachment::Weld)
-    build_weld(robot_inertia, damping);
+    build_weld(robot_inertia);
   else
     build_rigid(to_b2(com_local_));
   place_payload();
@@ -132,12 +130,8 @@ void World::set_floor(double mu_f, double mu_v) {
   scenario_.floor.mu_v = mu_v;
   coulomb_limit_ = mu_f * mass_ * scenario_.floor.g;
   moment_limit_ = coulomb_limit_ * scenario_.floor.coulomb_moment_arm;
-  const float damping = static_cast<float>(mu_v / mass_);
-  for (b2Body* b = world_->GetBodyList(); b; b = b->GetNext())
-    if (b->GetType() == b2_dynamicBody) {
-      b->SetLinearDamping(damping);
-      b->SetAngularDamping(damping);
-    }
+  const double rate = mu_v / mass_;  // c: mu_v / m per body gives the totals of eq. (1), see header
+  viscous_gain_ = rate / (1.0 + dt_ * rate);
 }
 
 void World::build_obstacles() {
@@ -219,7 +213,7 @@ double World::clearance(double horizon) const {
   return best;
 }
 
-void World::build_weld(double robot_inertia, double damping) {
+void World::build_weld(double robot_inertia) {
   const auto& p = scenario_.payload;
   const auto& r = scenario_.robots;
   b2MassData md;
@@ -236,8 +230,6 @@ void World::build_weld(double robot_inertia, double damping) {
     def.position = payload_->GetWorldPoint(to_b2(a));
     def.angle = payload_->GetAngle();
     def.allowSleep = false;
-    def.linearDamping = static_cast<float>(damping);
-    def.angularDamping = static_cast<float>(damping);
     b2Body* body = world_->CreateBody(&def);
     b2FixtureDef fd;
     fd.shape = &disc;
@@ -344,6 +336,17 @@ double World::weld_flex() const {
   return std::sqrt(worst2);
 }
 
+// eq. (1), viscous part. Box2D's damping, v <- (v + h F/m) / (1 + h c), is applied as the
+// force that gives the same step, -m c / (1 + h c) (v + h F/m), with the factor in double:
+// Box2D rounds 1 + h c to float (1 + 5e-4 to within 6e-8), which changes c by up to 1e-4 of
+// itself, differently for every step size.
+Eigen::Vector2d World::viscous(const b2Body* b, double mass, const Eigen::Vector2d& force) const {
+  return -viscous_gain_ * (mass * from_b2(b->GetLinearVelocity()) + dt_ * force);
+}
+double World::viscous_moment(double inertia, double w, double torque) const {
+  return -viscous_gain_ * (inertia * w + dt_ * torque);
+}
+
 void World::step() {
   // Forces and their moments about the system's centre of mass, from the double pose.
   Eigen::Vector2d total = Eigen::Vector2d::Zero();
@@ -353,20 +356,34 @@ void World::step() {
     const Eigen::Vector2d& f = forces_[i];
     total += f;
     if (moments) moment += cross(arm(i), f);
-    if (!robots_.empty()) robots_[i]->ApplyForceToCenter(to_b2(f), true);
+    if (!robots_.empty()) {
+      b2Body* b = robots_[i];
+      b->ApplyForceToCenter(to_b2(f + viscous(b, robot_mass_, f)), true);
+      b->ApplyTorque(static_cast<float>(viscous_moment(robot_inertia_, b->GetAngularVelocity(), 0.0)), true);
+    }
   }
   // eq. (1): Coulomb force at the system's centre of mass, so it exerts no moment.
   coulomb_ = sandbox::coulomb_force(mass_, coulomb_limit_, com_velocity_, total, dt_);
-  double torque = 0.0;  // on the payload body, about its own centre
+  Eigen::Vector2d force;  // on the payload body, at its centre
+  double torque = 0.0;    // on the payload body, about its centre
   if (robots_.empty()) {  // rigid: the body's centre is the system's centre of mass
-    payload_->ApplyForceToCenter(to_b2(total + coulomb_), true);
+    force = total + coulomb_;
     torque = moment;
   } else {  // weld: the payload's centre sits at -R c from the system's centre of mass
-    payload_->ApplyForceToCenter(to_b2(coulomb_), true);
+    force = coulomb_;
     torque = cross(rotation_ * com_local_, coulomb_);
   }
   if (moment_limit_ > 0.0)
     torque += coulomb_moment(inertia_, moment_limit_, payload_angular_velocity(), moment, dt_);
+  const double w = payload_angular_velocity();
+  if (robots_.empty()) {
+    force += viscous(payload_, mass_, force);
+    torque += viscous_moment(inertia_, w, torque);
+  } else {
+    force += viscous(payload_, scenario_.payload.mass, force);
+    torque += viscous_moment(scenario_.payload.inertia, w, torque);
+  }
+  payload_->ApplyForceToCenter(to_b2(force), true);
   if (torque != 0.0) payload_->ApplyTorque(static_cast<float>(torque), true);
   world_->Step(static_cast<float>(dt_), scenario_.simulation.velocity_iterations,
                scenario_.simulation.position_iterations);

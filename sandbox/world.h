@@ -1,9 +1,10 @@
 #pragma once
 // The Box2D transport world: a zero-gravity b2World with the rectangular
 // payload, N robots attached at its perimeter, and the floor's friction, eq. (1):
-//  - viscous force -mu_v v and moment -mu_v (J/m) w: a damping rate mu_v / m on
+//  - viscous force -mu_v v and moment -mu_v (J/m) w: a damping rate c = mu_v / m on
 //    every body gives exactly these totals (sum of -c m_b v_b = -c m v_com, and
-//    the parallel-axis sum of the moments is -c J w);
+//    the parallel-axis sum of the moments is -c J w); applied as forces that step
+//    exactly as Box2D's implicit damping would, computed in double;
 //  - Coulomb force -mu_f m g e_v at the system's centre of mass with stiction
 //    (floor_friction.h), no Coulomb moment in the paper's mode.
 // Sleeping is off: a sleeping body would silently drop the robots' forces.
@@ -90,7 +91,11 @@ class World {
   double clearance(double horizon = 2.0) const;
 
  private:
-  void build_weld(double robot_inertia, double damping);
+  void build_weld(double robot_inertia);
+  // The viscous force and moment of eq. (1) on a body of that mass or inertia over the
+  // next step, given the other force or torque on it (see .cpp).
+  Eigen::Vector2d viscous(const b2Body* b, double mass, const Eigen::Vector2d& force) const;
+  double viscous_moment(double inertia, double w, double torque) const;
   void build_rigid(const b2Vec2& com_local);
   void update_com_velocity();  // from the bodies, once per step
   void set_rotation();         // rotation_ from angle_
@@ -126,6 +131,8 @@ class World {
   Eigen::Matrix2d rotation_ = Eigen::Matrix2d::Identity();  // R(angle_)
   double mass_ = 0.0, inertia_ = 0.0;
   double coulomb_limit_ = 0.0, moment_limit_ = 0.0;
+  double viscous_gain_ = 0.0;  // c / (1 + h c), c = mu_v / m [1/s]
+  double robot_mass_ = 0.0, robot_inertia_ = 0.0;
   Eigen::Vector2d coulomb_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d com_ = Eigen::Vector2d::Zero(), com_velocity_ = Eigen::Vector2d::Zero();
   double angle_ = 0.0;

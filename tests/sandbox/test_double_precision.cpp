@@ -88,20 +88,23 @@ TEST_CASE("sandbox: a team far from the origin moves as it does at the origin", 
   check_agree(far, origin, 0.01, 1e-4, 1e-5);
 }
 
-TEST_CASE("sandbox: paper_n3 converges as the step shrinks", "[sandbox][double]") {
-  // Rotation and drift at 300 s for dt = 1/120, 1/480, 0.002, 0.001, 0.0005 s. Each change
-  // must go the way of the change from the coarsest step, except by less than the floor
-  // of Box2D's float velocities, measured here as the spread over steps within 1 % of
-  // 0.002 s (where the step's own effect is far smaller); the last two within 0.005 deg
-  // and 0.1 mm.
+TEST_CASE("sandbox: paper_n3 converges monotonically as the step shrinks", "[sandbox][double]") {
+  // Rotation and drift at 300 s for dt = 1/120, 1/480, 0.002, 0.001, 0.0005 s: every
+  // change goes the way of the first, and the last two agree within 0.005 deg and 0.1 mm.
+  // Between 1/480 and 0.002 s the step changes by 4 %; that this still shows needs the
+  // floor that Box2D's float velocities leave (measured here as the spread over steps
+  // within 1 % of 0.002 s) to be well below the step's effect.
+  const std::string mode = GENERATE("weld", "rigid");
+  const std::string attachment = "simulation.attachment=" + mode;
+  INFO(mode);
   const double steps[] = {1.0 / 120, 1.0 / 480, 0.002, 0.001, 0.0005};
   std::vector<Final> at;
-  for (double dt : steps) at.push_back(run_world(paper("paper_n3", {"simulation.dt=" + exactly(dt)})));
+  for (double dt : steps) at.push_back(run_world(paper("paper_n3", {attachment, "simulation.dt=" + exactly(dt)})));
   double rotation_floor = 0.0, drift_floor = 0.0;
   {
     std::vector<Final> near;
     for (double dt : {0.00198, 0.00199, 0.00201, 0.00202})
-      near.push_back(run_world(paper("paper_n3", {"simulation.dt=" + exactly(dt)})));
+      near.push_back(run_world(paper("paper_n3", {attachment, "simulation.dt=" + exactly(dt)})));
     for (const Final& a : near)
       for (const Final& b : near) {
         rotation_floor = std::max(rotation_floor, std::abs(a.rotation_deg - b.rotation_deg));
@@ -110,14 +113,12 @@ TEST_CASE("sandbox: paper_n3 converges as the step shrinks", "[sandbox][double]"
   }
   const double rotation_sign = at[1].rotation_deg > at[0].rotation_deg ? 1.0 : -1.0;
   const double drift_sign = at[1].drift > at[0].drift ? 1.0 : -1.0;
-  for (std::size_t k = 0; k < at.size(); ++k) {
+  for (std::size_t k = 1; k < at.size(); ++k) {
     INFO("dt " << steps[k] << ": rotation " << at[k].rotation_deg << " deg, drift " << at[k].drift << " m (floor "
                << rotation_floor << " deg, " << drift_floor << " m)");
-    if (k == 0) continue;
-    CHECK(rotation_sign * (at[k].rotation_deg - at[k - 1].rotation_deg) > -rotation_floor);
-    CHECK(drift_sign * (at[k].drift - at[k - 1].drift) > -drift_floor);
+    CHECK(rotation_sign * (at[k].rotation_deg - at[k - 1].rotation_deg) > 0.0);
+    CHECK(drift_sign * (at[k].drift - at[k - 1].drift) > 0.0);
   }
-  // The floor is small against the effect of the step being checked.
   CHECK(rotation_floor < 0.1 * std::abs(at[1].rotation_deg - at[0].rotation_deg));
   CHECK(drift_floor < 0.1 * std::abs(at[1].drift - at[0].drift));
   CHECK(std::abs(at[4].rotation_deg - at[3].rotation_deg) < 0.005);
