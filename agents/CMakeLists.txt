@@ -4,6 +4,8 @@ add_library(carry_agents
   first_order_filter.cpp
   power_regressor.cpp
   repulsive_term.cpp
+  composite_law.cpp
+  control_law_registry.cpp
   transport_agent.cpp
 )
 add_library(carry::agents ALIAS carry_agents)

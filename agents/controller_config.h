@@ -8,7 +8,7 @@
 
 namespace carry::agents {
 
-/// Which adaptation law drives the estimates Theta_i.
+/// Which adaptation law drives the estimates Theta_i of the composite law (composite_law.h).
 enum class Adaptation {
   None,             ///< PI controller of the prior paper: eq. (3), estimates frozen at theta0
   TrackingError,    ///< TEB only: eq. (21) without the prediction-error term
@@ -20,7 +20,9 @@ enum class Adaptation {
 std::string adaptation_name(Adaptation a);
 
 struct ControllerGains {
-  Adaptation adaptation = Adaptation::Composite;
+  /// The control law by its registered name (control_law.h): "composite" (the paper's
+  /// law), "teb", "peb", "pi", or a law registered by the user.
+  std::string law = "composite";
   double k = 0.2;     ///< proportional gain K = k I [N s/m], > 0
   double k_i = 0.01;  ///< integral gain K_I = k_I I [N/m], >= 0
   /// Adaptation gains, Gamma = diag(gamma) for [m, a_fx, a_fy, a_v]; each > 0.
@@ -40,6 +42,7 @@ enum class Windup {
 /// Khatib's FIRAS potential of the sensed points, averaged over the ray ring.
 struct AvoidanceGains {
   bool enabled = false;
+  std::string law = "firas";  ///< the avoidance law by its registered name (avoidance_law.h)
   double gain = 0.02;        ///< eta [N m^2], > 0
   double influence = 0.8;    ///< rho_0: no force from points farther than this [m], > 0
   double max_force = 0.0;    ///< cap on |u_rep| [N]; 0 for none

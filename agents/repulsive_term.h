@@ -10,10 +10,24 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "agents/avoidance_law.h"
 #include "agents/controller_config.h"
 #include "agents/measurement.h"
 
 namespace carry::agents {
+
+/// The FIRAS term as the avoidance law "firas".
+class FirasLaw : public AvoidanceLaw {
+ public:
+  /// Throws std::invalid_argument for a gain or influence that is not finite and > 0.
+  explicit FirasLaw(const AvoidanceGains& gains);
+  std::unique_ptr<AvoidanceLaw> clone() const override { return std::make_unique<FirasLaw>(*this); }
+  Eigen::Vector2d force(const std::vector<RangeReading>& readings) override;
+  bool near(const std::vector<RangeReading>& readings) const override;
+
+ private:
+  AvoidanceGains gains_;
+};
 
 /// u_rep [N] from the readings; zero when avoidance is off or nothing is within rho_0.
 Eigen::Vector2d repulsive_force(const std::vector<RangeReading>& readings, const AvoidanceGains& g);

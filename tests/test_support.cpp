@@ -11,11 +11,34 @@
 #include <fstream>
 #include <sstream>
 
-#include "sandbox/scenario_loader.h"
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/run/step_loop.h"
 
 extern char** environ;
 
 namespace carry::test {
+
+namespace {
+
+class EachStep : public sandbox::StepObserver {
+ public:
+  explicit EachStep(const std::function<void(const sandbox::Simulation&)>& f) : f_(f) {}
+  void step(const sandbox::Simulation& sim) override {
+    if (f_) f_(sim);
+  }
+
+ private:
+  const std::function<void(const sandbox::Simulation&)>& f_;
+};
+
+}  // namespace
+
+sandbox::RunInfo run_loop(sandbox::Simulation& sim, const std::function<void(const sandbox::Simulation&)>& each) {
+  sandbox::StepLoop loop(sim);
+  EachStep observer(each);
+  loop.add(observer);
+  return loop.run();
+}
 
 std::string source_path(const std::string& relative) {
   return std::string(CARRY_SOURCE_DIR) + "/" + relative;

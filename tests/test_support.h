@@ -1,10 +1,12 @@
 #pragma once
 // Helpers shared by the tests: paths, running the carry executable, scenarios.
 
+#include <functional>
 #include <string>
 #include <vector>
 
-#include "sandbox/scenario.h"
+#include "sandbox/model/scenario.h"
+#include "sandbox/simulation/step_observer.h"
 
 namespace carry::test {
 
@@ -27,6 +29,11 @@ int spawn_carry(const std::vector<std::string>& args, const std::string& log);
 Exec wait_carry(int pid);
 /// Runs a shell command and returns its output (stdout and stderr).
 std::string shell(const std::string& command);
+
+/// Steps sim through the one loop (run/step_loop.h) to its end, calling each(sim)
+/// after every step, as an observer would.
+sandbox::RunInfo run_loop(sandbox::Simulation& sim,
+                          const std::function<void(const sandbox::Simulation&)>& each = {});
 
 /// A scenario from YAML text (the loader's defaults for anything left out).
 sandbox::Scenario scenario_from(const std::string& yaml);

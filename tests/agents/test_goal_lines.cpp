@@ -9,7 +9,7 @@ using Catch::Matchers::WithinAbs;
 
 TEST_CASE("agents: a robot turns onto the next goal line when its odometry reaches the corner", "[agents][route]") {
   AgentConfig c;
-  c.gains.adaptation = Adaptation::None;
+  c.gains.law = "pi";
   c.gains.k_i = 0.0;
   c.task.route = {{Eigen::Vector2d::UnitX(), 1.0}, {Eigen::Vector2d::UnitY(), 0.5}};
   TransportAgent a(c);
@@ -42,7 +42,7 @@ TEST_CASE("agents: a robot turns onto the next goal line when its odometry reach
 TEST_CASE("agents: the corner integral is carried or reset on request", "[agents][route]") {
   for (CornerIntegral mode : {CornerIntegral::Carry, CornerIntegral::Reset}) {
     AgentConfig c;
-    c.gains.adaptation = Adaptation::None;
+    c.gains.law = "pi";
     c.task.route = {{Eigen::Vector2d::UnitX(), 0.05}, {Eigen::Vector2d::UnitY(), 10.0}};
     c.task.corner = mode;
     TransportAgent a(c);

@@ -14,7 +14,7 @@ namespace {
 
 AgentConfig config(Adaptation a, const Eigen::Vector4d& theta0 = Eigen::Vector4d::Zero()) {
   AgentConfig c;
-  c.gains.adaptation = a;
+  c.gains.law = adaptation_name(a);
   c.gains.k = 0.2;
   c.gains.k_i = 0.01;
   c.gains.gamma = Eigen::Vector4d::Constant(0.6);

@@ -12,8 +12,8 @@
 
 #include "obstacles/generators.h"
 #include "planning/planner.h"
-#include "sandbox/route.h"
-#include "sandbox/scenario_loader.h"
+#include "sandbox/run/route.h"
+#include "sandbox/model/scenario_loader.h"
 
 using namespace carry;
 

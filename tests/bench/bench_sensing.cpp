@@ -10,8 +10,8 @@
 #include <cstdio>
 
 #include "obstacles/generators.h"
-#include "sandbox/scenario_loader.h"
-#include "sandbox/world.h"
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/simulation/world.h"
 
 using namespace carry;
 

@@ -11,10 +11,11 @@
 #include <functional>
 #include <string>
 
-#include "sandbox/scenario_loader.h"
-#include "sandbox/simulation.h"
-#include "sandbox/summary.h"
-#include "sandbox/telemetry.h"
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/run/step_loop.h"
+#include "sandbox/simulation/simulation.h"
+#include "sandbox/recording/summary.h"
+#include "sandbox/recording/telemetry.h"
 
 using namespace carry::sandbox;
 
@@ -29,22 +30,18 @@ double seconds_for(long long steps, const std::function<void(long long)>& run) {
 
 void measure(const std::string& label, const Scenario& sc, double seconds) {
   const double dt = sc.simulation.dt;
-  const long long rows_every = std::max(1LL, std::llround(sc.outputs.telemetry_interval / dt));
 
   double final_angle = 0.0;  // of the controlled payload, at the end of the last full run
   auto full_loop = [&](long long n) {
     Simulation sim(sc);
+    StepLoop loop(sim);  // with the observers of carry run's defaults
     SummaryRecorder rec;
-    TelemetryCsv csv("/dev/null", sim.world().robot_count());
-    long long since_row = 0;
-    for (long long k = 0; k < n; ++k) {
-      sim.step();
-      rec.observe(sim);
-      if (++since_row == rows_every) {  // as run_scenario does
-        since_row = 0;
-        csv.write(sim);
-      }
-    }
+    TelemetryCsv csv("/dev/null", sim.world().robot_count(),
+                     TelemetryCsv::rows_every(sc.outputs.telemetry_interval, dt));
+    loop.add(rec);
+    loop.add(csv);
+    for (long long k = 0; k < n; ++k) loop.step();
+    loop.end();
     final_angle = sim.world().payload_angle();
   };
   // About `seconds` of the full loop per measurement.

@@ -13,9 +13,9 @@
 #include <filesystem>
 #include <vector>
 
-#include "sandbox/scenario_loader.h"
-#include "sandbox/scene_capture.h"
-#include "sandbox/simulation.h"
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/recording/scene_capture.h"
+#include "sandbox/simulation/simulation.h"
 #include "video/mp4_writer.h"
 #include "video/palette.h"
 #include "video/renderer.h"
@@ -38,8 +38,6 @@ int main(int argc, char** argv) {
   try {
     const sandbox::Scenario sc = sandbox::load_scenario(scenario);
     const cv::Size size(1280, 720);
-    Eigen::Vector2d lo, hi;
-    sandbox::run_bounds(sc, lo, hi);
     video::RenderOptions ro;
     ro.size = size;
     ro.typical_force = sandbox::typical_robot_force(sc);
@@ -54,6 +52,13 @@ int main(int argc, char** argv) {
       for (long long s = 0; s < steps_per_frame && !sim.finished(); ++s) sim.step();
     }
 
+    // The camera frames the floor the scenes cover, as a framed video's does.
+    Eigen::Vector2d lo = scenes.front().payload_center, hi = lo;
+    const Eigen::Vector2d reach = Eigen::Vector2d::Constant(0.5 * sc.payload.size.norm() + sc.robots.radius);
+    for (const auto& s : scenes) {
+      lo = lo.cwiseMin(s.payload_center - reach);
+      hi = hi.cwiseMax(s.payload_center + reach);
+    }
     std::vector<cv::Mat> drawn;
     video::Renderer renderer(ro, lo, hi, sc.simulation.duration, static_cast<int>(sc.robots.attach.size()));
     auto t0 = std::chrono::steady_clock::now();

@@ -5,8 +5,8 @@
 
 #include "obstacles/obstacle.h"
 #include "obstacles/range_sensor.h"
-#include "sandbox/scenario_loader.h"
-#include "sandbox/world.h"
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/simulation/world.h"
 #include "test_support.h"
 
 using namespace carry;

@@ -8,9 +8,9 @@
 
 #include "planning/footprint_checker.h"
 #include "planning/planner.h"
-#include "sandbox/route.h"
-#include "sandbox/run.h"
-#include "sandbox/scenario_loader.h"
+#include "sandbox/run/route.h"
+#include "sandbox/run/run.h"
+#include "sandbox/model/scenario_loader.h"
 #include "test_support.h"
 
 using namespace carry;

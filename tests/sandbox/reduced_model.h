@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "agents/transport_agent.h"
-#include "sandbox/scenario.h"
+#include "sandbox/model/scenario.h"
 
 namespace carry::test {
 

@@ -2,9 +2,9 @@
 
 #include <catch2/catch.hpp>
 
-#include "sandbox/scenario_loader.h"
-#include "sandbox/simulation.h"
-#include "sandbox/summary.h"
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/simulation/simulation.h"
+#include "sandbox/recording/summary.h"
 #include "test_support.h"
 
 using namespace carry::sandbox;
@@ -20,10 +20,7 @@ struct Pass {
 Pass run(const std::string& course, const std::vector<std::string>& overrides = {}) {
   Simulation sim(load_scenario(source_path("assets/courses/" + course + ".yaml"), overrides));
   double clearance = 1e9;
-  while (!sim.finished()) {
-    sim.step();
-    clearance = std::min(clearance, sim.world().clearance());
-  }
+  carry::test::run_loop(sim, [&](const Simulation& s) { clearance = std::min(clearance, s.world().clearance()); });
   return {sim.world().contact_count(), clearance, sim.goal_time()};
 }
 

@@ -13,8 +13,8 @@
 #include <sstream>
 
 #include "sandbox/reduced_model.h"
-#include "sandbox/scenario_loader.h"
-#include "sandbox/simulation.h"
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/simulation/simulation.h"
 #include "test_support.h"
 
 using namespace carry::sandbox;
@@ -42,7 +42,7 @@ Scenario paper(const std::string& name, const std::vector<std::string>& override
 
 Final run_world(const Scenario& sc) {
   Simulation sim(sc);
-  while (!sim.finished()) sim.step();
+  carry::test::run_loop(sim);
   const World& w = sim.world();
   return {(w.payload_angle() - sim.initial_angle()) * kDeg, sim.tracking().sigma.y(), w.com_velocity().norm(),
           w.com_velocity()};

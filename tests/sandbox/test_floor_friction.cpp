@@ -2,7 +2,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "sandbox/floor_friction.h"
+#include "sandbox/simulation/floor_friction.h"
 
 using carry::sandbox::coulomb_force;
 using carry::sandbox::coulomb_moment;

@@ -6,10 +6,11 @@
 #include <cmath>
 #include <map>
 
-#include "sandbox/run.h"
-#include "sandbox/scenario_loader.h"
-#include "sandbox/simulation.h"
-#include "sandbox/summary.h"
+#include "sandbox/run/run.h"
+#include "sandbox/run/step_loop.h"
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/simulation/simulation.h"
+#include "sandbox/recording/summary.h"
 #include "test_support.h"
 
 using namespace carry::sandbox;
@@ -34,10 +35,9 @@ Outcome simulate(const std::string& name, const std::vector<std::string>& overri
   if (cache.count(key)) return cache[key];
   Simulation sim(load_scenario(source_path("assets/scenarios/" + name + ".yaml"), overrides));
   SummaryRecorder rec;
-  while (!sim.finished()) {
-    sim.step();
-    rec.observe(sim);
-  }
+  StepLoop loop(sim);
+  loop.add(rec);
+  loop.run();
   Outcome o;
   o.velocity = sim.world().com_velocity();
   o.sigma = sim.tracking().sigma;
@@ -103,9 +103,8 @@ TEST_CASE("paper: controllers at their own rate hold their forces between ticks"
   const int n = sim.world().robot_count();
   std::vector<Eigen::Vector2d> held(n, Eigen::Vector2d::Zero());
   int changed_off_tick = 0, ticks_with_change = 0;
-  while (!sim.finished()) {
-    const long long k = sim.steps();
-    sim.step();
+  carry::test::run_loop(sim, [&](const Simulation& sim) {
+    const long long k = sim.steps() - 1;  // the step just taken
     bool changed = false;
     for (int i = 0; i < n; ++i) {
       changed = changed || sim.world().robot_force(i) != held[i];
@@ -113,7 +112,7 @@ TEST_CASE("paper: controllers at their own rate hold their forces between ticks"
     }
     if (changed && k % 10 != 0) ++changed_off_tick;
     if (changed && k % 10 == 0) ++ticks_with_change;
-  }
+  });
   CHECK(changed_off_tick == 0);
   CHECK(ticks_with_change > 0.9 * sim.steps() / 10);
   const Eigen::Vector2d v = sim.world().com_velocity();

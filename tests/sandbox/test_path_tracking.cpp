@@ -4,8 +4,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "sandbox/scenario_loader.h"
-#include "sandbox/simulation.h"
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/simulation/simulation.h"
 #include "test_support.h"
 
 using namespace carry::sandbox;
@@ -57,8 +57,7 @@ TEST_CASE("sandbox: after a corner, path errors are measured from the next goal 
 
   Simulation sim(sc);
   bool saw_second_line = false, saw_past_end = false;
-  while (!sim.finished()) {
-    sim.step();
+  carry::test::run_loop(sim, [&](const Simulation& sim) {
     const std::size_t seg = sim.agents().front().segment();
     const Eigen::Vector2d x = sim.world().com_position(), v = sim.world().com_velocity();
     const TrackingErrors e = sim.path_tracking();
@@ -79,7 +78,7 @@ TEST_CASE("sandbox: after a corner, path errors are measured from the next goal 
       CHECK_THAT(e.sigma.x(), WithinAbs(1.0 + (x.y() - corner.y()) - 2.0, 1e-9));
       CHECK_THAT(e.s.x(), WithinAbs(v.y(), 1e-9));
     }
-  }
+  });
   CHECK(saw_second_line);
   CHECK(saw_past_end);
 }

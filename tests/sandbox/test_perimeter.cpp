@@ -2,7 +2,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "sandbox/perimeter.h"
+#include "sandbox/model/perimeter.h"
 
 using namespace carry::sandbox;
 using Catch::Matchers::WithinAbs;

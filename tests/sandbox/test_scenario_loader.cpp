@@ -4,10 +4,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "sandbox/input_error.h"
-#include "sandbox/perimeter.h"
-#include "sandbox/scenario_loader.h"
-#include "sandbox/scenario_writer.h"
+#include "sandbox/model/input_error.h"
+#include "sandbox/model/perimeter.h"
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/model/scenario_writer.h"
 #include "test_support.h"
 
 using namespace carry::sandbox;
@@ -26,7 +26,7 @@ TEST_CASE("sandbox: the paper scenarios hold the Section V parameters", "[sandbo
   CHECK(s.controller.gains.k == 0.2);
   CHECK(s.controller.gains.k_i == 0.01);
   CHECK(s.controller.gains.gamma == Eigen::Vector4d::Constant(0.6));
-  CHECK(s.controller.gains.adaptation == carry::agents::Adaptation::Composite);
+  CHECK(s.controller.gains.law == "composite");
   CHECK(s.task.v_des == 0.1);
   CHECK_THAT(s.task.heading, WithinAbs(M_PI / 6, 1e-12));
   CHECK(s.floor.mu_f == 0.1);
@@ -92,7 +92,7 @@ TEST_CASE("sandbox: a saved scenario reads back to the same scenario", "[sandbox
   CHECK(b.payload.size == a.payload.size);
   CHECK(b.robots.attach == a.robots.attach);
   CHECK(b.controller.gains.gamma == a.controller.gains.gamma);
-  CHECK(b.controller.gains.adaptation == a.controller.gains.adaptation);
+  CHECK(b.controller.gains.law == a.controller.gains.law);
   CHECK(b.task.heading == a.task.heading);
   CHECK(b.task.goal.position == a.task.goal.position);
   REQUIRE(b.course.obstacles.size() == a.course.obstacles.size());

@@ -7,8 +7,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "sandbox/scenario_loader.h"
-#include "sandbox/simulation.h"
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/simulation/simulation.h"
 #include "test_support.h"
 
 using namespace carry::sandbox;
@@ -42,9 +42,8 @@ TEST_CASE("paper: each robot's velocity integral is sigma plus the closed form o
     std::vector<Eigen::Vector2d> r0;
     for (int i = 0; i < n; ++i) r0.push_back(sim.world().robot_position(i) - sim.initial_com());
     double worst = 0.0, largest_rotation_term = 0.0;
-    while (!sim.finished()) {
-      sim.step();
-      if (sim.steps() % 500 != 0) continue;
+    carry::test::run_loop(sim, [&](const Simulation& sim) {
+      if (sim.steps() % 500 != 0) return;
       const Eigen::Matrix2d turn = rotation(sim.world().payload_angle() - sim.initial_angle()) - Eigen::Matrix2d::Identity();
       const Eigen::Vector2d sigma = sigma_world(sim);
       for (int i = 0; i < n; ++i) {
@@ -52,7 +51,7 @@ TEST_CASE("paper: each robot's velocity integral is sigma plus the closed form o
         worst = std::max(worst, (sim.agents()[i].error_integral() - expected).norm());
         largest_rotation_term = std::max(largest_rotation_term, (turn * r0[i]).norm());
       }
-    }
+    });
     // The agents' trapezoid and Box2D's x += h v differ by at most h (|s(0)| + 2 |s|) / 2
     // over the whole run (the sums telescope); every robot starts at rest, |s| <= v_des.
     const double tol = 2.0 * sim.world().dt() * sim.scenario().task.v_des;
@@ -73,7 +72,7 @@ TEST_CASE("paper: at steady state the forces balance the floor, with no moment, 
     const int n = w.robot_count();
     std::vector<Eigen::Vector2d> r0;
     for (int i = 0; i < n; ++i) r0.push_back(w.robot_position(i) - sim.initial_com());
-    while (!sim.finished()) sim.step();
+    carry::test::run_loop(sim);
 
     const Scenario& sc = sim.scenario();
     const double resistance = sc.floor.mu_f * w.total_mass() * sc.floor.g + sc.floor.mu_v * sc.task.v_des;

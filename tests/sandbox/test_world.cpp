@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "sandbox/world.h"
+#include "sandbox/simulation/world.h"
 #include "test_support.h"
 
 using namespace carry::sandbox;

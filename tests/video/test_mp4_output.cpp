@@ -11,10 +11,11 @@
 #include <sstream>
 #include <thread>
 
-#include "sandbox/run.h"
-#include "sandbox/scenario_loader.h"
-#include "sandbox/scene_capture.h"
-#include "sandbox/simulation.h"
+#include "sandbox/run/run.h"
+#include "sandbox/run/step_loop.h"
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/recording/scene_capture.h"
+#include "sandbox/simulation/simulation.h"
 #include "test_support.h"
 #include "video/palette.h"
 
@@ -83,9 +84,14 @@ TEST_CASE("video: the MP4 is H.264 of the requested size, frame rate and length"
 TEST_CASE("video: the payload's colour is where the camera puts the payload", "[video][mp4]") {
   const auto& w = short_video();
   // The camera the renderer used: it frames the run's bounds.
-  Eigen::Vector2d lo, hi;
-  const double end = sandbox::run_bounds(w.scenario, lo, hi);
-  const video::Renderer renderer(w.video.render, lo, hi, end,
+  sandbox::Simulation run(w.scenario);
+  sandbox::StepLoop loop(run);
+  sandbox::RunExtent extent(w.scenario);
+  loop.add(extent);
+  loop.run();
+  video::RenderOptions options = w.video.render;
+  options.typical_force = sandbox::typical_robot_force(w.scenario);
+  const video::Renderer renderer(options, extent.lo(), extent.hi(), run.world().time(),
                                  static_cast<int>(w.scenario.robots.attach.size()));
   const video::Camera& cam = renderer.camera();
 

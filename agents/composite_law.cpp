@@ -1,0 +1,126 @@
+#include "agents/composite_law.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace carry::agents {
+
+namespace {
+
+[[noreturn, gnu::cold, gnu::noinline]] void fail(const char* what, double value) {
+  std::ostringstream msg;
+  msg << "control law: " << what << ", got " << value;
+  throw std::invalid_argument(msg.str());
+}
+
+// Inline and allocation-free on the hot path; the message is built only on failure.
+inline void require(bool ok, const char* what, double value) {
+  if (__builtin_expect(!ok, 0)) fail(what, value);
+}
+
+void check(const ControllerGains& g) {
+  require(std::isfinite(g.k) && g.k > 0.0, "k must be finite and > 0", g.k);
+  require(std::isfinite(g.k_i) && g.k_i >= 0.0, "k_i must be finite and >= 0", g.k_i);
+  for (int j = 0; j < 4; ++j) {
+    require(std::isfinite(g.gamma(j)) && g.gamma(j) > 0.0, "gamma entries must be finite and > 0", g.gamma(j));
+    require(std::isfinite(g.theta0(j)), "theta0 entries must be finite", g.theta0(j));
+  }
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, ControlLawFactory>> composite_laws() {
+  std::vector<std::pair<std::string, ControlLawFactory>> laws;
+  for (Adaptation a : {Adaptation::Composite, Adaptation::TrackingError, Adaptation::PredictionError, Adaptation::None})
+    laws.emplace_back(adaptation_name(a), [a](const ControllerGains& g) { return std::make_unique<CompositeLaw>(a, g); });
+  return laws;
+}
+
+std::string adaptation_name(Adaptation a) {
+  switch (a) {
+    case Adaptation::None: return "pi";
+    case Adaptation::TrackingError: return "teb";
+    case Adaptation::PredictionError: return "peb";
+    case Adaptation::Composite: return "composite";
+  }
+  return "?";
+}
+
+CompositeLaw::CompositeLaw(Adaptation adaptation, const ControllerGains& gains)
+    : adaptation_(adaptation), gains_(gains), regressor_(gains.lambda), theta_(gains.theta0) {
+  check(gains);
+  tracking_term_ = adaptation == Adaptation::TrackingError || adaptation == Adaptation::Composite;
+  prediction_term_ = adaptation == Adaptation::PredictionError || adaptation == Adaptation::Composite;
+  adapts_ = tracking_term_ || prediction_term_;
+}
+
+void CompositeLaw::set_gains(const ControllerGains& gains) {
+  check(gains);
+  if (gains.lambda != gains_.lambda) {
+    regressor_ = PowerRegressor(gains.lambda);  // a new filter starts from the next sample
+    started_ = false;
+  }
+  gains_ = gains;
+}
+
+void CompositeLaw::corner(CornerIntegral rule, const Eigen::Matrix2d& turn, const Eigen::Vector2d& target) {
+  switch (rule) {
+    case CornerIntegral::Carry:
+      break;
+    case CornerIntegral::Reset:
+      integral_.setZero();
+      s_prev_ = v_prev_ - target;  // the trapezoid restarts from the new line's error
+      break;
+    case CornerIntegral::Rotate: {
+      if (target.isZero()) break;  // stopping: no new direction to turn to
+      integral_ = turn * integral_;
+      const Eigen::Vector2d af = turn * theta_.segment<2>(1);
+      theta_.segment<2>(1) = af;
+      s_prev_ = v_prev_ - target;
+      break;
+    }
+  }
+}
+
+Eigen::Vector2d CompositeLaw::act(const Measurement& m, const Eigen::Vector2d& target, bool hold) {
+  const Eigen::Vector2d& v = m.velocity;
+  const Eigen::Vector2d s = v - target;
+  const double power = m.last_force.dot(v);  // input power u_i^T x_i', eq. (17)
+
+  if (!started_) {
+    regressor_.start(v, power);
+    started_ = true;
+  } else {
+    const double h = m.dt;
+    if (adapts_) regressor_.update(v, power, h);
+    if (!hold) {
+      integral_ += 0.5 * h * (s_prev_ + s);  // trapezoidal int_0^t s_i
+      theta_ += h * theta_rate_;             // explicit Euler of eq. (21)
+    }
+  }
+  s_prev_ = s;
+  v_prev_ = v;
+
+  // eq. (3)
+  const auto& g = gains_;
+  const Eigen::Vector2d u = -g.k * s - g.k_i * integral_ + theta_.segment<2>(1) + theta_(3) * v;
+  if (!adapts_) return u;
+
+  // eq. (20)
+  const Eigen::RowVector4d w = regressor_.w();
+  const double e = w(0) * theta_(0) + w(1) * theta_(1) + w(2) * theta_(2) + w(3) * theta_(3) - regressor_.zeta();
+  prediction_error_ = e;
+
+  // eq. (21)-(22): Y_i^T s_i = [0, s_x, s_y, x_i'^T s_i]. Written out element by
+  // element: Eigen's temporaries here cost a third of the controller's time.
+  const double t = tracking_term_ ? 1.0 : 0.0, p = prediction_term_ ? e : 0.0;
+  const auto& gm = g.gamma;
+  theta_rate_(0) = -gm(0) * (p * w(0));
+  theta_rate_(1) = -gm(1) * (t * s.x() + p * w(1));
+  theta_rate_(2) = -gm(2) * (t * s.y() + p * w(2));
+  theta_rate_(3) = -gm(3) * (t * (v.x() * s.x() + v.y() * s.y()) + p * w(3));
+  return u;
+}
+
+}  // namespace carry::agents

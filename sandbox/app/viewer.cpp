@@ -1,0 +1,418 @@
+#include "sandbox/app/viewer.h"
+
+#include <opencv2/highgui.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "planning/planning_problem.h"
+#include "sandbox/run/route.h"
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/model/scenario_writer.h"
+#include "sandbox/recording/scene_capture.h"
+#include "sandbox/simulation/simulation.h"
+#include "sandbox/run/step_loop.h"
+#include "video/mp4_writer.h"
+#include "video/palette.h"
+#include "video/renderer.h"
+#include "video/window.h"
+
+namespace carry::sandbox {
+
+namespace {
+
+constexpr double kStepSeconds = 0.1;  // what one single step advances [s]
+constexpr double kNewObstacle = 0.5;  // size of an obstacle added by a click [m]
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+constexpr int kStatusHeight = 24;     // the status line under the world view [px]
+
+const std::vector<std::pair<std::string, std::string>> kHelp = {
+    {"space", "pause / resume"},           {".", "single step (0.1 s)"},
+    {"r", "reset the run"},                {"+  -", "faster / slower"},
+    {"f", "follow camera on / off"},       {"z  x  wheel", "zoom in / out"},
+    {"arrows  right-drag", "pan"},         {"g", "charts on / off"},
+    {"v", "sensor rays on / off"},         {"a", "repulsive term on / off"},
+    {"b  c", "clicks add boxes / circles"}, {"left-click floor", "add an obstacle"},
+    {"left-drag obstacle", "move it"},     {"d  Del  right-click", "delete the obstacle there"},
+    {"left-drag green goal", "move it, plan again"}, {"m", "start / stop recording MP4"},
+    {"s", "save the edited course"},       {"h", "this help"},
+    {"q  Esc", "quit"},                    {"controls window", "sliders: k, k_I, Gamma, v_des,"},
+    {"", "mu_f, mu_v, repulsive gain, range"},
+};
+
+bool is_key(int key, std::initializer_list<int> codes) {
+  for (int c : codes)
+    if (key == c) return true;
+  return false;
+}
+
+class Viewer {
+ public:
+  Viewer(const Scenario& s, const ViewOptions& o)
+      : o_(o), scenario_(s), window_("carry view", {o.width, o.height}), time_scale_(o.time_scale) {
+    if (scenario_.planner.enabled && scenario_.task.route.empty()) replan();
+    restart();
+    fit_camera();
+    add_sliders();
+  }
+
+  int run() {
+    using clock = std::chrono::steady_clock;
+    auto last = clock::now();
+    const auto start = last;
+    long frames = 0;
+    while (window_.open()) {
+      const int key = window_.wait_key(1);
+      if (key >= 0 && !handle_key(key)) break;
+      for (const auto& e : window_.take_mouse_events()) handle_mouse(e);
+      const auto now = clock::now();
+      const double wall = std::min(0.1, std::chrono::duration<double>(now - last).count());
+      last = now;
+      if (!paused_ && frames > 0) advance(wall * time_scale_);  // the first frame shows t = 0
+      if (sim_->finished()) paused_ = true;
+      draw();
+      window_.show(frame_);
+      if (recorder_) recorder_->write(frame_);
+      ++frames;
+      if (o_.quit_after > 0 && std::chrono::duration<double>(now - start).count() > o_.quit_after) break;
+    }
+    if (o_.report_fps) {
+      const double secs = std::chrono::duration<double>(clock::now() - start).count();
+      std::cout << "drew " << frames << " frames in " << secs << " s: " << frames / secs << " frames per second\n";
+    }
+    stop_recording();
+    return 0;
+  }
+
+ private:
+  // --- the run -------------------------------------------------------------
+  void restart() {
+    loop_.reset();  // it refers to the simulation it steps
+    sim_ = std::make_unique<Simulation>(scenario_);
+    loop_ = std::make_unique<StepLoop>(*sim_);
+    broken_ = false;
+    capture_ = std::make_unique<SceneCapture>(scenario_);
+    video::RenderOptions r;
+    r.size = {o_.width, o_.height};
+    r.charts = charts_;
+    r.follow = follow_;
+    r.typical_force = typical_robot_force(scenario_);
+    r.bottom_reserved = kStatusHeight;
+    const Eigen::Vector2d c = renderer_ ? renderer_->camera().center() : Eigen::Vector2d(scenario_.payload.position);
+    const double scale = renderer_ ? renderer_->camera().scale() : 50.0;
+    renderer_ = std::make_unique<video::Renderer>(r, c, c, scenario_.simulation.duration,
+                                                  static_cast<int>(scenario_.robots.attach.size()));
+    renderer_->set_camera(c, scale);
+  }
+
+  void advance(double seconds) {
+    if (broken_) return;  // nothing sensible to step until a reset
+    const long long steps = std::llround(seconds / scenario_.simulation.dt);
+    const World& w = sim_->world();
+    // The loop checks every step, as for carry run, so that the last frame drawn is finite.
+    for (long long k = 0; k < steps; ++k)
+      if (!loop_->step()) break;
+    broken_ = loop_->info().diverged || loop_->info().welds_failed;
+    if (broken_) {
+      paused_ = true;
+      status("broke down at t = " + number(w.time()) + " s (gains? torn welds?): r resets");
+    }
+  }
+
+  void fit_camera() {
+    Eigen::Vector2d lo = scenario_.payload.position, hi = lo;
+    for (const auto& ob : scenario_.course.obstacles) {
+      Eigen::Vector2d a, b;
+      obstacles::bounds(ob, a, b);
+      lo = lo.cwiseMin(a);
+      hi = hi.cwiseMax(b);
+    }
+    if (scenario_.task.goal.enabled) lo = lo.cwiseMin(scenario_.task.goal.position), hi = hi.cwiseMax(scenario_.task.goal.position);
+    lo -= Eigen::Vector2d::Constant(2.0);
+    hi += Eigen::Vector2d::Constant(2.0);
+    const video::Camera fit = video::Camera::framing(video::world_viewport({o_.width, o_.height}, charts_), lo, hi, 0.0);
+    renderer_->set_camera(o_.has_center ? o_.center : fit.center(), o_.scale > 0 ? o_.scale : fit.scale());
+  }
+
+  void replan() {
+    try {
+      scenario_.task.route.clear();
+      scenario_ = with_route(scenario_, plan_route(scenario_));
+      status("planned " + std::to_string(scenario_.task.route.size() - 1) + " goal lines");
+    } catch (const planning::PlanningError& e) {
+      status(std::string("planning failed: ") + e.what());
+    }
+  }
+
+  // Live changes keep the run going.
+  void apply_agents() { sim_->set_agent_config(agent_config(scenario_)); }
+  void apply_obstacles() {
+    sim_->world_mut().set_obstacles(scenario_.course.obstacles);
+    capture_ = std::make_unique<SceneCapture>(scenario_);
+  }
+
+  // --- input ---------------------------------------------------------------
+  bool handle_key(int key) {
+    const int k = key & 0xFFFF;
+    if (is_key(k, {'q', 27})) return false;
+    if (k == ' ') paused_ = !paused_, status(paused_ ? "paused" : "running");
+    else if (k == '.' || k == 'n') paused_ = true, advance(kStepSeconds), status("stepped 0.1 s");
+    else if (k == 'r') restart(), status("reset");
+    else if (k == '+' || k == '=') time_scale_ = std::min(1000.0, time_scale_ * 2), status("speed x" + number(time_scale_));
+    else if (k == '-') time_scale_ = std::max(0.125, time_scale_ / 2), status("speed x" + number(time_scale_));
+    else if (k == 'f') follow_ = !follow_, renderer_->set_follow(follow_), status(follow_ ? "camera follows" : "camera fixed");
+    else if (k == 'z') zoom(1.25);
+    else if (k == 'x') zoom(0.8);
+    else if (k == 'g') charts_ = !charts_, renderer_->set_charts(charts_);
+    else if (k == 'v') rays_ = !rays_, status(rays_ ? "rays shown" : "rays hidden");
+    else if (k == 'h') help_ = !help_;
+    else if (k == 'b') add_box_ = true, status("clicks add boxes");
+    else if (k == 'c') add_box_ = false, status("clicks add circles");
+    else if (k == 'a') toggle_avoidance();
+    else if (k == 'd' || key == 0xFFFF || key == 0x1000007) delete_at(mouse_world_);
+    else if (k == 's') save();
+    else if (k == 'm') recorder_ ? stop_recording() : start_recording();
+    else if (is_key(key, {65361, 0x1000012})) pan({-60, 0});  // arrows: GTK and Qt key codes
+    else if (is_key(key, {65363, 0x1000014})) pan({60, 0});
+    else if (is_key(key, {65362, 0x1000013})) pan({0, -60});
+    else if (is_key(key, {65364, 0x1000015})) pan({0, 60});
+    return true;
+  }
+
+  void handle_mouse(const video::MouseEvent& e) {
+    const Eigen::Vector2d w = renderer_->camera().to_world(e.position);
+    mouse_world_ = w;
+    switch (e.event) {
+      case cv::EVENT_LBUTTONDOWN:
+        press_ = e.position;
+        moved_ = false;
+        dragging_goal_ = scenario_.task.goal.enabled && (w - scenario_.task.goal.position).norm() <= goal_grab_radius();
+        dragging_ = dragging_goal_ ? -1 : sim_->world().obstacle_at(w);
+        drag_from_ = w;
+        break;
+      case cv::EVENT_MOUSEMOVE:
+        if (e.flags & cv::EVENT_FLAG_LBUTTON) {
+          if (std::abs(e.position.x - press_.x) + std::abs(e.position.y - press_.y) > 3) moved_ = true;
+          if (dragging_goal_) scenario_.task.goal.position = w;
+          else if (dragging_ >= 0) move_obstacle(dragging_, w - drag_from_), drag_from_ = w;
+        } else if (e.flags & cv::EVENT_FLAG_RBUTTON) {
+          pan({double(panning_from_.x - e.position.x), double(panning_from_.y - e.position.y)});
+          panning_from_ = e.position;
+        }
+        break;
+      case cv::EVENT_LBUTTONUP:
+        if (dragging_goal_) {
+          dragging_goal_ = false;
+          if (scenario_.planner.enabled) replan();
+          restart();
+          status("goal moved: run restarted");
+        } else if (dragging_ < 0 && !moved_) {
+          add_obstacle(w);
+        } else if (dragging_ >= 0) {
+          status("obstacle moved");
+        }
+        dragging_ = -1;
+        break;
+      case cv::EVENT_RBUTTONDOWN:
+        panning_from_ = e.position;
+        if (sim_->world().obstacle_at(w) >= 0) delete_at(w);
+        break;
+      case cv::EVENT_MOUSEWHEEL:
+        zoom(cv::getMouseWheelDelta(e.flags) > 0 ? 1.25 : 0.8);
+        break;
+      default:
+        break;
+    }
+  }
+
+  // --- edits ---------------------------------------------------------------
+  void add_obstacle(const Eigen::Vector2d& at) {
+    obstacles::ObstacleDef o;
+    o.shape = add_box_ ? obstacles::Shape::Box : obstacles::Shape::Circle;
+    o.center = at;
+    o.size = Eigen::Vector2d::Constant(kNewObstacle);
+    o.radius = 0.5 * kNewObstacle;
+    scenario_.course.obstacles.push_back(o);
+    apply_obstacles();
+    status(std::string("added a ") + (add_box_ ? "box" : "circle") + " at (" + number(at.x()) + ", " + number(at.y()) + ")");
+  }
+
+  void move_obstacle(int i, const Eigen::Vector2d& by) {
+    auto& o = scenario_.course.obstacles[i];
+    o.center += by;
+    for (auto& p : o.points) p += by;
+    apply_obstacles();
+  }
+
+  void delete_at(const Eigen::Vector2d& at) {
+    const int i = sim_->world().obstacle_at(at);
+    if (i < 0) return status("no obstacle under the mouse");
+    scenario_.course.obstacles.erase(scenario_.course.obstacles.begin() + i);
+    apply_obstacles();
+    status("obstacle deleted");
+  }
+
+  void toggle_avoidance() {
+    scenario_.avoidance.enabled = !scenario_.avoidance.enabled;
+    if (scenario_.avoidance.enabled && !scenario_.sensing.enabled) {
+      scenario_.sensing.enabled = true;
+      scenario_.sensing.sensor.range = std::max(scenario_.sensing.sensor.range, scenario_.avoidance.influence);
+      sim_->set_sensing(scenario_.sensing);
+    }
+    apply_agents();
+    status(scenario_.avoidance.enabled ? "repulsive term on" : "repulsive term off");
+  }
+
+  void save() {
+    const std::string path = o_.save_path.empty() ? scenario_.name + "_edited.yaml" : o_.save_path;
+    try {
+      Scenario out = scenario_;
+      out.task.route.clear();  // planned again when it runs
+      save_scenario(out, path);
+      status("saved " + path);
+    } catch (const std::exception& e) {
+      status(std::string("cannot save: ") + e.what());
+    }
+  }
+
+  void start_recording() {
+    const std::string prefix = o_.record_prefix.empty() ? scenario_.name + "_view" : o_.record_prefix;
+    const std::string path = prefix + "_" + std::to_string(++recordings_) + ".mp4";
+    try {
+      recorder_ = std::make_unique<video::Mp4Writer>(path, cv::Size(o_.width, o_.height), 30.0);
+      status("recording " + path);
+    } catch (const std::exception& e) {
+      status(std::string("cannot record: ") + e.what());
+    }
+  }
+  void stop_recording() {
+    if (!recorder_) return;
+    status("saved " + recorder_->path() + " (" + std::to_string(recorder_->frames()) + " frames)");
+    recorder_.reset();
+  }
+
+  // --- sliders ---------------------------------------------------------------
+  // A slider over [lo, hi] in 100 steps, labelled with its range; the status line shows the value.
+  void slider(const std::string& name, double lo, double hi, double value, std::function<void(double)> set) {
+    const int pos = static_cast<int>(std::lround(100.0 * (value - lo) / (hi - lo)));
+    window_.add_slider(name + " " + number(lo) + ".." + number(hi), 100, std::clamp(pos, 0, 100),
+                       [=](int p) { set(lo + (hi - lo) * p / 100.0); });
+  }
+
+  void add_sliders() {
+    auto& g = scenario_.controller.gains;
+    slider("k", 0.01, 1.0, g.k, [this](double v) { scenario_.controller.gains.k = v; apply_agents(); status("k = " + number(v)); });
+    slider("k_I", 0.0, 0.1, g.k_i, [this](double v) { scenario_.controller.gains.k_i = v; apply_agents(); status("k_I = " + number(v)); });
+    slider("Gamma", 0.03, 3.0, g.gamma(1), [this](double v) { scenario_.controller.gains.gamma.setConstant(v); apply_agents(); status("Gamma = " + number(v) + " I"); });
+    slider("v_des", 0.01, 0.5, scenario_.task.v_des, [this](double v) { scenario_.task.v_des = v; apply_agents(); status("v_des = " + number(v)); });
+    slider("mu_f", 0.0, 0.5, scenario_.floor.mu_f, [this](double v) { scenario_.floor.mu_f = v; sim_->world_mut().set_floor(v, scenario_.floor.mu_v); status("mu_f = " + number(v)); });
+    slider("mu_v", 0.0, 1.0, scenario_.floor.mu_v, [this](double v) { scenario_.floor.mu_v = v; sim_->world_mut().set_floor(scenario_.floor.mu_f, v); status("mu_v = " + number(v)); });
+    slider("rep. gain", 0.01, 5.0, scenario_.avoidance.gain, [this](double v) { scenario_.avoidance.gain = v; apply_agents(); status("repulsive gain = " + number(v)); });
+    slider("rep. range", 0.1, 3.1, scenario_.avoidance.influence, [this](double v) {
+      scenario_.avoidance.influence = v;
+      if (scenario_.sensing.sensor.range < v) {
+        scenario_.sensing.sensor.range = v;
+        if (scenario_.sensing.enabled) sim_->set_sensing(scenario_.sensing);
+      }
+      apply_agents();
+      status("repulsive range = " + number(v) + " m");
+    });
+  }
+
+  // --- drawing ----------------------------------------------------------------
+  void zoom(double f) { renderer_->set_camera(renderer_->camera().center(), renderer_->camera().scale() * f); }
+  void pan(const Eigen::Vector2d& pixels) {
+    const auto& c = renderer_->camera();
+    renderer_->set_camera(c.center() + Eigen::Vector2d(pixels.x(), -pixels.y()) / c.scale(), c.scale());
+  }
+  double goal_grab_radius() const { return std::max(scenario_.task.goal.tolerance, 12.0 / renderer_->camera().scale()); }
+
+  static std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
+  }
+  void status(const std::string& s) { status_ = s; }
+
+  void draw_world() {
+    video::SceneView scene = (*capture_)(*sim_);
+    scene.draw_rays = rays_;
+    renderer_->draw(scene, frame_);
+    const video::Camera& cam = renderer_->camera();
+    auto P = [&](const Eigen::Vector2d& w) {
+      const cv::Point2d p = cam.to_pixel(w);
+      return cv::Point(int(std::lround(p.x)), int(std::lround(p.y)));
+    };
+    const cv::Rect v = cam.viewport();
+    if (scenario_.task.goal.enabled) {  // the goal marker, clipped to the world view
+      cv::Mat world = frame_(v);
+      const cv::Point g = P(scenario_.task.goal.position) - v.tl();
+      cv::circle(world, g, std::max(6, int(std::lround(scenario_.task.goal.tolerance * cam.scale()))),
+                 video::palette::kDesiredLine, 2, cv::LINE_AA);
+      cv::drawMarker(world, g, video::palette::kDesiredLine, cv::MARKER_CROSS, 14, 2);
+    }
+  }
+
+  void draw() {
+    const cv::Rect v = renderer_->camera().viewport();
+    if (!broken_ || frame_.empty()) draw_world();  // a broken state is not drawn: the last frame stays
+    const std::string line = std::string(paused_ ? "PAUSED" : "running") + "  x" + number(time_scale_) +
+                             "  repulsive " + (scenario_.avoidance.enabled ? "on" : "off") + "  click adds " +
+                             (add_box_ ? "box" : "circle") + "  |  " + status_ + "   (h: help)";
+    cv::rectangle(frame_, {v.x, v.y + v.height - kStatusHeight, v.width, kStatusHeight}, cv::Scalar(255, 255, 255),
+                  cv::FILLED);
+    cv::line(frame_, {v.x, v.y + v.height - kStatusHeight}, {v.x + v.width, v.y + v.height - kStatusHeight},
+             cv::Scalar(200, 200, 200), 1);
+    cv::Mat world_view = frame_(v);  // a long line is clipped at the charts, not drawn over them
+    cv::putText(world_view, line, {8, v.height - 8}, kFont, 0.45, video::palette::kText, 1, cv::LINE_AA);
+    if (help_) {  // two columns of key and action
+      const int rows = (int(kHelp.size()) + 1) / 2, col = (v.width - 60) / 2;
+      const cv::Rect box(v.x + 30, v.y + 120, v.width - 60, 36 + 20 * rows);
+      cv::Mat roi = frame_(box & cv::Rect(0, 0, frame_.cols, frame_.rows));
+      roi = 0.1 * roi + 0.9 * cv::Scalar(255, 255, 255);
+      cv::rectangle(frame_, box, cv::Scalar(120, 120, 120), 1);
+      cv::putText(frame_, "carry view - controls", {box.x + 12, box.y + 20}, kFont, 0.5, video::palette::kText, 1, cv::LINE_AA);
+      for (std::size_t i = 0; i < kHelp.size(); ++i) {
+        const int x = box.x + 12 + col * int(i / rows), y = box.y + 42 + 20 * int(i % rows);
+        cv::putText(frame_, kHelp[i].first, {x, y}, kFont, 0.42, video::palette::kRouteActive, 1, cv::LINE_AA);
+        cv::putText(frame_, kHelp[i].second, {x + 150, y}, kFont, 0.42, video::palette::kText, 1, cv::LINE_AA);
+      }
+    }
+  }
+
+  ViewOptions o_;
+  Scenario scenario_;  // the scenario with every edit so far
+  video::Window window_;
+  double time_scale_;  // simulated seconds per wall second
+  std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<StepLoop> loop_;  // steps sim_
+  std::unique_ptr<SceneCapture> capture_;
+  std::unique_ptr<video::Renderer> renderer_;
+  std::unique_ptr<video::Mp4Writer> recorder_;
+  cv::Mat frame_;
+  bool broken_ = false;  // diverged or welds torn: stepping stops until a reset
+  bool paused_ = false, follow_ = false, charts_ = true, rays_ = true, help_ = false, add_box_ = false;
+  int dragging_ = -1, recordings_ = 0;
+  bool dragging_goal_ = false, moved_ = false;
+  cv::Point press_, panning_from_;
+  Eigen::Vector2d drag_from_ = Eigen::Vector2d::Zero(), mouse_world_ = Eigen::Vector2d::Zero();
+  std::string status_ = "h: help";
+};
+
+}  // namespace
+
+int run_viewer(const Scenario& scenario, const ViewOptions& options) {
+  const std::string problem = video::Window::display_problem();
+  if (!problem.empty()) {
+    std::cerr << "error: carry view needs a window: " << problem << "\n";
+    return 1;
+  }
+  Viewer viewer(scenario, options);
+  return viewer.run();
+}
+
+}  // namespace carry::sandbox

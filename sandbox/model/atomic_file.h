@@ -1,0 +1,12 @@
+#pragma once
+// Writing a whole file so that a reader never sees half of it.
+
+#include <string>
+
+namespace carry::sandbox {
+
+/// Writes text to path via a temporary file and rename. Throws std::runtime_error
+/// naming the path when it cannot.
+void write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace carry::sandbox

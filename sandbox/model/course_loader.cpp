@@ -1,0 +1,188 @@
+#include "sandbox/model/course_loader.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "obstacles/generators.h"
+#include "sandbox/model/input_error.h"
+
+namespace carry::sandbox {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kStartMargin = 0.3;  // [m] generated obstacles keep this far from the start and goal
+
+double angle_of(Section& sec) {
+  if (sec.has("angle") && sec.has("angle_deg")) sec.fail("angle_deg", "give angle or angle_deg, not both");
+  if (sec.has("angle_deg")) return sec.number("angle_deg", 0.0, Range::any()) * kPi / 180.0;
+  return sec.number("angle", 0.0, Range::any());
+}
+
+obstacles::ObstacleDef read_obstacle(Section sec) {
+  using obstacles::Shape;
+  obstacles::ObstacleDef o;
+  const std::string type = sec.choice("type", "", {"box", "circle", "polygon", "wall", "polyline"});
+  if (type == "box") {
+    o.shape = Shape::Box;
+    o.center = sec.vec2("center", o.center, Range::any());
+    o.size = sec.vec2("size", {0, 0}, Range::positive());
+    if (!sec.has("size")) sec.fail_here("a box needs 'size'");
+    o.angle = angle_of(sec);
+  } else if (type == "circle") {
+    o.shape = Shape::Circle;
+    o.center = sec.vec2("center", o.center, Range::any());
+    o.radius = sec.number("radius", Range::positive());
+  } else if (type == "polygon") {
+    o.shape = Shape::Polygon;
+    o.points = sec.vec2_list("vertices", Range::any());
+  } else if (type == "wall") {
+    o.shape = Shape::Wall;
+    if (!sec.has("from") || !sec.has("to")) sec.fail_here("a wall needs 'from' and 'to'");
+    o.points = {sec.vec2("from", {0, 0}, Range::any()), sec.vec2("to", {0, 0}, Range::any())};
+  } else if (type == "polyline") {
+    o.shape = Shape::Polyline;
+    o.points = sec.vec2_list("points", Range::any());
+  }
+  if (const std::string e = obstacles::geometry_error(o); !e.empty()) sec.fail_here(e);
+  sec.finish();
+  return o;
+}
+
+std::vector<obstacles::KeepOut> read_keep_out(Section& sec) {
+  std::vector<obstacles::KeepOut> out;
+  for (Section k : sec.list("keep_out")) {
+    obstacles::KeepOut z;
+    z.center = k.vec2("center", z.center, Range::any());
+    z.radius = k.number("radius", Range::non_negative());
+    k.finish();
+    out.push_back(z);
+  }
+  return out;
+}
+
+std::vector<obstacles::ObstacleDef> read_generator(Section sec, const std::vector<obstacles::KeepOut>& auto_keep_out,
+                                                   std::uint64_t seed) {
+  const std::string type = sec.choice("type", "", {"clutter", "corridor", "slalom"});
+  std::vector<obstacles::ObstacleDef> out;
+  if (type == "clutter") {
+    obstacles::ClutterDef d;
+    if (sec.has("count") && sec.has("density")) sec.fail("density", "give count or density, not both");
+    d.count = sec.integer("count", 0, 1, 100000);
+    d.density = sec.number("density", 0.0, Range::positive());
+    if (d.count == 0 && d.density == 0.0) sec.fail_here("clutter needs 'count' or 'density'");
+    Section region = sec.section("region");
+    d.region_min = region.vec2("min", d.region_min, Range::any());
+    d.region_max = region.vec2("max", d.region_max, Range::any());
+    region.finish();
+    if (!(d.region_min.array() < d.region_max.array()).all())
+      sec.fail("region", "region.min must be below region.max on both axes");
+    const Eigen::Vector2d size = sec.vec2("size", {d.size_min, d.size_max}, Range::positive());
+    if (size.x() > size.y()) sec.fail("size", "expected [min, max] with min <= max");
+    d.size_min = size.x();
+    d.size_max = size.y();
+    if (sec.has("shapes")) {
+      const YAML::Node n = sec.node("shapes");
+      if (!n.IsSequence() || n.size() == 0) sec.fail("shapes", "expected a list of box and/or circle");
+      d.boxes = d.circles = false;
+      for (const auto& e : n) {
+        const std::string v = e.IsScalar() ? e.Scalar() : "";
+        if (v == "box") d.boxes = true;
+        else if (v == "circle") d.circles = true;
+        else sec.fail("shapes", "must list box and/or circle, got '" + v + "'");
+      }
+    }
+    d.keep_out = read_keep_out(sec);
+    d.keep_out.insert(d.keep_out.end(), auto_keep_out.begin(), auto_keep_out.end());
+    const std::uint64_t own_seed = sec.unsigned_integer("seed", seed);
+    try {
+      out = obstacles::random_clutter(d, own_seed);
+    } catch (const std::invalid_argument& e) {
+      sec.fail_here(e.what());
+    }
+  } else if (type == "corridor") {
+    obstacles::CorridorDef d;
+    d.from = sec.vec2("from", d.from, Range::any());
+    d.to = sec.vec2("to", d.to, Range::any());
+    d.width = sec.number("width", d.width, Range::positive());
+    if ((d.to - d.from).norm() < 1e-3) sec.fail("to", "a corridor needs 'from' and 'to' apart");
+    out = obstacles::corridor(d);
+  } else if (type == "slalom") {
+    obstacles::SlalomDef d;
+    d.from = sec.vec2("from", d.from, Range::any());
+    d.to = sec.vec2("to", d.to, Range::any());
+    d.posts = sec.integer("posts", d.posts, 1, 1000);
+    d.offset = sec.number("offset", d.offset, Range::any());
+    d.radius = sec.number("radius", d.radius, Range::positive());
+    if ((d.to - d.from).norm() < 1e-3) sec.fail("to", "a slalom needs 'from' and 'to' apart");
+    out = obstacles::slalom(d);
+  }
+  sec.finish();
+  return out;
+}
+
+// The team at its start: the payload box and each robot's disc, in the world.
+bool overlaps_start(const obstacles::ObstacleDef& o, const Scenario& s) {
+  b2Transform xf;
+  xf.Set(b2Vec2(float(s.payload.position.x()), float(s.payload.position.y())), float(s.payload.angle));
+  b2PolygonShape box;
+  box.SetAsBox(float(s.payload.size.x() / 2), float(s.payload.size.y() / 2));
+  if (obstacles::overlaps(o, box, xf)) return true;
+  b2CircleShape disc;
+  disc.m_radius = float(s.robots.radius);
+  for (const auto& a : s.robots.attach) {
+    disc.m_p = b2Vec2(float(a.x()), float(a.y()));
+    if (obstacles::overlaps(o, disc, xf)) return true;
+  }
+  return false;
+}
+
+CourseDef read_course_section(Section sec, const Scenario& s, const std::string& source) {
+  CourseDef c;
+  c.source = source;
+  std::vector<obstacles::KeepOut> auto_keep_out;
+  auto_keep_out.push_back({s.payload.position, 0.5 * s.payload.size.norm() + s.robots.radius + kStartMargin});
+  if (s.task.goal.enabled) auto_keep_out.push_back({s.task.goal.position, s.task.goal.tolerance + kStartMargin});
+
+  for (Section o : sec.list("obstacles")) {
+    const auto def = read_obstacle(o);
+    if (overlaps_start(def, s)) o.fail_here("the obstacle overlaps the payload or a robot at the start");
+    c.obstacles.push_back(def);
+  }
+  std::uint64_t k = 0;
+  for (Section g : sec.list("generators")) {
+    const auto made = read_generator(g, auto_keep_out, obstacles::substream(s.simulation.seed, 100 + k++));
+    for (const auto& o : made)
+      if (overlaps_start(o, s)) g.fail_here("a generated obstacle overlaps the payload or a robot at the start");
+    c.obstacles.insert(c.obstacles.end(), made.begin(), made.end());
+  }
+  sec.finish();
+  return c;
+}
+
+}  // namespace
+
+CourseDef read_course(Section& top, const Scenario& s) {
+  if (!top.has("course")) {
+    top.section("course");
+    return {};
+  }
+  const YAML::Node n = top.node("course");
+  if (!n.IsScalar()) return read_course_section(top.section("course"), s, top.origin()->file);
+
+  // A course file of its own, relative to the scenario file.
+  namespace fs = std::filesystem;
+  const fs::path path = fs::path(top.origin()->file).parent_path() / n.Scalar();
+  std::ifstream in(path);
+  if (!in) top.fail("course", "cannot open the course file " + path.string());
+  std::stringstream buf;
+  buf << in.rdbuf();
+  auto origin = std::make_shared<Origin>();
+  origin->file = path.string();
+  return read_course_section(Section(origin, load_yaml(buf.str(), path.string()), ""), s, path.string());
+}
+
+}  // namespace carry::sandbox

@@ -1,0 +1,31 @@
+#include "sandbox/model/scenario.h"
+
+#include <cmath>
+
+namespace carry::sandbox {
+
+double system_mass(const Scenario& s) {
+  return s.payload.mass + s.robots.mass * static_cast<double>(s.robots.attach.size());
+}
+
+Eigen::Vector2d system_com_local(const Scenario& s) {
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();  // the payload's own centre is the origin
+  for (const auto& a : s.robots.attach) c += s.robots.mass * a;
+  return c / system_mass(s);
+}
+
+agents::AgentConfig agent_config(const Scenario& s) {
+  agents::AgentConfig c;
+  c.gains = s.controller.gains;
+  c.task.v_des = s.task.v_des;
+  c.task.heading = Eigen::Vector2d(std::cos(s.task.heading), std::sin(s.task.heading));
+  c.avoidance = s.avoidance;
+  for (std::size_t i = 0; i + 1 < s.task.route.size(); ++i) {
+    const Eigen::Vector2d d = s.task.route[i + 1] - s.task.route[i];
+    if (d.norm() > 1e-9) c.task.route.push_back({d.normalized(), d.norm()});
+  }
+  c.task.corner = s.planner.corner;
+  return c;
+}
+
+}  // namespace carry::sandbox

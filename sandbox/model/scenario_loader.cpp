@@ -1,0 +1,264 @@
+#include "sandbox/model/scenario_loader.h"
+
+#include "agents/avoidance_law.h"
+#include "agents/control_law.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "sandbox/model/course_loader.h"
+#include "sandbox/model/input_error.h"
+#include "sandbox/model/perimeter.h"
+#include "sandbox/model/yaml_reader.h"
+
+namespace carry::sandbox {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kPerimeterTolerance = 1e-3;  // [m] how far an explicit point may be off the edge
+constexpr int kMaxRobots = 10000;
+
+void read_payload(Section sec, PayloadDef& p) {
+  p.size = sec.vec2("size", p.size, Range::positive());
+  p.mass = sec.number("mass", p.mass, Range::positive());
+  p.inertia = sec.number("inertia", p.inertia, Range::positive());
+  p.position = sec.vec2("position", p.position, Range::any());
+  if (sec.has("angle") && sec.has("angle_deg")) sec.fail("angle_deg", "give angle or angle_deg, not both");
+  p.angle = sec.number("angle", p.angle, Range::any());
+  if (sec.has("angle_deg")) p.angle = sec.number("angle_deg", 0.0, Range::any()) * kPi / 180.0;
+  p.velocity = sec.vec2("velocity", p.velocity, Range::any());
+  p.angular_velocity = sec.number("angular_velocity", p.angular_velocity, Range::any());
+  sec.finish();
+}
+
+void read_robots(Section sec, const Eigen::Vector2d& payload_size, std::uint64_t seed,
+                 RobotsDef& r) {
+  r.mass = sec.number("mass", r.mass, Range::positive());
+  r.radius = sec.number("radius", r.radius, Range::positive());
+  const bool explicit_points = sec.has("attach");
+  const bool has_rule = sec.has("placement") || sec.has("count");
+  if (explicit_points && has_rule)
+    sec.fail("attach", "give either 'attach' points or 'count' with 'placement', not both");
+  if (explicit_points) {
+    r.placement = Placement::Explicit;
+    r.attach = sec.vec2_list("attach", Range::any());
+    if (r.attach.empty()) sec.fail("attach", "needs at least one robot (N = 0)");
+    if (static_cast<int>(r.attach.size()) > kMaxRobots)
+      sec.fail("attach", "at most " + std::to_string(kMaxRobots) + " robots");
+    const YAML::Node list = sec.node("attach");
+    for (std::size_t i = 0; i < r.attach.size(); ++i) {
+      const double off = distance_to_perimeter(payload_size, r.attach[i]);
+      const std::string where = sec.key_path("attach") + "[" + std::to_string(i) + "]";
+      std::ostringstream msg;
+      if (off > kPerimeterTolerance) {
+        msg << "robot is " << off << " m off the payload's perimeter (tolerance "
+            << kPerimeterTolerance << " m; the payload is " << payload_size.x() << " x "
+            << payload_size.y() << " m, centred on its origin)";
+        sec.fail_at(list[i], where, msg.str());
+      }
+      for (std::size_t j = 0; j < i; ++j)
+        if ((r.attach[i] - r.attach[j]).norm() < kPerimeterTolerance)
+          sec.fail_at(list[i], where,
+                      "robots " + std::to_string(j) + " and " + std::to_string(i) +
+                          " are at the same point");
+    }
+  } else {
+    const int count = sec.integer("count", 6, 1, kMaxRobots);
+    const std::string rule = sec.choice("placement", "even", {"even", "random"});
+    const double offset = sec.number("offset", -1.0, Range::any());
+    const double spacing = perimeter_length(payload_size) / count;
+    if (rule == "even") {
+      r.placement = Placement::Even;
+      // Default: half a spacing from the corner, so no robot sits on a corner.
+      r.attach = even_placement(payload_size, count, sec.has("offset") ? offset : 0.5 * spacing);
+    } else {
+      if (sec.has("offset")) sec.fail("offset", "only applies to placement: even");
+      r.placement = Placement::Random;
+      r.attach = random_placement(payload_size, count, seed);
+    }
+  }
+  sec.finish();
+}
+
+void read_floor(Section sec, FloorDef& f) {
+  f.mu_f = sec.number("mu_f", f.mu_f, Range::non_negative());
+  f.mu_v = sec.number("mu_v", f.mu_v, Range::non_negative());
+  f.g = sec.number("g", f.g, Range::positive());
+  f.coulomb_moment_arm = sec.number("coulomb_moment_arm", f.coulomb_moment_arm, Range::non_negative());
+  sec.finish();
+}
+
+void read_controller(Section sec, double dt, ControllerDef& c) {
+  auto& g = c.gains;
+  g.law = sec.choice("kind", g.law, agents::control_law_names());  // the registered laws
+  g.k = sec.number("k", g.k, Range::positive());
+  g.k_i = sec.number("k_i", g.k_i, Range::non_negative());
+  g.gamma = sec.vec4("gamma", g.gamma, Range::positive());
+  g.lambda = sec.number("lambda", g.lambda, Range::positive());
+  g.theta0 = sec.vec4("theta0", g.theta0, Range::any());
+  c.control_dt = sec.number("control_dt", 0.0, Range::non_negative());
+  if (c.control_dt > 0.0) {
+    const double ratio = c.control_dt / dt;
+    if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6)
+    {
+      std::ostringstream msg;
+      msg << "must be a whole multiple of simulation.dt (" << dt << " s)";
+      sec.fail("control_dt", msg.str());
+    }
+  }
+  sec.finish();
+}
+
+void read_task(Section sec, TaskDef& t) {
+  t.v_des = sec.number("v_des", t.v_des, Range::positive());
+  if (sec.has("heading") && sec.has("heading_deg"))
+    sec.fail("heading_deg", "give heading or heading_deg, not both");
+  t.heading = sec.number("heading", t.heading, Range::any());
+  if (sec.has("heading_deg")) t.heading = sec.number("heading_deg", 0.0, Range::any()) * kPi / 180.0;
+  if (sec.has("goal")) {
+    Section g = sec.section("goal");
+    t.goal.enabled = true;
+    if (!g.has("position")) g.fail_here("a goal needs 'position'");
+    t.goal.position = g.vec2("position", t.goal.position, Range::any());
+    t.goal.tolerance = g.number("tolerance", t.goal.tolerance, Range::positive());
+    t.goal.stop = g.boolean("stop", t.goal.stop);
+    g.finish();
+  } else {
+    sec.section("goal");
+  }
+  sec.finish();
+}
+
+void read_sensing(Section sec, bool present, SensingDef& d) {
+  d.enabled = present;
+  d.sensor.rays = sec.integer("rays", d.sensor.rays, 1, 360);
+  d.sensor.range = sec.number("range", d.sensor.range, Range::positive());
+  d.sensor.noise = sec.number("noise", d.sensor.noise, Range::non_negative());
+  sec.finish();
+}
+
+void read_avoidance(Section sec, agents::AvoidanceGains& a) {
+  a.enabled = sec.boolean("enabled", sec.yaml().IsDefined() && !sec.yaml().IsNull());
+  a.gain = sec.number("gain", a.gain, Range::positive());
+  a.influence = sec.number("influence", a.influence, Range::positive());
+  a.max_force = sec.number("max_force", a.max_force, Range::non_negative());
+  a.law = sec.choice("law", a.law, agents::avoidance_law_names());  // the registered laws
+  const std::string w = sec.choice("windup", "none", {"none", "freeze"});
+  a.windup = w == "freeze" ? agents::Windup::Freeze : agents::Windup::None;
+  sec.finish();
+}
+
+void read_planner(Section sec, const TaskDef& task, PlannerDef& p) {
+  p.enabled = sec.yaml().IsDefined() && !sec.yaml().IsNull();
+  auto& c = p.config;
+  c.planner = sec.choice("kind", c.planner, planning::planner_names());
+  c.time_limit = sec.number("time", c.time_limit, {0.0, 3600.0, true, false});
+  c.iterations = sec.integer("iterations", 0, 0, 100000000);
+  c.simplify = sec.boolean("simplify", c.simplify);
+  c.resolution = sec.number("resolution", c.resolution, {1e-4, 1.0});
+  p.clearance = sec.number("clearance", p.clearance, Range::non_negative());
+  if (sec.has("bounds")) {
+    Section b = sec.section("bounds");
+    c.explicit_bounds = true;
+    c.bounds_min = b.vec2("min", c.bounds_min, Range::any());
+    c.bounds_max = b.vec2("max", c.bounds_max, Range::any());
+    b.finish();
+    if (!(c.bounds_min.array() < c.bounds_max.array()).all()) sec.fail("bounds", "min must be below max on both axes");
+  } else {
+    sec.section("bounds");
+  }
+  const std::string corner = sec.choice("corner", "rotate", {"rotate", "carry", "reset"});
+  p.corner = corner == "carry"   ? agents::CornerIntegral::Carry
+             : corner == "reset" ? agents::CornerIntegral::Reset
+                                 : agents::CornerIntegral::Rotate;
+  if (p.enabled && !task.goal.enabled) sec.fail_here("a planner needs task.goal to plan to");
+  sec.finish();
+}
+
+void read_simulation(Section sec, SimulationDef& s) {
+  s.dt = sec.number("dt", s.dt, {0.0, 0.1, true, false});
+  s.duration = sec.number("duration", s.duration, {0.0, 1e7, true, false});
+  s.seed = sec.unsigned_integer("seed", s.seed);
+  const std::string a = sec.choice("attachment", "weld", {"weld", "rigid"});
+  s.attachment = a == "weld" ? Attachment::Weld : Attachment::Rigid;
+  s.velocity_iterations = sec.integer("velocity_iterations", s.velocity_iterations, 1, 1000);
+  s.position_iterations = sec.integer("position_iterations", s.position_iterations, 0, 1000);
+  sec.finish();
+}
+
+void read_outputs(Section sec, double dt, OutputsDef& o) {
+  o.telemetry = sec.text("telemetry", o.telemetry);
+  o.summary = sec.text("summary", o.summary);
+  for (const char* key : {"telemetry", "summary"}) {
+    const std::string& name = std::string(key) == "telemetry" ? o.telemetry : o.summary;
+    if (name.find('/') != std::string::npos)
+      sec.fail(key, "a file name inside the output folder (--out), without '/'");
+  }
+  o.telemetry_interval = sec.number("telemetry_interval", o.telemetry_interval, Range::non_negative());
+  if (o.telemetry_interval > 0.0 && o.telemetry_interval < dt)
+    sec.fail("telemetry_interval", "must be 0 (every step) or >= simulation.dt");
+  sec.finish();
+}
+
+Scenario build(const YAML::Node& root, std::shared_ptr<const Origin> origin) {
+  Section top(origin, root, "");
+  Scenario s;
+  s.source = origin->file;
+  // Order matters: the seed places random robots, dt bounds other periods.
+  read_simulation(top.section("simulation"), s.simulation);
+  read_payload(top.section("payload"), s.payload);
+  read_robots(top.section("robots"), s.payload.size, s.simulation.seed, s.robots);
+  read_floor(top.section("floor"), s.floor);
+  read_controller(top.section("controller"), s.simulation.dt, s.controller);
+  read_task(top.section("task"), s.task);
+  s.course = read_course(top, s);
+  read_planner(top.section("planner"), s.task, s.planner);
+  s.planner.config.seed = static_cast<std::uint32_t>(s.simulation.seed);
+  read_avoidance(top.section("avoidance"), s.avoidance);
+  const bool sensing = top.has("sensing");
+  read_sensing(top.section("sensing"), sensing || s.avoidance.enabled, s.sensing);
+  if (s.avoidance.enabled && s.avoidance.influence > s.sensing.sensor.range) {
+    std::ostringstream msg;
+    msg << "avoidance.influence must not exceed sensing.range (" << s.sensing.sensor.range
+        << " m): farther points are never sensed";
+    top.fail("avoidance", msg.str());
+  }
+  read_outputs(top.section("outputs"), s.simulation.dt, s.outputs);
+  s.name = top.text("name", "");
+  top.text("description", "");
+  top.finish();
+  return s;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& text, const std::string& name,
+                        const std::vector<std::string>& overrides) {
+  auto origin = std::make_shared<Origin>();
+  origin->file = name;
+  YAML::Node root = load_yaml(text, name);
+  if (root.IsDefined() && !root.IsNull() && !root.IsMap())
+    origin->fail(root, "", "expected a map of sections at the top level");
+  if (!root.IsDefined() || root.IsNull()) origin->fail(root, "", "the scenario is empty");
+  for (const auto& o : overrides) origin->overridden.insert(apply_override(root, o));
+  Scenario s = build(root, origin);
+  s.overrides = overrides;
+  if (s.name.empty()) {
+    const auto slash = name.find_last_of('/');
+    const std::string base = slash == std::string::npos ? name : name.substr(slash + 1);
+    s.name = base.substr(0, base.rfind('.'));
+  }
+  return s;
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the scenario file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return parse_scenario(buf.str(), path, overrides);
+}
+
+}  // namespace carry::sandbox

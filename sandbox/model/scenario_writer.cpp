@@ -1,0 +1,160 @@
+#include "sandbox/model/scenario_writer.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include "sandbox/model/atomic_file.h"
+
+namespace carry::sandbox {
+
+namespace {
+
+YAML::Emitter& vec(YAML::Emitter& e, const Eigen::Vector2d& v) {
+  return e << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << YAML::EndSeq;
+}
+YAML::Emitter& vec4(YAML::Emitter& e, const Eigen::Vector4d& v) {
+  e << YAML::Flow << YAML::BeginSeq;
+  for (int i = 0; i < 4; ++i) e << v(i);
+  return e << YAML::EndSeq;
+}
+YAML::Emitter& points(YAML::Emitter& e, const std::vector<Eigen::Vector2d>& pts) {
+  e << YAML::Flow << YAML::BeginSeq;
+  for (const auto& p : pts) vec(e, p);
+  return e << YAML::EndSeq;
+}
+
+void obstacle(YAML::Emitter& e, const obstacles::ObstacleDef& o) {
+  using obstacles::Shape;
+  e << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value << obstacles::shape_name(o.shape);
+  switch (o.shape) {
+    case Shape::Box:
+      e << YAML::Key << "center" << YAML::Value;
+      vec(e, o.center);
+      e << YAML::Key << "size" << YAML::Value;
+      vec(e, o.size);
+      e << YAML::Key << "angle" << YAML::Value << o.angle;
+      break;
+    case Shape::Circle:
+      e << YAML::Key << "center" << YAML::Value;
+      vec(e, o.center);
+      e << YAML::Key << "radius" << YAML::Value << o.radius;
+      break;
+    case Shape::Polygon:
+      e << YAML::Key << "vertices" << YAML::Value;
+      points(e, o.points);
+      break;
+    case Shape::Wall:
+      e << YAML::Key << "from" << YAML::Value;
+      vec(e, o.points.at(0));
+      e << YAML::Key << "to" << YAML::Value;
+      vec(e, o.points.at(1));
+      break;
+    case Shape::Polyline:
+      e << YAML::Key << "points" << YAML::Value;
+      points(e, o.points);
+      break;
+  }
+  e << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string scenario_yaml(const Scenario& s) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap;
+  e << YAML::Key << "name" << YAML::Value << s.name;
+  e << YAML::Key << "payload" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "size" << YAML::Value;
+  vec(e, s.payload.size);
+  e << YAML::Key << "mass" << YAML::Value << s.payload.mass << YAML::Key << "inertia" << YAML::Value << s.payload.inertia;
+  e << YAML::Key << "position" << YAML::Value;
+  vec(e, s.payload.position);
+  e << YAML::Key << "angle" << YAML::Value << s.payload.angle << YAML::Key << "velocity" << YAML::Value;
+  vec(e, s.payload.velocity);
+  e << YAML::Key << "angular_velocity" << YAML::Value << s.payload.angular_velocity << YAML::EndMap;
+
+  e << YAML::Key << "robots" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "mass" << YAML::Value << s.robots.mass << YAML::Key << "radius" << YAML::Value << s.robots.radius;
+  e << YAML::Key << "attach" << YAML::Value;
+  points(e, s.robots.attach);
+  e << YAML::EndMap;
+
+  e << YAML::Key << "floor" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "mu_f" << YAML::Value << s.floor.mu_f << YAML::Key << "mu_v" << YAML::Value << s.floor.mu_v;
+  e << YAML::Key << "g" << YAML::Value << s.floor.g << YAML::Key << "coulomb_moment_arm" << YAML::Value
+    << s.floor.coulomb_moment_arm << YAML::EndMap;
+
+  const auto& g = s.controller.gains;
+  e << YAML::Key << "controller" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "kind" << YAML::Value << g.law;
+  e << YAML::Key << "k" << YAML::Value << g.k << YAML::Key << "k_i" << YAML::Value << g.k_i;
+  e << YAML::Key << "gamma" << YAML::Value;
+  vec4(e, g.gamma);
+  e << YAML::Key << "lambda" << YAML::Value << g.lambda << YAML::Key << "theta0" << YAML::Value;
+  vec4(e, g.theta0);
+  e << YAML::Key << "control_dt" << YAML::Value << s.controller.control_dt << YAML::EndMap;
+
+  e << YAML::Key << "task" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "v_des" << YAML::Value << s.task.v_des << YAML::Key << "heading" << YAML::Value << s.task.heading;
+  if (s.task.goal.enabled) {
+    e << YAML::Key << "goal" << YAML::Value << YAML::BeginMap << YAML::Key << "position" << YAML::Value;
+    vec(e, s.task.goal.position);
+    e << YAML::Key << "tolerance" << YAML::Value << s.task.goal.tolerance << YAML::Key << "stop" << YAML::Value
+      << s.task.goal.stop << YAML::EndMap;
+  }
+  e << YAML::EndMap;
+
+  if (!s.course.obstacles.empty()) {
+    e << YAML::Key << "course" << YAML::Value << YAML::BeginMap << YAML::Key << "obstacles" << YAML::Value
+      << YAML::BeginSeq;
+    for (const auto& o : s.course.obstacles) obstacle(e, o);
+    e << YAML::EndSeq << YAML::EndMap;
+  }
+  if (s.sensing.enabled) {
+    e << YAML::Key << "sensing" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "rays" << YAML::Value << s.sensing.sensor.rays << YAML::Key << "range" << YAML::Value
+      << s.sensing.sensor.range << YAML::Key << "noise" << YAML::Value << s.sensing.sensor.noise << YAML::EndMap;
+  }
+  const auto& a = s.avoidance;
+  e << YAML::Key << "avoidance" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "enabled" << YAML::Value << a.enabled << YAML::Key << "law" << YAML::Value << a.law;
+  e << YAML::Key << "gain" << YAML::Value << a.gain;
+  e << YAML::Key << "influence" << YAML::Value << a.influence << YAML::Key << "max_force" << YAML::Value << a.max_force;
+  e << YAML::Key << "windup" << YAML::Value << (a.windup == agents::Windup::Freeze ? "freeze" : "none") << YAML::EndMap;
+  if (s.planner.enabled) {
+    const auto& p = s.planner;
+    e << YAML::Key << "planner" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "kind" << YAML::Value << p.config.planner << YAML::Key << "time" << YAML::Value << p.config.time_limit;
+    e << YAML::Key << "iterations" << YAML::Value << p.config.iterations << YAML::Key << "simplify" << YAML::Value
+      << p.config.simplify;
+    e << YAML::Key << "resolution" << YAML::Value << p.config.resolution << YAML::Key << "clearance" << YAML::Value
+      << p.clearance;
+    if (p.config.explicit_bounds) {
+      e << YAML::Key << "bounds" << YAML::Value << YAML::BeginMap << YAML::Key << "min" << YAML::Value;
+      vec(e, p.config.bounds_min);
+      e << YAML::Key << "max" << YAML::Value;
+      vec(e, p.config.bounds_max);
+      e << YAML::EndMap;
+    }
+    e << YAML::Key << "corner" << YAML::Value
+      << (p.corner == agents::CornerIntegral::Carry ? "carry" : p.corner == agents::CornerIntegral::Reset ? "reset" : "rotate")
+      << YAML::EndMap;
+  }
+  const auto& sim = s.simulation;
+  e << YAML::Key << "simulation" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "dt" << YAML::Value << sim.dt << YAML::Key << "duration" << YAML::Value << sim.duration;
+  e << YAML::Key << "seed" << YAML::Value << sim.seed;
+  e << YAML::Key << "attachment" << YAML::Value << (sim.attachment == Attachment::Weld ? "weld" : "rigid");
+  e << YAML::Key << "velocity_iterations" << YAML::Value << sim.velocity_iterations << YAML::Key
+    << "position_iterations" << YAML::Value << sim.position_iterations << YAML::EndMap;
+  e << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "telemetry" << YAML::Value << s.outputs.telemetry << YAML::Key << "summary" << YAML::Value
+    << s.outputs.summary << YAML::Key << "telemetry_interval" << YAML::Value << s.outputs.telemetry_interval
+    << YAML::EndMap;
+  e << YAML::EndMap;
+  return std::string("# Saved by carry: every value explicit. Run it with: carry run THIS_FILE\n") + e.c_str() + "\n";
+}
+
+void save_scenario(const Scenario& s, const std::string& path) { write_file_atomically(path, scenario_yaml(s)); }
+
+}  // namespace carry::sandbox

@@ -1,0 +1,50 @@
+#pragma once
+// telemetry.csv: one row per telemetry interval. Columns, SI units:
+//   t; payload x, y (system centre of mass), theta (payload angle), vx, vy, omega;
+//   sigma_x, sigma_y, s_x, s_y (eq. 6, task frame); then for each robot i (1-based):
+//   ri_ux, ri_uy (force), ri_m, ri_afx, ri_afy, ri_av (its estimates Theta_i^).
+// Rows are buffered and written whole (never half a row), at least every 64 KiB
+// and on close, so an interrupted or killed run leaves a valid file.
+
+#include <cstdio>
+#include <string>
+
+#include "sandbox/simulation/step_observer.h"
+
+namespace carry::sandbox {
+
+class TelemetryCsv : public StepObserver {
+ public:
+  /// Opens `path` and writes the header; as an observer it writes a row at the start and
+  /// every `rows_every` steps after. Throws std::runtime_error on failure.
+  TelemetryCsv(const std::string& path, int robots, long long rows_every = 1);
+  ~TelemetryCsv() override;
+  TelemetryCsv(const TelemetryCsv&) = delete;
+  TelemetryCsv& operator=(const TelemetryCsv&) = delete;
+
+  void write(const Simulation& sim);
+  void start(const Simulation& sim) override { write(sim); }
+  void step(const Simulation& sim) override {
+    if (++since_row_ < rows_every_) return;
+    since_row_ = 0;
+    write(sim);
+  }
+  /// Closes the file: every row is complete.
+  void end(const Simulation&, const RunInfo&) override { close(); }
+
+  /// The steps between rows for an interval of simulated seconds (0: every step).
+  static long long rows_every(double interval, double dt);
+
+ private:
+  void flush();
+  void close();
+
+  std::FILE* file_ = nullptr;
+  std::string path_;
+  long long rows_every_ = 1, since_row_ = 0;
+
+  std::string row_;
+  std::string pending_;  // whole rows not yet written
+};
+
+}  // namespace carry::sandbox

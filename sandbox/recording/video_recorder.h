@@ -1,0 +1,86 @@
+#pragma once
+// The annotated MP4 of a run, as a step observer: frame k shows the step nearest
+// to simulated time k * speed / fps. With a following camera frames are drawn as
+// the run goes; a camera that frames the whole run needs the run's extent, so the
+// frames' scenes are kept (a few kilobytes each) and drawn at the end, once the
+// extent is known: the run is simulated once.
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sandbox/recording/scene_capture.h"
+#include "sandbox/simulation/step_observer.h"
+#include "video/mp4_writer.h"
+#include "video/renderer.h"
+
+namespace carry::sandbox {
+
+struct VideoOptions {
+  std::string path;              ///< the .mp4 to write
+  double fps = 30.0;             ///< frames per second of video, (0, 240]
+  double speed = 10.0;           ///< simulated seconds per second of video, > 0
+  video::RenderOptions render;   ///< size, follow camera, charts
+};
+
+/// Frames of a video of `duration` simulated seconds: ceil(duration * fps / speed).
+int video_frame_count(double duration, double fps, double speed);
+
+/// The box of floor a run covers (the payload and its robots), sampled about 400
+/// times over the run, which is plenty: the payload moves slowly.
+class RunExtent : public StepObserver {
+ public:
+  explicit RunExtent(const Scenario& scenario);
+  void start(const Simulation& sim) override { take(sim); }
+  void step(const Simulation& sim) override {
+    if (sim.steps() % every_ == 0 || sim.finished()) take(sim);
+  }
+  const Eigen::Vector2d& lo() const { return lo_; }
+  const Eigen::Vector2d& hi() const { return hi_; }
+
+ private:
+  void take(const Simulation& sim);
+
+  Eigen::Vector2d lo_, hi_;  // [m]
+  double reach_ = 0.0;       // from the payload's centre [m]
+  long long every_ = 1;
+};
+
+class VideoRecorder : public StepObserver {
+ public:
+  /// Opens the MP4 at once (video::VideoError when it cannot), so that a run whose
+  /// video cannot be written stops before it has written anything else. Frames drawn
+  /// at the end stop being drawn once *stop is set (a signal); the file stays playable.
+  VideoRecorder(const Scenario& scenario, const VideoOptions& options, const std::atomic<bool>* stop = nullptr);
+
+  void start(const Simulation& sim) override;
+  void step(const Simulation& sim) override;
+  /// Draws what is left to draw and finalizes the file (also after an interruption).
+  void end(const Simulation& sim, const RunInfo& info) override;
+
+  /// Called with the number of frames written, as they are written.
+  void on_frame(std::function<void(int)> callback) { on_frame_ = std::move(callback); }
+  int frames() const { return written_; }
+  int total() const { return total_; }
+
+ private:
+  void take(const Simulation& sim);
+  void draw(const video::SceneView& scene);
+
+  int robots_ = 0;
+  VideoOptions options_;
+  SceneCapture capture_;
+  std::unique_ptr<video::Renderer> renderer_;  // made at the start when following, else at the end
+  std::unique_ptr<video::Mp4Writer> writer_;
+  std::vector<video::SceneView> kept_;         // framed camera: the frames' scenes until the end
+  RunExtent extent_;
+  std::function<void(int)> on_frame_;
+  const std::atomic<bool>* stop_ = nullptr;
+  cv::Mat frame_;
+  int total_ = 0, taken_ = 0, written_ = 0;
+  double frame_dt_ = 1.0, half_step_ = 0.0;
+};
+
+}  // namespace carry::sandbox

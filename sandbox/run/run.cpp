@@ -1,0 +1,97 @@
+#include "sandbox/run/run.h"
+
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+#include "sandbox/model/atomic_file.h"
+#include "sandbox/recording/figure_recorder.h"
+#include "sandbox/recording/progress.h"
+#include "sandbox/recording/summary.h"
+#include "sandbox/recording/telemetry.h"
+#include "sandbox/run/route.h"
+#include "sandbox/run/step_loop.h"
+#include "video/figures.h"
+
+namespace carry::sandbox {
+
+namespace {
+
+// The progress bar on a terminal: simulated time, then the frames as they are written.
+class ProgressObserver : public StepObserver {
+ public:
+  ProgressObserver(double duration, VideoRecorder* video)
+      : progress_(duration, video ? video->total() : 0), video_(video) {
+    if (video_) video_->on_frame([this](int frames) { progress_.update(time_, frames); });
+  }
+  void step(const Simulation& sim) override {
+    time_ = sim.world().time();
+    if (sim.steps() % 256 == 0) progress_.update(time_, video_ ? video_->frames() : 0);
+  }
+  void end(const Simulation&, const RunInfo&) override { progress_.finish(); }
+
+ private:
+  Progress progress_;
+  VideoRecorder* video_;
+  double time_ = 0.0;
+};
+
+}  // namespace
+
+RunResult run_scenario(const Scenario& unplanned, const RunOptions& options) {
+  namespace fs = std::filesystem;
+  RunResult result;
+  Scenario scenario = unplanned;
+  if (scenario.planner.enabled && scenario.task.route.empty()) {
+    result.plan = plan_route(scenario);
+    scenario = with_route(scenario, *result.plan);
+  }
+  std::error_code ec;
+  fs::create_directories(options.out_dir, ec);
+  if (ec) throw std::runtime_error(options.out_dir + ": cannot create the output folder: " + ec.message());
+
+  Simulation sim(scenario);
+  StepLoop loop(sim);
+  // The video first: if its writer cannot open, nothing else has been written.
+  std::unique_ptr<VideoRecorder> video;
+  if (options.video) {
+    video = std::make_unique<VideoRecorder>(scenario, *options.video, options.stop);
+    result.video_path = options.video->path;
+  }
+  std::unique_ptr<TelemetryCsv> csv;
+  if (!scenario.outputs.telemetry.empty()) {
+    result.telemetry_path = (fs::path(options.out_dir) / scenario.outputs.telemetry).string();
+    csv = std::make_unique<TelemetryCsv>(result.telemetry_path, sim.world().robot_count(),
+                                         TelemetryCsv::rows_every(scenario.outputs.telemetry_interval,
+                                                                  scenario.simulation.dt));
+  }
+  SummaryRecorder summary;
+  std::unique_ptr<FigureRecorder> figures;
+  if (options.figures) figures = std::make_unique<FigureRecorder>(scenario);
+  std::unique_ptr<ProgressObserver> progress;
+  if (options.progress) progress = std::make_unique<ProgressObserver>(scenario.simulation.duration, video.get());
+
+  loop.add(summary);
+  if (csv) loop.add(*csv);
+  if (figures) loop.add(*figures);
+  for (StepObserver* o : options.observers) loop.add(*o);
+  if (video) loop.add(*video);
+  if (progress) loop.add(*progress);  // ends after the video, whose last frames it counts
+  result.info = loop.run(options.stop);
+  // A signal while the video's last frames were drawn: the run is complete, its video is not.
+  if (options.stop && options.stop->load(std::memory_order_relaxed)) result.info.interrupted = true;
+  if (video) result.video_frames = video->frames();
+
+  JsonObject summary_json = summary.to_json(sim, result.info);
+  if (result.plan) summary_json.add("plan", plan_json(*result.plan));
+  result.summary_json = summary_json.dump() + "\n";
+  if (!scenario.outputs.summary.empty()) {
+    result.summary_path = (fs::path(options.out_dir) / scenario.outputs.summary).string();
+    write_file_atomically(result.summary_path, result.summary_json);
+  }
+  if (figures && !result.info.diverged && !result.info.welds_failed)
+    result.figure_paths = video::write_figures(figures->data(), options.out_dir);
+  return result;
+}
+
+}  // namespace carry::sandbox

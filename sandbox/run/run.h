@@ -1,0 +1,42 @@
+#pragma once
+// One whole run: plan when the scenario asks for it, build the simulation, attach
+// the observers (telemetry, summary, and on request an annotated MP4 and the
+// paper-style PNG figures), step it through the one loop, finish the outputs.
+
+#include <atomic>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planning/planning_problem.h"
+#include "sandbox/model/scenario.h"
+#include "sandbox/recording/video_recorder.h"
+#include "sandbox/simulation/step_observer.h"
+
+namespace carry::sandbox {
+
+struct RunOptions {
+  std::string out_dir = ".";                ///< created if missing
+  const std::atomic<bool>* stop = nullptr;  ///< set (by a signal handler) to stop early
+  std::optional<VideoOptions> video;        ///< write an annotated MP4
+  bool figures = false;                     ///< write snapshots.png, timeseries.png, estimates.png
+  bool progress = true;                     ///< a progress bar when stderr is a terminal
+  std::vector<StepObserver*> observers;     ///< more observers of the run (not owned)
+};
+
+struct RunResult {
+  RunInfo info;
+  std::optional<planning::Plan> plan;        ///< when the scenario has a planner
+  std::string summary_json;                  ///< what summary.json holds
+  std::string telemetry_path, summary_path;  ///< "" where not written
+  std::string video_path;                    ///< "" where not written
+  int video_frames = 0;
+  std::vector<std::string> figure_paths;
+};
+
+/// Plans first when the scenario has a planner (planning::PlanningError when it
+/// cannot). Throws std::runtime_error (video::VideoError for the MP4) when an
+/// output cannot be written.
+RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace carry::sandbox

@@ -1,0 +1,106 @@
+#include "sandbox/simulation/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace carry::sandbox {
+
+Simulation::Simulation(const Scenario& scenario) : world_(scenario) {
+  const agents::AgentConfig config = agent_config(scenario);
+  agents_.reserve(world_.robot_count());
+  for (int i = 0; i < world_.robot_count(); ++i) agents_.emplace_back(config);
+  rays_.resize(world_.robot_count());
+  measurements_.resize(world_.robot_count());
+  set_sensing(scenario.sensing);
+  heading_ = config.task.heading;
+  normal_ = Eigen::Vector2d(-heading_.y(), heading_.x());
+  com0_ = world_.com_position();
+  angle0_ = world_.payload_angle();
+  total_steps_ = std::llround(scenario.simulation.duration / scenario.simulation.dt);
+  if (scenario.controller.control_dt > 0.0)
+    control_every_ = static_cast<int>(
+        std::llround(scenario.controller.control_dt / scenario.simulation.dt));
+  control_period_ = control_every_ * scenario.simulation.dt;
+  // The goal lines' corners, skipping degenerate segments as agent_config() does.
+  const auto& lines = config.task.route;
+  if (!lines.empty()) {
+    Eigen::Vector2d corner = scenario.task.route.front();
+    for (const auto& line : lines) {
+      line_start_.push_back(corner);
+      line_arc_.push_back(route_length_);
+      corner += line.length * line.heading;
+      route_length_ += line.length;
+    }
+  }
+}
+
+void Simulation::set_agent_config(const agents::AgentConfig& config) {
+  for (auto& a : agents_) a.set_config(config);
+}
+
+void Simulation::set_sensing(const SensingDef& sensing) {
+  sensors_.clear();
+  for (auto& r : rays_) r.clear();
+  for (auto& m : measurements_) m.ranges.clear();
+  if (!sensing.enabled) return;
+  for (int i = 0; i < world_.robot_count(); ++i)
+    sensors_.emplace_back(sensing.sensor, obstacles::substream(scenario().simulation.seed, 1000 + i));
+}
+
+void Simulation::control_tick() {
+  const double t = world_.time();
+  for (int i = 0; i < world_.robot_count(); ++i) {
+    agents::Measurement& m = measurements_[i];  // robot i's own readings, nothing else
+    if (!sensors_.empty()) {
+      sensors_[i].sense(world_.box2d(), world_.robot_position(i), rays_[i]);
+      m.ranges.resize(rays_[i].size());
+      for (std::size_t j = 0; j < rays_[i].size(); ++j)
+        m.ranges[j] = {rays_[i][j].direction, rays_[i][j].distance, rays_[i][j].hit};
+    }
+    m.velocity = world_.robot_velocity(i);
+    m.last_force = world_.robot_force(i);
+    m.t = t;
+    m.dt = control_period_;  // exact, so the agents' filters keep their coefficients
+    world_.set_robot_force(i, agents_[i].act(m));
+  }
+}
+
+void Simulation::step() {
+  if (until_tick_ == 0) {  // a countdown: a 64-bit modulo each step costs more than it seems
+    control_tick();
+    until_tick_ = control_every_;
+  }
+  --until_tick_;
+  world_.step();
+  ++steps_;
+  const GoalDef& goal = scenario().task.goal;
+  if (goal.enabled && goal_time_ < 0.0 && (world_.com_position() - goal.position).norm() <= goal.tolerance)
+    goal_time_ = world_.time();
+}
+
+TrackingErrors Simulation::tracking() const {
+  const Eigen::Vector2d dx = world_.com_position() - com0_;
+  const Eigen::Vector2d v = world_.com_velocity();
+  const double vd = scenario().task.v_des;
+  TrackingErrors e;
+  e.sigma = {dx.dot(heading_) - vd * world_.time(), dx.dot(normal_)};
+  e.s = {v.dot(heading_) - vd, v.dot(normal_)};
+  return e;
+}
+
+TrackingErrors Simulation::path_tracking() const {
+  if (line_start_.empty()) return tracking();
+  const auto& lines = agents_.front().config().task.route;
+  const std::size_t seg = agents_.front().segment();
+  const std::size_t k = std::min(seg, lines.size() - 1);
+  const Eigen::Vector2d d = lines[k].heading, n(-d.y(), d.x());
+  const Eigen::Vector2d dx = world_.com_position() - line_start_[k];
+  const Eigen::Vector2d v = world_.com_velocity();
+  const double vd = seg < lines.size() ? scenario().task.v_des : 0.0;
+  TrackingErrors e;
+  e.sigma = {line_arc_[k] + dx.dot(d) - std::min(scenario().task.v_des * world_.time(), route_length_), dx.dot(n)};
+  e.s = {v.dot(d) - vd, v.dot(n)};
+  return e;
+}
+
+}  // namespace carry::sandbox

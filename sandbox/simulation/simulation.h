@@ -1,0 +1,83 @@
+#pragma once
+// The fixed-step loop: the World, one TransportAgent per robot, and the
+// tracking errors of eq. (6) in the task frame. Each robot's agent gets only
+// its own Measurement; forces are held between control ticks (zero-order hold).
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "agents/transport_agent.h"
+#include "obstacles/range_sensor.h"
+#include "sandbox/model/scenario.h"
+#include "sandbox/simulation/world.h"
+
+namespace carry::sandbox {
+
+/// Errors of the system's centre of mass in the task frame (x along the target
+/// heading d, y to its left), eq. (6): s = [x_o'.d - v_des, x_o'.n], sigma = int s;
+/// sigma_y is the drift from the desired line. x_o is World::com_position(), kept
+/// in double.
+struct TrackingErrors {
+  Eigen::Vector2d sigma = Eigen::Vector2d::Zero();  ///< [m]
+  Eigen::Vector2d s = Eigen::Vector2d::Zero();      ///< [m/s]
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const Scenario& scenario);
+
+  /// One physics step, preceded by a control tick when one is due.
+  void step();
+  /// At the duration, or at the goal when the scenario stops there.
+  bool finished() const { return steps_ >= total_steps_ || (scenario().task.goal.stop && goal_time_ >= 0.0); }
+  /// When the centre of mass first entered the goal region [s]; < 0 if not (yet).
+  double goal_time() const { return goal_time_; }
+  /// Robot i's latest range rays (empty without sensing), for drawing.
+  const std::vector<obstacles::RangeRay>& rays(int i) const { return rays_[i]; }
+  long long steps() const { return steps_; }
+  long long total_steps() const { return total_steps_; }
+
+  const World& world() const { return world_; }
+  const std::vector<agents::TransportAgent>& agents() const { return agents_; }
+  const Scenario& scenario() const { return world_.scenario(); }
+  TrackingErrors tracking() const;
+  /// With a planned route, eq. (6) per goal line, in the frame of the line robot 1
+  /// follows now (d_k along it, n_k to its left; past the last line, the last line's):
+  ///   sigma = [plan's arc length to corner_k + (x_o - corner_k).d_k - min(v_des t, L),
+  ///            (x_o - corner_k).n_k],   s = [x_o'.d_k - v_des_k, x_o'.n_k],
+  /// with L the plan's length, v_des_k = 0 past the last line, x_o com_position().
+  /// Equals tracking() for a one-line route from the start along the heading, and is
+  /// tracking() without a route.
+  TrackingErrors path_tracking() const;
+  const Eigen::Vector2d& heading() const { return heading_; }
+
+  /// Interactive changes (the window): every agent gets `config` (its state carries
+  /// on); sensors are made when avoidance or sensing is switched on.
+  void set_agent_config(const agents::AgentConfig& config);
+  void set_sensing(const SensingDef& sensing);
+  World& world_mut() { return world_; }
+  double initial_angle() const { return angle0_; }
+  /// The system's centre of mass at t = 0: the desired line passes through it.
+  const Eigen::Vector2d& initial_com() const { return com0_; }
+
+ private:
+  void control_tick();
+
+  World world_;
+  std::vector<agents::TransportAgent> agents_;
+  std::vector<obstacles::RangeSensor> sensors_;           // one per robot, when sensing
+  std::vector<std::vector<obstacles::RangeRay>> rays_;    // each robot's latest rays
+  std::vector<agents::Measurement> measurements_;         // reused each tick
+  std::vector<Eigen::Vector2d> line_start_;  // each goal line's corner, in the world
+  std::vector<double> line_arc_;             // the plan's arc length at each corner [m]
+  double route_length_ = 0.0;                // [m]
+  double goal_time_ = -1.0;
+  Eigen::Vector2d heading_, normal_, com0_;
+  double angle0_ = 0.0;
+  long long steps_ = 0, total_steps_ = 0;
+  int control_every_ = 1;
+  int until_tick_ = 0;  // steps until the next control tick
+  double control_period_ = 0.0;  // [s]
+};
+
+}  // namespace carry::sandbox

@@ -1,0 +1,404 @@
+#include "sandbox/simulation/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <box2d/b2_distance.h>
+
+#include "sandbox/simulation/floor_friction.h"
+
+namespace carry::sandbox {
+
+namespace {
+
+b2Vec2 to_b2(const Eigen::Vector2d& v) {
+  return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y()));
+}
+Eigen::Vector2d from_b2(const b2Vec2& v) { return Eigen::Vector2d(v.x, v.y); }
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+// Team fixtures share a negative group: payload and robots never collide with each
+// other; they collide with obstacles only (there is nothing else).
+constexpr int16 kTeamGroup = -1;
+
+void team_filter(b2FixtureDef& fd) {
+  fd.filter.groupIndex = kTeamGroup;
+  fd.filter.categoryBits = obstacles::kTeamCategory;
+  fd.filter.maskBits = obstacles::kObstacleCategory;
+}
+
+}  // namespace
+
+World::World(const Scenario& scenario)
+    : scenario_(scenario), world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
+  const auto& p = scenario_.payload;
+  const auto& r = scenario_.robots;
+  const int n = static_cast<int>(r.attach.size());
+  if (n == 0) throw std::invalid_argument("World: the scenario has no robots");
+  dt_ = scenario_.simulation.dt;
+  world_->SetAllowSleeping(false);
+  world_->SetContactListener(&contacts_);
+  forces_.assign(n, Eigen::Vector2d::Zero());
+
+  // System mass, centre of mass (payload frame) and inertia J about it, eq. (2).
+  const double robot_inertia = 0.5 * r.mass * r.radius * r.radius;  // a disc; Box2D needs > 0
+  robot_mass_ = r.mass;
+  robot_inertia_ = robot_inertia;
+  mass_ = system_mass(scenario_);
+  com_local_ = system_com_local(scenario_);
+  inertia_ = p.inertia + p.mass * com_local_.squaredNorm();
+  for (const auto& a : r.attach) {
+    inertia_ += robot_inertia + r.mass * (a - com_local_).squaredNorm();
+    arm_local_.push_back(a - com_local_);
+  }
+
+  set_floor(scenario_.floor.mu_f, scenario_.floor.mu_v);  // eq. (1): the Coulomb limits, the viscous rate
+
+  // The pose in double; the bodies are placed from it below.
+  angle_ = p.angle;
+  set_rotation();
+  com_ = p.position + rotation_ * com_local_;
+
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  def.position = to_b2(p.position);
+  def.angle = static_cast<float>(p.angle);
+  def.allowSleep = false;
+  payload_ = world_->CreateBody(&def);
+
+  b2PolygonShape box;
+  box.SetAsBox(static_cast<float>(p.size.x() / 2), static_cast<float>(p.size.y() / 2));
+  b2FixtureDef fd;
+  fd.shape = &box;
+  fd.density = 1.0f;
+  fd.friction = 0.3f;
+  team_filter(fd);
+  team_fixtures_.push_back(payload_->CreateFixture(&fd));
+
+  if (scenario_.simulation.attachment == Attachment::Weld)
+    build_weld(robot_inertia);
+  else
+    build_rigid(to_b2(com_local_));
+  place_payload();
+  for (std::size_t i = 0; i < robots_.size(); ++i)
+    robots_[i]->SetTransform(to_b2(attachment_position(i)), static_cast<float>(angle_));
+
+  // Initial rigid-body motion about the system's centre of mass.
+  auto set_motion = [&](b2Body* b, const Eigen::Vector2d& arm) {
+    const Eigen::Vector2d v = p.velocity + p.angular_velocity * Eigen::Vector2d(-arm.y(), arm.x());
+    b->SetLinearVelocity(to_b2(v));
+    b->SetAngularVelocity(static_cast<float>(p.angular_velocity));
+  };
+  set_motion(payload_, robots_.empty() ? Eigen::Vector2d::Zero() : Eigen::Vector2d(-rotation_ * com_local_));
+  for (int i = 0; i < static_cast<int>(robots_.size()); ++i) set_motion(robots_[i], arm(i));
+  update_com_velocity();
+  build_obstacles();
+}
+
+void World::set_obstacles(const std::vector<obstacles::ObstacleDef>& list) {
+  if (obstacle_body_) world_->DestroyBody(obstacle_body_);  // and its fixtures and contacts
+  obstacle_body_ = nullptr;
+  obstacle_fixtures_.clear();
+  scenario_.course.obstacles = list;
+  build_obstacles();
+}
+
+int World::obstacle_at(const Eigen::Vector2d& p, double reach) const {
+  const b2Vec2 q(float(p.x()), float(p.y()));
+  const auto& list = scenario_.course.obstacles;
+  for (int i = static_cast<int>(obstacle_fixtures_.size()) - 1; i >= 0; --i) {  // topmost first
+    if (obstacles::is_closed(list[i].shape)) {
+      for (const b2Fixture* f : obstacle_fixtures_[i])
+        if (f->TestPoint(q)) return i;
+    } else {
+      const auto& pts = list[i].points;
+      for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+        const Eigen::Vector2d a = pts[k], d = pts[k + 1] - a;
+        const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+        if ((p - (a + t * d)).norm() <= reach) return i;
+      }
+    }
+  }
+  return -1;
+}
+
+void World::set_floor(double mu_f, double mu_v) {
+  scenario_.floor.mu_f = mu_f;
+  scenario_.floor.mu_v = mu_v;
+  coulomb_limit_ = mu_f * mass_ * scenario_.floor.g;
+  moment_limit_ = coulomb_limit_ * scenario_.floor.coulomb_moment_arm;
+  const double rate = mu_v / mass_;  // c: mu_v / m per body gives the totals of eq. (1), see header
+  viscous_gain_ = rate / (1.0 + dt_ * rate);
+}
+
+void World::build_obstacles() {
+  const auto& list = scenario_.course.obstacles;
+  if (list.empty()) return;
+  b2BodyDef def;  // static, at the origin: fixtures are in world coordinates
+  obstacle_body_ = world_->CreateBody(&def);
+  for (std::size_t i = 0; i < list.size(); ++i)
+    obstacle_fixtures_.push_back(obstacles::add_fixtures(obstacle_body_, list[i], static_cast<int>(i)));
+}
+
+bool World::ContactCounter::team_obstacle(b2Contact* c) {
+  const uint16 a = c->GetFixtureA()->GetFilterData().categoryBits;
+  const uint16 b = c->GetFixtureB()->GetFilterData().categoryBits;
+  return (a | b) == (obstacles::kTeamCategory | obstacles::kObstacleCategory);
+}
+
+void World::ContactCounter::BeginContact(b2Contact* c) {
+  if (!team_obstacle(c)) return;
+  ++begun;
+  ++touching;
+}
+
+void World::ContactCounter::EndContact(b2Contact* c) {
+  if (team_obstacle(c)) --touching;
+}
+
+void World::ContactCounter::PostSolve(b2Contact* c, const b2ContactImpulse* imp) {
+  if (!team_obstacle(c)) return;
+  for (int k = 0; k < imp->count; ++k) impulse += imp->normalImpulses[k];
+}
+
+namespace {
+
+// Obstacle fixtures whose boxes meet a query box.
+class ObstacleQuery : public b2QueryCallback {
+ public:
+  std::vector<b2Fixture*> found;
+  bool ReportFixture(b2Fixture* f) override {
+    if (f->GetFilterData().categoryBits & obstacles::kObstacleCategory) found.push_back(f);
+    return true;
+  }
+};
+
+}  // namespace
+
+double World::clearance(double horizon) const {
+  double best = horizon;
+  if (obstacle_fixtures_.empty()) return best;
+  ObstacleQuery q;
+  for (const b2Fixture* tf : team_fixtures_) {
+    const b2Body* tb = tf->GetBody();
+    for (int c = 0; c < tf->GetShape()->GetChildCount(); ++c) {
+      b2AABB box;
+      tf->GetShape()->ComputeAABB(&box, tb->GetTransform(), c);
+      const float h = static_cast<float>(best);
+      box.lowerBound -= b2Vec2(h, h);
+      box.upperBound += b2Vec2(h, h);
+      q.found.clear();
+      world_->QueryAABB(&q, box);
+      b2DistanceProxy pa;
+      pa.Set(tf->GetShape(), c);
+      for (const b2Fixture* of : q.found)
+        for (int d = 0; d < of->GetShape()->GetChildCount(); ++d) {
+          b2DistanceInput in;
+          in.proxyA = pa;
+          in.proxyB.Set(of->GetShape(), d);
+          in.transformA = tb->GetTransform();
+          in.transformB = of->GetBody()->GetTransform();
+          in.useRadii = true;
+          b2SimplexCache cache;
+          cache.count = 0;
+          b2DistanceOutput out;
+          b2Distance(&out, &cache, &in);
+          best = std::min(best, static_cast<double>(out.distance));
+        }
+    }
+  }
+  return best;
+}
+
+void World::build_weld(double robot_inertia) {
+  const auto& p = scenario_.payload;
+  const auto& r = scenario_.robots;
+  b2MassData md;
+  md.mass = static_cast<float>(p.mass);
+  md.center = b2Vec2(0.0f, 0.0f);
+  md.I = static_cast<float>(p.inertia);
+  payload_->SetMassData(&md);
+
+  b2CircleShape disc;
+  disc.m_radius = static_cast<float>(r.radius);
+  for (const auto& a : r.attach) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position = payload_->GetWorldPoint(to_b2(a));
+    def.angle = payload_->GetAngle();
+    def.allowSleep = false;
+    b2Body* body = world_->CreateBody(&def);
+    b2FixtureDef fd;
+    fd.shape = &disc;
+    fd.density = 1.0f;
+    fd.friction = 0.3f;
+    team_filter(fd);
+    team_fixtures_.push_back(body->CreateFixture(&fd));
+    b2MassData rm;
+    rm.mass = static_cast<float>(r.mass);
+    rm.center = b2Vec2(0.0f, 0.0f);
+    rm.I = static_cast<float>(robot_inertia);
+    body->SetMassData(&rm);
+
+    // Stiffness 0: a rigid weld, up to the solver's flex. The anchors are given in the
+    // bodies' frames, not found from their float world positions (Initialize would).
+    b2WeldJointDef jd;
+    jd.bodyA = payload_;
+    jd.bodyB = body;
+    jd.localAnchorA = to_b2(a);
+    jd.localAnchorB = b2Vec2(0.0f, 0.0f);
+    jd.referenceAngle = 0.0f;
+    jd.collideConnected = false;
+    world_->CreateJoint(&jd);
+    robots_.push_back(body);
+  }
+}
+
+void World::build_rigid(const b2Vec2& c) {
+  const auto& r = scenario_.robots;
+  b2CircleShape disc;
+  disc.m_radius = static_cast<float>(r.radius);
+  for (const auto& a : r.attach) {
+    disc.m_p = to_b2(a);
+    b2FixtureDef fd;
+    fd.shape = &disc;
+    fd.density = 1.0f;
+    fd.friction = 0.3f;
+    team_filter(fd);
+    team_fixtures_.push_back(payload_->CreateFixture(&fd));
+  }
+  b2MassData md;  // the whole system as one body; Box2D wants I about the body origin
+  md.mass = static_cast<float>(mass_);
+  md.center = c;
+  md.I = static_cast<float>(inertia_ + mass_ * com_local_.squaredNorm());
+  payload_->SetMassData(&md);
+}
+
+void World::set_robot_force(int i, const Eigen::Vector2d& force) { forces_.at(i) = force; }
+
+Eigen::Vector2d World::robot_velocity(int i) const {
+  if (robots_.empty()) {  // rigid: the payload body's centre is the system's centre of mass
+    const Eigen::Vector2d r = arm(i);
+    return from_b2(payload_->GetLinearVelocity()) +
+           static_cast<double>(payload_->GetAngularVelocity()) * Eigen::Vector2d(-r.y(), r.x());
+  }
+  return from_b2(robots_[i]->GetLinearVelocity());
+}
+
+Eigen::Vector2d World::robot_position(int i) const {
+  if (robots_.empty()) return attachment_position(i);
+  return from_b2(robots_[i]->GetPosition());
+}
+
+Eigen::Vector2d World::payload_position() const { return com_ - rotation_ * com_local_; }
+double World::payload_angular_velocity() const { return payload_->GetAngularVelocity(); }
+
+void World::update_com_velocity() {
+  if (robots_.empty()) {
+    com_velocity_ = from_b2(payload_->GetLinearVelocity());
+    return;
+  }
+  Eigen::Vector2d v = scenario_.payload.mass * from_b2(payload_->GetLinearVelocity());
+  for (const b2Body* b : robots_) v += scenario_.robots.mass * from_b2(b->GetLinearVelocity());
+  com_velocity_ = v / mass_;
+}
+
+void World::set_rotation() {
+  const double c = std::cos(angle_), s = std::sin(angle_);
+  rotation_ << c, -s, s, c;
+}
+
+void World::place_payload() {
+  payload_->SetTransform(to_b2(payload_position()), static_cast<float>(angle_));
+}
+
+void World::adopt_box2d_pose() {
+  angle_ = payload_->GetAngle();
+  if (robots_.empty()) {
+    com_ = from_b2(payload_->GetWorldCenter());
+  } else {
+    Eigen::Vector2d c = scenario_.payload.mass * from_b2(payload_->GetWorldCenter());
+    for (const b2Body* b : robots_) c += scenario_.robots.mass * from_b2(b->GetWorldCenter());
+    com_ = c / mass_;
+  }
+  set_rotation();
+}
+
+double World::weld_flex() const {
+  double worst2 = 0.0;  // squared: one square root per call, not one per robot
+  const auto& attach = scenario_.robots.attach;
+  for (std::size_t i = 0; i < robots_.size(); ++i)
+    worst2 = std::max(worst2, (from_b2(robots_[i]->GetPosition()) -
+                               from_b2(payload_->GetWorldPoint(to_b2(attach[i])))).squaredNorm());
+  return std::sqrt(worst2);
+}
+
+// eq. (1), viscous part. Box2D's damping, v <- (v + h F/m) / (1 + h c), is applied as the
+// force that gives the same step, -m c / (1 + h c) (v + h F/m), with the factor in double:
+// Box2D rounds 1 + h c to float (1 + 5e-4 to within 6e-8), which changes c by up to 1e-4 of
+// itself, differently for every step size.
+Eigen::Vector2d World::viscous(const b2Body* b, double mass, const Eigen::Vector2d& force) const {
+  return -viscous_gain_ * (mass * from_b2(b->GetLinearVelocity()) + dt_ * force);
+}
+double World::viscous_moment(double inertia, double w, double torque) const {
+  return -viscous_gain_ * (inertia * w + dt_ * torque);
+}
+
+void World::step() {
+  // Forces and their moments about the system's centre of mass, from the double pose.
+  Eigen::Vector2d total = Eigen::Vector2d::Zero();
+  double moment = 0.0;
+  const bool moments = robots_.empty() || moment_limit_ > 0.0;  // the welds carry them otherwise
+  for (int i = 0; i < robot_count(); ++i) {
+    const Eigen::Vector2d& f = forces_[i];
+    total += f;
+    if (moments) moment += cross(arm(i), f);
+    if (!robots_.empty()) {
+      b2Body* b = robots_[i];
+      b->ApplyForceToCenter(to_b2(f + viscous(b, robot_mass_, f)), true);
+      b->ApplyTorque(static_cast<float>(viscous_moment(robot_inertia_, b->GetAngularVelocity(), 0.0)), true);
+    }
+  }
+  // eq. (1): Coulomb force at the system's centre of mass, so it exerts no moment.
+  coulomb_ = sandbox::coulomb_force(mass_, coulomb_limit_, com_velocity_, total, dt_);
+  Eigen::Vector2d force;  // on the payload body, at its centre
+  double torque = 0.0;    // on the payload body, about its centre
+  if (robots_.empty()) {  // rigid: the body's centre is the system's centre of mass
+    force = total + coulomb_;
+    torque = moment;
+  } else {  // weld: the payload's centre sits at -R c from the system's centre of mass
+    force = coulomb_;
+    torque = cross(rotation_ * com_local_, coulomb_);
+  }
+  if (moment_limit_ > 0.0)
+    torque += coulomb_moment(inertia_, moment_limit_, payload_angular_velocity(), moment, dt_);
+  const double w = payload_angular_velocity();
+  if (robots_.empty()) {
+    force += viscous(payload_, mass_, force);
+    torque += viscous_moment(inertia_, w, torque);
+  } else {
+    force += viscous(payload_, scenario_.payload.mass, force);
+    torque += viscous_moment(scenario_.payload.inertia, w, torque);
+  }
+  payload_->ApplyForceToCenter(to_b2(force), true);
+  if (torque != 0.0) payload_->ApplyTorque(static_cast<float>(torque), true);
+  world_->Step(static_cast<float>(dt_), scenario_.simulation.velocity_iterations,
+               scenario_.simulation.position_iterations);
+  time_ = static_cast<double>(++steps_) * dt_;  // no round-off drift over long runs
+  update_com_velocity();
+  flex_ = weld_flex();
+  if (contacts_.touching > 0) {  // Box2D's position solver may be pushing the team out
+    adopt_box2d_pose();
+    return;
+  }
+  // Box2D has just moved the bodies with these velocities: x += h v, in double.
+  com_ += dt_ * com_velocity_;
+  angle_ += dt_ * payload_angular_velocity();
+  set_rotation();
+  place_payload();
+}
+
+}  // namespace carry::sandbox
