@@ -35,12 +35,24 @@ find_package(box2d 2.4 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# The folders are the architecture (see docs/DESIGN.md); one library each.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+include(cmake/CarryLibrary.cmake)
+
+# The folders are the architecture (docs/architecture.md); one library each.
 add_subdirectory(agents)
 add_subdirectory(obstacles)
 add_subdirectory(planning)
 add_subdirectory(video)
 add_subdirectory(sandbox)
+
+# The installed package: find_package(carry) (examples/ builds against it).
+install(EXPORT carryTargets NAMESPACE carry:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/carry)
+configure_package_config_file(cmake/carryConfig.cmake.in ${PROJECT_BINARY_DIR}/carryConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/carry)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/carryConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/carryConfig.cmake ${PROJECT_BINARY_DIR}/carryConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/carry)
 
 if(CARRY_BUILD_TESTS)
   enable_testing()

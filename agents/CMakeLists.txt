@@ -1,5 +1,5 @@
 # The controllers: Eigen only. No Box2D, OpenCV, OMPL or sandbox/ header may be
-# included here; tests/agents_include_check.cmake enforces it.
+# included here; tests/check_agents_includes.cmake enforces it.
 add_library(carry_agents
   first_order_filter.cpp
   power_regressor.cpp
@@ -9,6 +9,7 @@ add_library(carry_agents
   transport_agent.cpp
 )
 add_library(carry::agents ALIAS carry_agents)
-target_include_directories(carry_agents PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(carry_agents PUBLIC Eigen3::Eigen)
+carry_library(carry_agents agents HEADERS
+  avoidance_law.h composite_law.h control_law.h controller_config.h first_order_filter.h
+  measurement.h power_regressor.h repulsive_term.h transport_agent.h)

@@ -5,5 +5,5 @@ add_library(carry_obstacles
   range_sensor.cpp
 )
 add_library(carry::obstacles ALIAS carry_obstacles)
-target_include_directories(carry_obstacles PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(carry_obstacles PUBLIC box2d::box2d Eigen3::Eigen)
+carry_library(carry_obstacles obstacles HEADERS generators.h obstacle.h random.h range_sensor.h)

@@ -8,6 +8,6 @@ add_library(carry_planning
   planner.cpp
 )
 add_library(carry::planning ALIAS carry_planning)
-target_include_directories(carry_planning PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_include_directories(carry_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})
 target_link_libraries(carry_planning PUBLIC carry::obstacles box2d::box2d Eigen3::Eigen PRIVATE ompl)
+carry_library(carry_planning planning HEADERS planner.h planning_problem.h)

@@ -1,7 +1,7 @@
 # sandbox/: one library per layer, each in its own folder, depending one way:
 #   model (the scenario file model) <- simulation (Box2D world, loop state)
 #   <- recording (observers: telemetry, summary, video, figures) <- run (one loop,
-#   planning glue) <- app (the carry CLI and the window).
+#   planning glue) <- app (the carry CLI and the window). docs/architecture.md.
 configure_file(model/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sandbox/model/version.h @ONLY)
 
 add_library(carry_model
@@ -15,10 +15,12 @@ add_library(carry_model
   model/yaml_reader.cpp
 )
 add_library(carry::model ALIAS carry_model)
-target_include_directories(carry_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                                              $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
+target_include_directories(carry_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 target_link_libraries(carry_model PUBLIC carry::agents carry::obstacles carry::planning Eigen3::Eigen
                                   PRIVATE yaml-cpp)
+carry_library(carry_model model HEADERS
+  model/atomic_file.h model/input_error.h model/polyline.h model/scenario.h model/scenario_loader.h
+  model/scenario_writer.h ${CMAKE_CURRENT_BINARY_DIR}/generated/sandbox/model/version.h)
 
 add_library(carry_simulation
   simulation/breakdown.cpp
@@ -28,6 +30,9 @@ add_library(carry_simulation
 )
 add_library(carry::simulation ALIAS carry_simulation)
 target_link_libraries(carry_simulation PUBLIC carry::model carry::agents carry::obstacles box2d::box2d Eigen3::Eigen)
+carry_library(carry_simulation simulation HEADERS
+  simulation/breakdown.h simulation/floor_friction.h simulation/simulation.h simulation/step_observer.h
+  simulation/world.h)
 
 add_library(carry_recording
   recording/figure_recorder.cpp
@@ -39,7 +44,12 @@ add_library(carry_recording
   recording/video_recorder.cpp
 )
 add_library(carry::recording ALIAS carry_recording)
-target_link_libraries(carry_recording PUBLIC carry::simulation carry::video)
+# video/'s headers that recording's expose hold plain data (scene.h, figures.h):
+# OpenCV stays private.
+target_link_libraries(carry_recording PUBLIC carry::simulation PRIVATE carry::video)
+carry_library(carry_recording recording HEADERS
+  recording/figure_recorder.h recording/json_writer.h recording/scene_capture.h recording/summary.h
+  recording/telemetry.h recording/video_recorder.h)
 
 add_library(carry_run
   run/route.cpp
@@ -47,19 +57,24 @@ add_library(carry_run
   run/step_loop.cpp
 )
 add_library(carry::run ALIAS carry_run)
-target_link_libraries(carry_run PUBLIC carry::recording carry::planning)
+target_link_libraries(carry_run PUBLIC carry::recording carry::planning PRIVATE carry::video)
+carry_library(carry_run run HEADERS run/route.h run/run.h run/step_loop.h)
 
 add_library(carry_app
   app/viewer.cpp
 )
 add_library(carry::app ALIAS carry_app)
-target_link_libraries(carry_app PUBLIC carry::run)
+target_link_libraries(carry_app PUBLIC carry::run PRIVATE carry::video)
+carry_library(carry_app app HEADERS app/viewer.h)
 
-# Everything at once, for the tests and the benchmarks.
+# Everything at once.
 add_library(carry_sandbox INTERFACE)
 add_library(carry::sandbox ALIAS carry_sandbox)
 target_link_libraries(carry_sandbox INTERFACE carry::app)
+set_target_properties(carry_sandbox PROPERTIES EXPORT_NAME sandbox)
+install(TARGETS carry_sandbox EXPORT carryTargets)
 
 add_executable(carry app/carry_main.cpp)
-target_link_libraries(carry PRIVATE carry::app CLI11::CLI11)
+target_link_libraries(carry PRIVATE carry::app carry::video CLI11::CLI11)
 set_target_properties(carry PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+install(TARGETS carry EXPORT carryTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -26,7 +26,7 @@ add_executable(carry_tests
   video/test_mp4_output.cpp
 )
 target_include_directories(carry_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(carry_tests PRIVATE carry::sandbox Catch2::Catch2WithMain)
+target_link_libraries(carry_tests PRIVATE carry::sandbox carry::video Catch2::Catch2WithMain)
 target_compile_definitions(carry_tests PRIVATE
   CARRY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CARRY_EXE="$<TARGET_FILE:carry>")
@@ -50,3 +50,9 @@ set_tests_properties("sandbox: carry view under Xvfb: pause, step, add, drag, to
 add_test(NAME "agents: includes no Box2D, OpenCV, OMPL or sandbox header"
          COMMAND ${CMAKE_COMMAND} -DAGENTS_DIR=${PROJECT_SOURCE_DIR}/agents
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_agents_includes.cmake)
+
+# The installed package: both examples built out of tree with find_package(carry).
+add_test(NAME "examples: embedding and a user-defined law, built out of tree against the installed package"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples_out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties("examples: embedding and a user-defined law, built out of tree against the installed package"
+                     PROPERTIES LABELS integration TIMEOUT 600)

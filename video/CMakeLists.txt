@@ -12,5 +12,5 @@ add_library(carry_video
   window.cpp
 )
 add_library(carry::video ALIAS carry_video)
-target_include_directories(carry_video PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(carry_video PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_highgui Eigen3::Eigen ${CMAKE_DL_LIBS})
+carry_library(carry_video video HEADERS camera.h figures.h mp4_writer.h palette.h plot.h renderer.h scene.h window.h)

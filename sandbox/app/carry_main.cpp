@@ -207,9 +207,11 @@ int main(int argc, char** argv) {
         v.path = video_path;
         v.fps = fps;
         v.speed = speed;
-        v.render.size = parse_size(size_text);
-        v.render.follow = follow;
-        v.render.charts = !no_charts;
+        const cv::Size size = parse_size(size_text);
+        v.width = size.width;
+        v.height = size.height;
+        v.follow = follow;
+        v.charts = !no_charts;
         options.video = v;
       }
     }

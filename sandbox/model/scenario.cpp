@@ -2,7 +2,17 @@
 
 #include <cmath>
 
+#include "sandbox/model/perimeter.h"
+
 namespace carry::sandbox {
+
+RobotsDef default_robots() {
+  RobotsDef r;
+  const Eigen::Vector2d size = PayloadDef{}.size;
+  const int n = 6;
+  r.attach = even_placement(size, n, 0.5 * perimeter_length(size) / n);
+  return r;
+}
 
 double system_mass(const Scenario& s) {
   return s.payload.mass + s.robots.mass * static_cast<double>(s.robots.attach.size());

@@ -73,7 +73,7 @@ struct PlannerDef {
   bool enabled = false;
   planning::PlannerConfig config;
   double clearance = 0.3;  ///< footprint margin [m], >= 0
-  agents::CornerIntegral corner = agents::CornerIntegral::Carry;
+  agents::CornerIntegral corner = agents::CornerIntegral::Rotate;  ///< the file's default too
 };
 
 /// Static obstacles, given explicitly or produced by the generators (resolved at load).
@@ -108,12 +108,16 @@ struct OutputsDef {
   double telemetry_interval = 0.1;          ///< simulated seconds between rows [s]; 0: every step
 };
 
+/// The paper's team: six robots placed evenly on the default payload's perimeter,
+/// as the loader places them when a file gives no robots.
+RobotsDef default_robots();
+
 struct Scenario {
   std::string source;                  ///< the file it came from
   std::string name;                    ///< its `name:`, else the file's stem
   std::vector<std::string> overrides;  ///< the --set key=value applied, in order
   PayloadDef payload;
-  RobotsDef robots;
+  RobotsDef robots = default_robots();
   FloorDef floor;
   ControllerDef controller;
   TaskDef task;

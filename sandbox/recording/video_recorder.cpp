@@ -1,6 +1,11 @@
 #include "sandbox/recording/video_recorder.h"
 
 #include <cmath>
+#include <vector>
+
+#include "sandbox/recording/scene_capture.h"
+#include "video/mp4_writer.h"
+#include "video/renderer.h"
 
 namespace carry::sandbox {
 
@@ -19,56 +24,84 @@ void RunExtent::take(const Simulation& sim) {
   hi_ = hi_.cwiseMax(c + r);
 }
 
+struct VideoRecorder::Impl {
+  Impl(const Scenario& sc, const VideoOptions& o, const std::atomic<bool>* stop)
+      : robots(static_cast<int>(sc.robots.attach.size())), capture(sc), extent(sc), stop(stop) {
+    render.size = {o.width, o.height};
+    render.follow = o.follow;
+    render.charts = o.charts;
+    render.typical_force = typical_robot_force(sc);
+    writer = std::make_unique<video::Mp4Writer>(o.path, render.size, o.fps);
+    total = video_frame_count(sc.simulation.duration, o.fps, o.speed);
+    frame_dt = o.speed / o.fps;
+    half_step = 0.5 * sc.simulation.dt;
+    if (o.follow)
+      renderer = std::make_unique<video::Renderer>(render, sc.payload.position, sc.payload.position,
+                                                   sc.simulation.duration, robots);
+  }
+
+  void take(const Simulation& sim) {
+    while (taken < total && sim.world().time() >= taken * frame_dt - half_step) {
+      ++taken;
+      if (renderer)
+        draw(capture(sim));
+      else
+        kept.push_back(capture(sim));
+    }
+  }
+
+  void draw(const video::SceneView& scene) {
+    renderer->draw(scene, frame);
+    writer->write(frame);
+    ++written;
+    if (on_frame) on_frame(written);
+  }
+
+  int robots;
+  SceneCapture capture;
+  RunExtent extent;
+  const std::atomic<bool>* stop;
+  video::RenderOptions render;
+  std::unique_ptr<video::Renderer> renderer;  // made at the start when following, else at the end
+  std::unique_ptr<video::Mp4Writer> writer;
+  std::vector<video::SceneView> kept;         // framed camera: the frames' scenes until the end
+  std::function<void(int)> on_frame;
+  cv::Mat frame;
+  int total = 0, taken = 0, written = 0;
+  double frame_dt = 1.0, half_step = 0.0;
+};
+
 VideoRecorder::VideoRecorder(const Scenario& sc, const VideoOptions& o, const std::atomic<bool>* stop)
-    : robots_(static_cast<int>(sc.robots.attach.size())), options_(o), capture_(sc), extent_(sc), stop_(stop) {
-  options_.render.typical_force = typical_robot_force(sc);
-  writer_ = std::make_unique<video::Mp4Writer>(o.path, o.render.size, o.fps);
-  total_ = video_frame_count(sc.simulation.duration, o.fps, o.speed);
-  frame_dt_ = o.speed / o.fps;
-  half_step_ = 0.5 * sc.simulation.dt;
-  if (o.render.follow)
-    renderer_ = std::make_unique<video::Renderer>(options_.render, sc.payload.position, sc.payload.position,
-                                                  sc.simulation.duration, robots_);
-}
+    : impl_(std::make_unique<Impl>(sc, o, stop)) {}
+
+VideoRecorder::~VideoRecorder() = default;
+
+void VideoRecorder::on_frame(std::function<void(int)> callback) { impl_->on_frame = std::move(callback); }
+int VideoRecorder::frames() const { return impl_->written; }
+int VideoRecorder::total() const { return impl_->total; }
 
 void VideoRecorder::start(const Simulation& sim) {
-  extent_.start(sim);
-  take(sim);
+  impl_->extent.start(sim);
+  impl_->take(sim);
 }
 
 void VideoRecorder::step(const Simulation& sim) {
-  extent_.step(sim);
-  take(sim);
-}
-
-void VideoRecorder::take(const Simulation& sim) {
-  while (taken_ < total_ && sim.world().time() >= taken_ * frame_dt_ - half_step_) {
-    ++taken_;
-    if (renderer_)
-      draw(capture_(sim));
-    else
-      kept_.push_back(capture_(sim));
-  }
-}
-
-void VideoRecorder::draw(const video::SceneView& scene) {
-  renderer_->draw(scene, frame_);
-  writer_->write(frame_);
-  ++written_;
-  if (on_frame_) on_frame_(written_);
+  impl_->extent.step(sim);
+  impl_->take(sim);
 }
 
 void VideoRecorder::end(const Simulation& sim, const RunInfo&) {
-  if (!renderer_) {
-    renderer_ = std::make_unique<video::Renderer>(options_.render, extent_.lo(), extent_.hi(), sim.world().time(),
-                                                  robots_);
-    for (const auto& scene : kept_) {
-      if (stop_ && stop_->load(std::memory_order_relaxed)) break;
-      draw(scene);
+  Impl& m = *impl_;
+  if (!m.renderer) {
+    m.renderer = std::make_unique<video::Renderer>(m.render, m.extent.lo(), m.extent.hi(), sim.world().time(),
+                                                   m.robots);
+    for (const auto& scene : m.kept) {
+      if (m.stop && m.stop->load(std::memory_order_relaxed)) break;
+      m.draw(scene);
     }
-    kept_.clear();
+    m.kept.clear();
   }
-  writer_->close();
+  m.writer->close();
 }
 
 }  // namespace carry::sandbox

@@ -5,24 +5,24 @@
 // frames' scenes are kept (a few kilobytes each) and drawn at the end, once the
 // extent is known: the run is simulated once.
 
+#include <Eigen/Core>
 #include <atomic>
 #include <functional>
 #include <memory>
 #include <string>
-#include <vector>
 
-#include "sandbox/recording/scene_capture.h"
 #include "sandbox/simulation/step_observer.h"
-#include "video/mp4_writer.h"
-#include "video/renderer.h"
 
 namespace carry::sandbox {
 
 struct VideoOptions {
-  std::string path;              ///< the .mp4 to write
-  double fps = 30.0;             ///< frames per second of video, (0, 240]
-  double speed = 10.0;           ///< simulated seconds per second of video, > 0
-  video::RenderOptions render;   ///< size, follow camera, charts
+  std::string path;         ///< the .mp4 to write
+  double fps = 30.0;        ///< frames per second of video, (0, 240]
+  double speed = 10.0;      ///< simulated seconds per second of video, > 0
+  int width = 1280;         ///< frame width [px], >= 320
+  int height = 720;         ///< frame height [px], >= 240
+  bool follow = false;      ///< camera centred on the payload instead of framing the run
+  bool charts = true;       ///< strip charts on the right
 };
 
 /// Frames of a video of `duration` simulated seconds: ceil(duration * fps / speed).
@@ -54,6 +54,7 @@ class VideoRecorder : public StepObserver {
   /// video cannot be written stops before it has written anything else. Frames drawn
   /// at the end stop being drawn once *stop is set (a signal); the file stays playable.
   VideoRecorder(const Scenario& scenario, const VideoOptions& options, const std::atomic<bool>* stop = nullptr);
+  ~VideoRecorder() override;
 
   void start(const Simulation& sim) override;
   void step(const Simulation& sim) override;
@@ -61,26 +62,13 @@ class VideoRecorder : public StepObserver {
   void end(const Simulation& sim, const RunInfo& info) override;
 
   /// Called with the number of frames written, as they are written.
-  void on_frame(std::function<void(int)> callback) { on_frame_ = std::move(callback); }
-  int frames() const { return written_; }
-  int total() const { return total_; }
+  void on_frame(std::function<void(int)> callback);
+  int frames() const;
+  int total() const;
 
  private:
-  void take(const Simulation& sim);
-  void draw(const video::SceneView& scene);
-
-  int robots_ = 0;
-  VideoOptions options_;
-  SceneCapture capture_;
-  std::unique_ptr<video::Renderer> renderer_;  // made at the start when following, else at the end
-  std::unique_ptr<video::Mp4Writer> writer_;
-  std::vector<video::SceneView> kept_;         // framed camera: the frames' scenes until the end
-  RunExtent extent_;
-  std::function<void(int)> on_frame_;
-  const std::atomic<bool>* stop_ = nullptr;
-  cv::Mat frame_;
-  int total_ = 0, taken_ = 0, written_ = 0;
-  double frame_dt_ = 1.0, half_step_ = 0.0;
+  struct Impl;  // the renderer and the writer: OpenCV stays out of this header
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace carry::sandbox

@@ -18,6 +18,7 @@
 #include "sandbox/simulation/simulation.h"
 #include "test_support.h"
 #include "video/palette.h"
+#include "video/renderer.h"
 
 using namespace carry;
 using carry::test::shell;
@@ -43,7 +44,8 @@ const Written& short_video() {
     w.video.path = o.out_dir + "/run.mp4";
     w.video.fps = 25;
     w.video.speed = 4;
-    w.video.render.size = {640, 360};
+    w.video.width = 640;
+    w.video.height = 360;
     o.video = w.video;
     sandbox::run_scenario(w.scenario, o);
     w.path = w.video.path;
@@ -89,8 +91,10 @@ TEST_CASE("video: the payload's colour is where the camera puts the payload", "[
   sandbox::RunExtent extent(w.scenario);
   loop.add(extent);
   loop.run();
-  video::RenderOptions options = w.video.render;
-  options.typical_force = sandbox::typical_robot_force(w.scenario);
+  video::RenderOptions options;
+  options.size = {w.video.width, w.video.height};
+  options.follow = w.video.follow;
+  options.charts = w.video.charts;
   const video::Renderer renderer(options, extent.lo(), extent.hi(), run.world().time(),
                                  static_cast<int>(w.scenario.robots.attach.size()));
   const video::Camera& cam = renderer.camera();
