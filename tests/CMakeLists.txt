@@ -1,17 +1,43 @@
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
-add_executable(carry_tests
+# One test executable per library, each linking what it tests. Random order, and
+# a test that asserts nothing fails.
+function(carry_tests name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(carry_tests_${name} ${ARG_SOURCES})
+  target_include_directories(carry_tests_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(carry_tests_${name} PRIVATE ${ARG_LIBRARIES} Catch2::Catch2WithMain)
+  catch_discover_tests(carry_tests_${name} EXTRA_ARGS --order rand --warn NoAssertions)
+endfunction()
+
+# Paths, the carry executable, scenarios from text and the loop, for tests above agents/.
+add_library(carry_test_support STATIC test_support.cpp)
+target_include_directories(carry_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(carry_test_support PUBLIC carry::run)
+target_compile_definitions(carry_test_support PRIVATE
+  CARRY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CARRY_EXE="$<TARGET_FILE:carry>")
+add_dependencies(carry_test_support carry)
+
+carry_tests(agents LIBRARIES carry::agents SOURCES
   agents/test_first_order_filter.cpp
   agents/test_goal_lines.cpp
+  agents/test_law_registry.cpp
   agents/test_power_regressor.cpp
   agents/test_repulsive_term.cpp
-  agents/test_transport_agent.cpp
+  agents/test_transport_agent.cpp)
+
+carry_tests(obstacles LIBRARIES carry::obstacles carry::simulation carry_test_support SOURCES
   obstacles/test_obstacles.cpp
-  obstacles/test_range_sensor.cpp
-  planning/test_planning.cpp
-  sandbox/test_bad_input.cpp
+  obstacles/test_range_sensor.cpp)
+
+carry_tests(planning LIBRARIES carry::planning carry::run carry_test_support SOURCES
+  planning/test_planning.cpp)
+
+carry_tests(sandbox LIBRARIES carry::sandbox carry_test_support SOURCES
   sandbox/reduced_model.cpp
+  sandbox/test_bad_input.cpp
   sandbox/test_courses.cpp
   sandbox/test_double_precision.cpp
   sandbox/test_floor_friction.cpp
@@ -20,20 +46,11 @@ add_executable(carry_tests
   sandbox/test_perimeter.cpp
   sandbox/test_scenario_loader.cpp
   sandbox/test_steady_state.cpp
-  sandbox/test_world.cpp
-  test_support.cpp
-  video/test_camera_plot.cpp
-  video/test_mp4_output.cpp
-)
-target_include_directories(carry_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(carry_tests PRIVATE carry::sandbox carry::video Catch2::Catch2WithMain)
-target_compile_definitions(carry_tests PRIVATE
-  CARRY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  CARRY_EXE="$<TARGET_FILE:carry>")
-add_dependencies(carry_tests carry)
+  sandbox/test_world.cpp)
 
-# Random order, and a test that asserts nothing fails.
-catch_discover_tests(carry_tests EXTRA_ARGS --order rand --warn NoAssertions)
+carry_tests(video LIBRARIES carry::video carry::run carry_test_support SOURCES
+  video/test_camera_plot.cpp
+  video/test_mp4_output.cpp)
 
 # Integration: the MP4 plays in headless Chromium (runs in CI too).
 add_test(NAME "video: the MP4 plays in a browser video element"

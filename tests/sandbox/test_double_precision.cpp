@@ -5,7 +5,7 @@
 // between the two is the rounding of Box2D's float velocities.
 //
 // The long cases are hidden ([.long]); run them with
-//   build/tests/carry_tests "[long]"
+//   build/tests/carry_tests_sandbox "[long]"
 
 #include <catch2/catch.hpp>
 #include <cmath>
