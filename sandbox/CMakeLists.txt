@@ -27,6 +27,7 @@ add_library(carry_simulation
   simulation/floor_friction.cpp
   simulation/simulation.cpp
   simulation/world.cpp
+  simulation/world_obstacles.cpp
 )
 add_library(carry::simulation ALIAS carry_simulation)
 target_link_libraries(carry_simulation PUBLIC carry::model carry::agents carry::obstacles box2d::box2d Eigen3::Eigen)
@@ -61,6 +62,7 @@ target_link_libraries(carry_run PUBLIC carry::recording carry::planning PRIVATE 
 carry_library(carry_run run HEADERS run/route.h run/run.h run/step_loop.h)
 
 add_library(carry_app
+  app/course_edits.cpp
   app/viewer.cpp
 )
 add_library(carry::app ALIAS carry_app)

@@ -1,5 +1,7 @@
 #include "sandbox/app/viewer.h"
 
+#include "sandbox/app/course_edits.h"
+
 #include <opencv2/highgui.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -30,19 +32,6 @@ constexpr double kNewObstacle = 0.5;  // size of an obstacle added by a click [m
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 constexpr int kStatusHeight = 24;     // the status line under the world view [px]
 
-const std::vector<std::pair<std::string, std::string>> kHelp = {
-    {"space", "pause / resume"},           {".", "single step (0.1 s)"},
-    {"r", "reset the run"},                {"+  -", "faster / slower"},
-    {"f", "follow camera on / off"},       {"z  x  wheel", "zoom in / out"},
-    {"arrows  right-drag", "pan"},         {"g", "charts on / off"},
-    {"v", "sensor rays on / off"},         {"a", "repulsive term on / off"},
-    {"b  c", "clicks add boxes / circles"}, {"left-click floor", "add an obstacle"},
-    {"left-drag obstacle", "move it"},     {"d  Del  right-click", "delete the obstacle there"},
-    {"left-drag green goal", "move it, plan again"}, {"m", "start / stop recording MP4"},
-    {"s", "save the edited course"},       {"h", "this help"},
-    {"q  Esc", "quit"},                    {"controls window", "sliders: k, k_I, Gamma, v_des,"},
-    {"", "mu_f, mu_v, repulsive gain, range"},
-};
 
 bool is_key(int key, std::initializer_list<int> codes) {
   for (int c : codes)
@@ -231,20 +220,13 @@ class Viewer {
 
   // --- edits ---------------------------------------------------------------
   void add_obstacle(const Eigen::Vector2d& at) {
-    obstacles::ObstacleDef o;
-    o.shape = add_box_ ? obstacles::Shape::Box : obstacles::Shape::Circle;
-    o.center = at;
-    o.size = Eigen::Vector2d::Constant(kNewObstacle);
-    o.radius = 0.5 * kNewObstacle;
-    scenario_.course.obstacles.push_back(o);
+    scenario_.course.obstacles.push_back(new_obstacle(at, add_box_, kNewObstacle));
     apply_obstacles();
     status(std::string("added a ") + (add_box_ ? "box" : "circle") + " at (" + number(at.x()) + ", " + number(at.y()) + ")");
   }
 
   void move_obstacle(int i, const Eigen::Vector2d& by) {
-    auto& o = scenario_.course.obstacles[i];
-    o.center += by;
-    for (auto& p : o.points) p += by;
+    translate(scenario_.course.obstacles[i], by);
     apply_obstacles();
   }
 
@@ -370,16 +352,16 @@ class Viewer {
     cv::Mat world_view = frame_(v);  // a long line is clipped at the charts, not drawn over them
     cv::putText(world_view, line, {8, v.height - 8}, kFont, 0.45, video::palette::kText, 1, cv::LINE_AA);
     if (help_) {  // two columns of key and action
-      const int rows = (int(kHelp.size()) + 1) / 2, col = (v.width - 60) / 2;
+      const int rows = (int(viewer_help().size()) + 1) / 2, col = (v.width - 60) / 2;
       const cv::Rect box(v.x + 30, v.y + 120, v.width - 60, 36 + 20 * rows);
       cv::Mat roi = frame_(box & cv::Rect(0, 0, frame_.cols, frame_.rows));
       roi = 0.1 * roi + 0.9 * cv::Scalar(255, 255, 255);
       cv::rectangle(frame_, box, cv::Scalar(120, 120, 120), 1);
       cv::putText(frame_, "carry view - controls", {box.x + 12, box.y + 20}, kFont, 0.5, video::palette::kText, 1, cv::LINE_AA);
-      for (std::size_t i = 0; i < kHelp.size(); ++i) {
+      for (std::size_t i = 0; i < viewer_help().size(); ++i) {
         const int x = box.x + 12 + col * int(i / rows), y = box.y + 42 + 20 * int(i % rows);
-        cv::putText(frame_, kHelp[i].first, {x, y}, kFont, 0.42, video::palette::kRouteActive, 1, cv::LINE_AA);
-        cv::putText(frame_, kHelp[i].second, {x + 150, y}, kFont, 0.42, video::palette::kText, 1, cv::LINE_AA);
+        cv::putText(frame_, viewer_help()[i].first, {x, y}, kFont, 0.42, video::palette::kRouteActive, 1, cv::LINE_AA);
+        cv::putText(frame_, viewer_help()[i].second, {x + 150, y}, kFont, 0.42, video::palette::kText, 1, cv::LINE_AA);
       }
     }
   }

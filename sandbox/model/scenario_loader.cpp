@@ -9,6 +9,7 @@
 
 #include "sandbox/model/course_loader.h"
 #include "sandbox/model/input_error.h"
+#include "sandbox/model/names.h"
 #include "sandbox/model/perimeter.h"
 #include "sandbox/model/yaml_reader.h"
 
@@ -145,8 +146,7 @@ void read_avoidance(Section sec, agents::AvoidanceGains& a) {
   a.influence = sec.number("influence", a.influence, Range::positive());
   a.max_force = sec.number("max_force", a.max_force, Range::non_negative());
   a.law = sec.choice("law", a.law, agents::avoidance_law_names());  // the registered laws
-  const std::string w = sec.choice("windup", "none", {"none", "freeze"});
-  a.windup = w == "freeze" ? agents::Windup::Freeze : agents::Windup::None;
+  a.windup = value_of(sec.choice("windup", name_of(a.windup, windup_names()), names(windup_names())), windup_names());
   sec.finish();
 }
 
@@ -169,10 +169,7 @@ void read_planner(Section sec, const TaskDef& task, PlannerDef& p) {
   } else {
     sec.section("bounds");
   }
-  const std::string corner = sec.choice("corner", "rotate", {"rotate", "carry", "reset"});
-  p.corner = corner == "carry"   ? agents::CornerIntegral::Carry
-             : corner == "reset" ? agents::CornerIntegral::Reset
-                                 : agents::CornerIntegral::Rotate;
+  p.corner = value_of(sec.choice("corner", name_of(p.corner, corner_names()), names(corner_names())), corner_names());
   if (p.enabled && !task.goal.enabled) sec.fail_here("a planner needs task.goal to plan to");
   sec.finish();
 }
@@ -181,8 +178,8 @@ void read_simulation(Section sec, SimulationDef& s) {
   s.dt = sec.number("dt", s.dt, {0.0, 0.1, true, false});
   s.duration = sec.number("duration", s.duration, {0.0, 1e7, true, false});
   s.seed = sec.unsigned_integer("seed", s.seed);
-  const std::string a = sec.choice("attachment", "weld", {"weld", "rigid"});
-  s.attachment = a == "weld" ? Attachment::Weld : Attachment::Rigid;
+  s.attachment = value_of(sec.choice("attachment", name_of(s.attachment, attachment_names()), names(attachment_names())),
+                          attachment_names());
   s.velocity_iterations = sec.integer("velocity_iterations", s.velocity_iterations, 1, 1000);
   s.position_iterations = sec.integer("position_iterations", s.position_iterations, 0, 1000);
   sec.finish();

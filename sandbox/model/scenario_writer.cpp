@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "sandbox/model/atomic_file.h"
+#include "sandbox/model/names.h"
 
 namespace carry::sandbox {
 
@@ -120,7 +121,7 @@ std::string scenario_yaml(const Scenario& s) {
   e << YAML::Key << "enabled" << YAML::Value << a.enabled << YAML::Key << "law" << YAML::Value << a.law;
   e << YAML::Key << "gain" << YAML::Value << a.gain;
   e << YAML::Key << "influence" << YAML::Value << a.influence << YAML::Key << "max_force" << YAML::Value << a.max_force;
-  e << YAML::Key << "windup" << YAML::Value << (a.windup == agents::Windup::Freeze ? "freeze" : "none") << YAML::EndMap;
+  e << YAML::Key << "windup" << YAML::Value << name_of(a.windup, windup_names()) << YAML::EndMap;
   if (s.planner.enabled) {
     const auto& p = s.planner;
     e << YAML::Key << "planner" << YAML::Value << YAML::BeginMap;
@@ -137,14 +138,14 @@ std::string scenario_yaml(const Scenario& s) {
       e << YAML::EndMap;
     }
     e << YAML::Key << "corner" << YAML::Value
-      << (p.corner == agents::CornerIntegral::Carry ? "carry" : p.corner == agents::CornerIntegral::Reset ? "reset" : "rotate")
+      << name_of(p.corner, corner_names())
       << YAML::EndMap;
   }
   const auto& sim = s.simulation;
   e << YAML::Key << "simulation" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "dt" << YAML::Value << sim.dt << YAML::Key << "duration" << YAML::Value << sim.duration;
   e << YAML::Key << "seed" << YAML::Value << sim.seed;
-  e << YAML::Key << "attachment" << YAML::Value << (sim.attachment == Attachment::Weld ? "weld" : "rigid");
+  e << YAML::Key << "attachment" << YAML::Value << name_of(sim.attachment, attachment_names());
   e << YAML::Key << "velocity_iterations" << YAML::Value << sim.velocity_iterations << YAML::Key
     << "position_iterations" << YAML::Value << sim.position_iterations << YAML::EndMap;
   e << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap;

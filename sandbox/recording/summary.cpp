@@ -7,6 +7,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "sandbox/model/names.h"
 #include "sandbox/model/polyline.h"
 #include "sandbox/model/version.h"
 
@@ -100,7 +101,7 @@ JsonObject SummaryRecorder::to_json(const Simulation& sim, const RunInfo& info) 
   if (w.obstacle_count() > 0 && std::isfinite(min_clearance_)) obs.add("min_clearance", min_clearance_);
   else obs.add_null("min_clearance");
   obs.add("avoidance", sc.avoidance.enabled);
-  obs.add("windup", std::string(sc.avoidance.windup == agents::Windup::Freeze ? "freeze" : "none"));
+  obs.add("windup", name_of(sc.avoidance.windup, windup_names()));
   j.add("obstacles", obs);
   if (!sc.task.route.empty()) {
     JsonObject r;
@@ -110,9 +111,7 @@ JsonObject SummaryRecorder::to_json(const Simulation& sim, const RunInfo& info) 
     r.add("deviation_bound", sc.planner.clearance);
     r.add("within_bound", max_route_deviation_ < sc.planner.clearance);
     r.add("final_deviation", distance_to_polyline(sc.task.route, w.com_position()));
-    r.add("corner", std::string(sc.planner.corner == agents::CornerIntegral::Carry   ? "carry"
-                                : sc.planner.corner == agents::CornerIntegral::Reset ? "reset"
-                                                                                     : "rotate"));
+    r.add("corner", name_of(sc.planner.corner, corner_names()));
     std::size_t lowest = sc.task.route.size(), highest = 0;
     for (const auto& a : sim.agents()) lowest = std::min(lowest, a.segment()), highest = std::max(highest, a.segment());
     r.add("segments_done_min", static_cast<long long>(lowest)).add("segments_done_max", static_cast<long long>(highest));

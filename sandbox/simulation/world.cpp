@@ -4,33 +4,14 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <box2d/b2_distance.h>
-
+#include "sandbox/simulation/box2d_support.h"
 #include "sandbox/simulation/floor_friction.h"
 
 namespace carry::sandbox {
 
-namespace {
-
-b2Vec2 to_b2(const Eigen::Vector2d& v) {
-  return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y()));
-}
-Eigen::Vector2d from_b2(const b2Vec2& v) { return Eigen::Vector2d(v.x, v.y); }
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
-// Team fixtures share a negative group: payload and robots never collide with each
-// other; they collide with obstacles only (there is nothing else).
-constexpr int16 kTeamGroup = -1;
-
-void team_filter(b2FixtureDef& fd) {
-  fd.filter.groupIndex = kTeamGroup;
-  fd.filter.categoryBits = obstacles::kTeamCategory;
-  fd.filter.maskBits = obstacles::kObstacleCategory;
-}
-
-}  // namespace
+using detail::cross;
+using detail::from_b2;
+using detail::to_b2;
 
 World::World(const Scenario& scenario)
     : scenario_(scenario), world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
@@ -62,21 +43,10 @@ World::World(const Scenario& scenario)
   set_rotation();
   com_ = p.position + rotation_ * com_local_;
 
-  b2BodyDef def;
-  def.type = b2_dynamicBody;
-  def.position = to_b2(p.position);
-  def.angle = static_cast<float>(p.angle);
-  def.allowSleep = false;
-  payload_ = world_->CreateBody(&def);
-
+  payload_ = detail::add_dynamic_body(*world_, to_b2(p.position), static_cast<float>(p.angle));
   b2PolygonShape box;
   box.SetAsBox(static_cast<float>(p.size.x() / 2), static_cast<float>(p.size.y() / 2));
-  b2FixtureDef fd;
-  fd.shape = &box;
-  fd.density = 1.0f;
-  fd.friction = 0.3f;
-  team_filter(fd);
-  team_fixtures_.push_back(payload_->CreateFixture(&fd));
+  team_fixtures_.push_back(detail::add_team_fixture(payload_, box));
 
   if (scenario_.simulation.attachment == Attachment::Weld)
     build_weld(robot_inertia);
@@ -98,33 +68,6 @@ World::World(const Scenario& scenario)
   build_obstacles();
 }
 
-void World::set_obstacles(const std::vector<obstacles::ObstacleDef>& list) {
-  if (obstacle_body_) world_->DestroyBody(obstacle_body_);  // and its fixtures and contacts
-  obstacle_body_ = nullptr;
-  obstacle_fixtures_.clear();
-  scenario_.course.obstacles = list;
-  build_obstacles();
-}
-
-int World::obstacle_at(const Eigen::Vector2d& p, double reach) const {
-  const b2Vec2 q(float(p.x()), float(p.y()));
-  const auto& list = scenario_.course.obstacles;
-  for (int i = static_cast<int>(obstacle_fixtures_.size()) - 1; i >= 0; --i) {  // topmost first
-    if (obstacles::is_closed(list[i].shape)) {
-      for (const b2Fixture* f : obstacle_fixtures_[i])
-        if (f->TestPoint(q)) return i;
-    } else {
-      const auto& pts = list[i].points;
-      for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
-        const Eigen::Vector2d a = pts[k], d = pts[k + 1] - a;
-        const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-        if ((p - (a + t * d)).norm() <= reach) return i;
-      }
-    }
-  }
-  return -1;
-}
-
 void World::set_floor(double mu_f, double mu_v) {
   scenario_.floor.mu_f = mu_f;
   scenario_.floor.mu_v = mu_v;
@@ -134,114 +77,17 @@ void World::set_floor(double mu_f, double mu_v) {
   viscous_gain_ = rate / (1.0 + dt_ * rate);
 }
 
-void World::build_obstacles() {
-  const auto& list = scenario_.course.obstacles;
-  if (list.empty()) return;
-  b2BodyDef def;  // static, at the origin: fixtures are in world coordinates
-  obstacle_body_ = world_->CreateBody(&def);
-  for (std::size_t i = 0; i < list.size(); ++i)
-    obstacle_fixtures_.push_back(obstacles::add_fixtures(obstacle_body_, list[i], static_cast<int>(i)));
-}
-
-bool World::ContactCounter::team_obstacle(b2Contact* c) {
-  const uint16 a = c->GetFixtureA()->GetFilterData().categoryBits;
-  const uint16 b = c->GetFixtureB()->GetFilterData().categoryBits;
-  return (a | b) == (obstacles::kTeamCategory | obstacles::kObstacleCategory);
-}
-
-void World::ContactCounter::BeginContact(b2Contact* c) {
-  if (!team_obstacle(c)) return;
-  ++begun;
-  ++touching;
-}
-
-void World::ContactCounter::EndContact(b2Contact* c) {
-  if (team_obstacle(c)) --touching;
-}
-
-void World::ContactCounter::PostSolve(b2Contact* c, const b2ContactImpulse* imp) {
-  if (!team_obstacle(c)) return;
-  for (int k = 0; k < imp->count; ++k) impulse += imp->normalImpulses[k];
-}
-
-namespace {
-
-// Obstacle fixtures whose boxes meet a query box.
-class ObstacleQuery : public b2QueryCallback {
- public:
-  std::vector<b2Fixture*> found;
-  bool ReportFixture(b2Fixture* f) override {
-    if (f->GetFilterData().categoryBits & obstacles::kObstacleCategory) found.push_back(f);
-    return true;
-  }
-};
-
-}  // namespace
-
-double World::clearance(double horizon) const {
-  double best = horizon;
-  if (obstacle_fixtures_.empty()) return best;
-  ObstacleQuery q;
-  for (const b2Fixture* tf : team_fixtures_) {
-    const b2Body* tb = tf->GetBody();
-    for (int c = 0; c < tf->GetShape()->GetChildCount(); ++c) {
-      b2AABB box;
-      tf->GetShape()->ComputeAABB(&box, tb->GetTransform(), c);
-      const float h = static_cast<float>(best);
-      box.lowerBound -= b2Vec2(h, h);
-      box.upperBound += b2Vec2(h, h);
-      q.found.clear();
-      world_->QueryAABB(&q, box);
-      b2DistanceProxy pa;
-      pa.Set(tf->GetShape(), c);
-      for (const b2Fixture* of : q.found)
-        for (int d = 0; d < of->GetShape()->GetChildCount(); ++d) {
-          b2DistanceInput in;
-          in.proxyA = pa;
-          in.proxyB.Set(of->GetShape(), d);
-          in.transformA = tb->GetTransform();
-          in.transformB = of->GetBody()->GetTransform();
-          in.useRadii = true;
-          b2SimplexCache cache;
-          cache.count = 0;
-          b2DistanceOutput out;
-          b2Distance(&out, &cache, &in);
-          best = std::min(best, static_cast<double>(out.distance));
-        }
-    }
-  }
-  return best;
-}
-
 void World::build_weld(double robot_inertia) {
   const auto& p = scenario_.payload;
   const auto& r = scenario_.robots;
-  b2MassData md;
-  md.mass = static_cast<float>(p.mass);
-  md.center = b2Vec2(0.0f, 0.0f);
-  md.I = static_cast<float>(p.inertia);
-  payload_->SetMassData(&md);
+  detail::set_mass(payload_, p.mass, b2Vec2(0.0f, 0.0f), p.inertia);
 
   b2CircleShape disc;
   disc.m_radius = static_cast<float>(r.radius);
   for (const auto& a : r.attach) {
-    b2BodyDef def;
-    def.type = b2_dynamicBody;
-    def.position = payload_->GetWorldPoint(to_b2(a));
-    def.angle = payload_->GetAngle();
-    def.allowSleep = false;
-    b2Body* body = world_->CreateBody(&def);
-    b2FixtureDef fd;
-    fd.shape = &disc;
-    fd.density = 1.0f;
-    fd.friction = 0.3f;
-    team_filter(fd);
-    team_fixtures_.push_back(body->CreateFixture(&fd));
-    b2MassData rm;
-    rm.mass = static_cast<float>(r.mass);
-    rm.center = b2Vec2(0.0f, 0.0f);
-    rm.I = static_cast<float>(robot_inertia);
-    body->SetMassData(&rm);
+    b2Body* body = detail::add_dynamic_body(*world_, payload_->GetWorldPoint(to_b2(a)), payload_->GetAngle());
+    team_fixtures_.push_back(detail::add_team_fixture(body, disc));
+    detail::set_mass(body, r.mass, b2Vec2(0.0f, 0.0f), robot_inertia);
 
     // Stiffness 0: a rigid weld, up to the solver's flex. The anchors are given in the
     // bodies' frames, not found from their float world positions (Initialize would).
@@ -263,18 +109,10 @@ void World::build_rigid(const b2Vec2& c) {
   disc.m_radius = static_cast<float>(r.radius);
   for (const auto& a : r.attach) {
     disc.m_p = to_b2(a);
-    b2FixtureDef fd;
-    fd.shape = &disc;
-    fd.density = 1.0f;
-    fd.friction = 0.3f;
-    team_filter(fd);
-    team_fixtures_.push_back(payload_->CreateFixture(&fd));
+    team_fixtures_.push_back(detail::add_team_fixture(payload_, disc));
   }
-  b2MassData md;  // the whole system as one body; Box2D wants I about the body origin
-  md.mass = static_cast<float>(mass_);
-  md.center = c;
-  md.I = static_cast<float>(inertia_ + mass_ * com_local_.squaredNorm());
-  payload_->SetMassData(&md);
+  // The whole system as one body; Box2D wants I about the body origin.
+  detail::set_mass(payload_, mass_, c, inertia_ + mass_ * com_local_.squaredNorm());
 }
 
 void World::set_robot_force(int i, const Eigen::Vector2d& force) { forces_.at(i) = force; }

@@ -1,0 +1,36 @@
+#include "sandbox/app/course_edits.h"
+
+namespace carry::sandbox {
+
+obstacles::ObstacleDef new_obstacle(const Eigen::Vector2d& at, bool box, double size) {
+  obstacles::ObstacleDef o;
+  o.shape = box ? obstacles::Shape::Box : obstacles::Shape::Circle;
+  o.center = at;
+  o.size = Eigen::Vector2d::Constant(size);
+  o.radius = 0.5 * size;
+  return o;
+}
+
+void translate(obstacles::ObstacleDef& o, const Eigen::Vector2d& by) {
+  o.center += by;
+  for (auto& p : o.points) p += by;
+}
+
+const std::vector<std::pair<std::string, std::string>>& viewer_help() {
+  static const std::vector<std::pair<std::string, std::string>> help = {
+    {"space", "pause / resume"},           {".", "single step (0.1 s)"},
+    {"r", "reset the run"},                {"+  -", "faster / slower"},
+    {"f", "follow camera on / off"},       {"z  x  wheel", "zoom in / out"},
+    {"arrows  right-drag", "pan"},         {"g", "charts on / off"},
+    {"v", "sensor rays on / off"},         {"a", "repulsive term on / off"},
+    {"b  c", "clicks add boxes / circles"}, {"left-click floor", "add an obstacle"},
+    {"left-drag obstacle", "move it"},     {"d  Del  right-click", "delete the obstacle there"},
+    {"left-drag green goal", "move it, plan again"}, {"m", "start / stop recording MP4"},
+    {"s", "save the edited course"},       {"h", "this help"},
+    {"q  Esc", "quit"},                    {"controls window", "sliders: k, k_I, Gamma, v_des,"},
+    {"", "mu_f, mu_v, repulsive gain, range"},
+};
+  return help;
+}
+
+}  // namespace carry::sandbox
