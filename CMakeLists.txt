@@ -34,6 +34,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(box2d 2.4 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

@@ -7,7 +7,7 @@ cd "$(dirname "$0")"
 
 packages=(
   cmake g++ make
-  libbox2d-dev libeigen3-dev libyaml-cpp-dev libcli11-dev catch2
+  libbox2d-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev catch2
   libopencv-dev ffmpeg   # drawing, H.264 MP4 through FFmpeg; ffprobe for the tests
   libompl-dev            # planning
   chromium               # the test that plays an MP4 in a browser

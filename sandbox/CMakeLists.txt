@@ -37,19 +37,19 @@ carry_library(carry_simulation simulation HEADERS
 
 add_library(carry_recording
   recording/figure_recorder.cpp
-  recording/json_writer.cpp
   recording/progress.cpp
   recording/scene_capture.cpp
   recording/summary.cpp
+  recording/summary_json.cpp
   recording/telemetry.cpp
   recording/video_recorder.cpp
 )
 add_library(carry::recording ALIAS carry_recording)
 # video/'s headers that recording's expose hold plain data (scene.h, figures.h):
 # OpenCV stays private.
-target_link_libraries(carry_recording PUBLIC carry::simulation PRIVATE carry::video)
+target_link_libraries(carry_recording PUBLIC carry::simulation nlohmann_json::nlohmann_json PRIVATE carry::video)
 carry_library(carry_recording recording HEADERS
-  recording/figure_recorder.h recording/json_writer.h recording/scene_capture.h recording/summary.h
+  recording/figure_recorder.h recording/scene_capture.h recording/summary.h recording/summary_json.h
   recording/telemetry.h recording/video_recorder.h)
 
 add_library(carry_run

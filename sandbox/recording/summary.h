@@ -1,13 +1,66 @@
 #pragma once
-// The run's metrics, observed at every physics step, and summary.json.
+// The run's metrics as a plain struct (what summary.json holds, summary_json.h),
+// and the observer that measures them at every physics step.
 
+#include <Eigen/Core>
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
-#include "sandbox/recording/json_writer.h"
 #include "sandbox/simulation/step_observer.h"
 
 namespace carry::sandbox {
+
+struct Summary {
+  std::string program = "carry", version, scenario;  ///< version of carry; the scenario file
+  std::vector<std::string> overrides;                ///< the --set key=value applied
+  std::uint64_t seed = 0;
+  std::string controller;                            ///< the control law's name
+  int robots = 0;
+  double simulated_time = 0.0, dt = 0.0;             ///< [s]
+  long long steps = 0;
+  bool completed = false, interrupted = false, diverged = false, welds_failed = false;
+  double final_drift = 0.0, max_drift = 0.0;         ///< sigma_y at the end, max |sigma_y| [m]
+  double final_sigma_x = 0.0;                        ///< [m]
+  double total_rotation = 0.0, max_rotation = 0.0;   ///< theta - theta(0) at the end, its max |.| [rad]
+  double final_speed = 0.0;                          ///< [m/s]
+  double final_speed_error = 0.0;                    ///< | |v| - v_des | [m/s]
+  double final_speed_error_fraction = 0.0;           ///< the same over v_des
+  double final_velocity_error = 0.0;                 ///< |v - v_des d| [m/s]
+  double final_angular_velocity = 0.0;               ///< [rad/s]
+  std::optional<double> time_within_5pct;            ///< from when |v| stays within 5 % of v_des [s]
+  struct Estimates {
+    Eigen::Vector2d coulomb_sum = Eigen::Vector2d::Zero();  ///< sum_i a_if^ [N]
+    double coulomb_sum_along_heading = 0.0, coulomb_true = 0.0;  ///< [N]; mu_f m g
+    double viscous_sum = 0.0, viscous_true = 0.0;          ///< sum_i a_iv^; mu_v [N s/m]
+  } estimates;
+  double path_length = 0.0;                          ///< [m]
+  struct Obstacles {
+    int count = 0;
+    long long contacts = 0;
+    double contact_impulse = 0.0;                    ///< [N s]
+    std::optional<double> min_clearance;             ///< [m]
+    bool avoidance = false;
+    std::string windup;
+  } obstacles;
+  struct Route {
+    int goal_lines = 0;
+    double max_deviation = 0.0, deviation_bound = 0.0, final_deviation = 0.0;  ///< [m]
+    std::string corner;
+    long long segments_done_min = 0, segments_done_max = 0;
+  };
+  std::optional<Route> route;                        ///< with planned goal lines
+  struct Goal {
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+    double tolerance = 0.0;
+    std::optional<double> time;                      ///< when reached [s]
+  };
+  std::optional<Goal> goal;                          ///< when the task has a goal
+  double max_attachment_error = 0.0;                 ///< [m]
+  double wall_seconds = 0.0;
+};
 
 class SummaryRecorder : public StepObserver {
  public:
@@ -15,7 +68,7 @@ class SummaryRecorder : public StepObserver {
   /// Folds in the last state, also one that broke down (the loop's observers never see it).
   void end(const Simulation& sim, const RunInfo& info) override;
   /// All metrics, computed from the state now and what was observed.
-  JsonObject to_json(const Simulation& sim, const RunInfo& info) const;
+  Summary summary(const Simulation& sim, const RunInfo& info) const;
 
   double max_attachment_error() const { return max_attachment_error_; }
   /// The earliest time from which |‖v‖ - v_des| stayed within 5 % of v_des; < 0 if never.

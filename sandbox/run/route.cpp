@@ -38,21 +38,19 @@ Scenario with_route(const Scenario& s, const planning::Plan& plan) {
   return out;
 }
 
-JsonObject plan_json(const planning::Plan& plan) {
-  JsonObject j;
-  j.add("planner", plan.planner).add("seconds", plan.seconds).add("length", plan.length);
-  j.add("raw_states", static_cast<long long>(plan.raw_states));
+Json plan_json(const planning::Plan& plan) {
   std::vector<double> xs, ys, headings, lengths;
   for (const auto& p : plan.polyline) xs.push_back(p.x()), ys.push_back(p.y());
   for (const auto& s : plan.segments) headings.push_back(std::atan2(s.heading.y(), s.heading.x())), lengths.push_back(s.length);
-  JsonObject poly;
-  poly.add("x", xs).add("y", ys);
-  j.add("polyline", poly);
-  JsonObject lines;
-  lines.add("heading", headings).add("length", lengths);
-  j.add("goal_lines", lines);
-  j.add("bounds_min", std::vector<double>{plan.bounds_min.x(), plan.bounds_min.y()});
-  j.add("bounds_max", std::vector<double>{plan.bounds_max.x(), plan.bounds_max.y()});
+  Json j;
+  j["planner"] = plan.planner;
+  j["seconds"] = plan.seconds;
+  j["length"] = plan.length;
+  j["raw_states"] = static_cast<long long>(plan.raw_states);
+  j["polyline"] = {{"x", xs}, {"y", ys}};
+  j["goal_lines"] = {{"heading", headings}, {"length", lengths}};
+  j["bounds_min"] = {plan.bounds_min.x(), plan.bounds_min.y()};
+  j["bounds_max"] = {plan.bounds_max.x(), plan.bounds_max.y()};
   return j;
 }
 
@@ -62,9 +60,11 @@ std::vector<std::string> write_plan(const Scenario& s, const planning::Plan& pla
   fs::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir + ": cannot create the output folder: " + ec.message());
   const std::string json = (fs::path(dir) / "plan.json").string(), png = (fs::path(dir) / "plan.png").string();
-  JsonObject j = plan_json(plan);
-  j.add("scenario", s.source).add("seed", s.simulation.seed).add("clearance", s.planner.clearance);
-  write_file_atomically(json, j.dump() + "\n");
+  Json j = plan_json(plan);
+  j["scenario"] = s.source;
+  j["seed"] = s.simulation.seed;
+  j["clearance"] = s.planner.clearance;
+  write_file_atomically(json, j.dump(2) + "\n");
 
   video::PlanFigureData d;
   d.title = s.name + ": " + plan.planner + " plan, " + std::to_string(plan.segments.size()) + " goal lines, " +

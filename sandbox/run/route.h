@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "planning/planning_problem.h"
-#include "sandbox/recording/json_writer.h"
+#include "sandbox/recording/summary_json.h"
 #include "sandbox/model/scenario.h"
 
 namespace carry::sandbox {
@@ -23,7 +23,7 @@ planning::Plan plan_route(const Scenario& s);
 Scenario with_route(const Scenario& s, const planning::Plan& plan);
 
 /// The plan as JSON: planner, time, length, polyline and goal lines.
-JsonObject plan_json(const planning::Plan& plan);
+Json plan_json(const planning::Plan& plan);
 
 /// Writes plan.json and plan.png into dir; returns their paths.
 std::vector<std::string> write_plan(const Scenario& s, const planning::Plan& plan, const std::string& dir);

@@ -82,9 +82,10 @@ RunResult run_scenario(const Scenario& unplanned, const RunOptions& options) {
   if (options.stop && options.stop->load(std::memory_order_relaxed)) result.info.interrupted = true;
   if (video) result.video_frames = video->frames();
 
-  JsonObject summary_json = summary.to_json(sim, result.info);
-  if (result.plan) summary_json.add("plan", plan_json(*result.plan));
-  result.summary_json = summary_json.dump() + "\n";
+  result.summary = summary.summary(sim, result.info);
+  Json summary_json = to_json(result.summary);
+  if (result.plan) summary_json["plan"] = plan_json(*result.plan);
+  result.summary_json = summary_json.dump(2) + "\n";
   if (!scenario.outputs.summary.empty()) {
     result.summary_path = (fs::path(options.out_dir) / scenario.outputs.summary).string();
     write_file_atomically(result.summary_path, result.summary_json);

@@ -10,6 +10,7 @@
 
 #include "planning/planning_problem.h"
 #include "sandbox/model/scenario.h"
+#include "sandbox/recording/summary.h"
 #include "sandbox/recording/video_recorder.h"
 #include "sandbox/simulation/step_observer.h"
 
@@ -27,6 +28,7 @@ struct RunOptions {
 struct RunResult {
   RunInfo info;
   std::optional<planning::Plan> plan;        ///< when the scenario has a planner
+  Summary summary;                           ///< the run's metrics
   std::string summary_json;                  ///< what summary.json holds
   std::string telemetry_path, summary_path;  ///< "" where not written
   std::string video_path;                    ///< "" where not written

@@ -3,6 +3,7 @@
 // and the closed loop: the team follows the goal lines from its own odometry.
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 #include <cmath>
 #include <regex>
 
@@ -23,9 +24,7 @@ namespace {
 
 
 std::string polyline_of(const std::string& json) {
-  std::smatch m;
-  std::regex_search(json, m, std::regex("\"polyline\": \\{[^}]*\\}"));
-  return m.str();
+  return nlohmann::json::parse(json).at("polyline").dump();
 }
 
 }  // namespace
@@ -93,26 +92,21 @@ TEST_CASE("planning: the team follows the goal lines to the goal without contact
   o.out_dir = temp_dir("plan_loop");
   o.progress = false;
   const sandbox::RunResult r = sandbox::run_scenario(sc, o);
-  const std::string& j = r.summary_json;
-  INFO(j);
-  CHECK(j.find("\"reached\": true") != std::string::npos);
-  CHECK(j.find("\"contacts\": 0,") != std::string::npos);
+  const sandbox::Summary& s = r.summary;
+  INFO(r.summary_json);
+  REQUIRE(s.goal);
+  CHECK(s.goal->time.has_value());
+  CHECK(s.obstacles.contacts == 0);
   // The summary reports the largest distance of the centre of mass from the polyline,
   // and the bound it must stay under: the clearance the plan keeps all round.
-  std::smatch m;
-  REQUIRE(std::regex_search(j, m, std::regex("\"max_deviation\": ([0-9.e+-]+)")));
-  const double deviation = std::stod(m[1]);
-  REQUIRE(std::regex_search(j, m, std::regex("\"deviation_bound\": ([0-9.e+-]+)")));
-  const double bound = std::stod(m[1]);
-  CHECK(bound == sc.planner.clearance);
-  CHECK(deviation > 0.0);
-  CHECK(deviation < bound);
-  CHECK(j.find("\"within_bound\": true") != std::string::npos);
+  REQUIRE(s.route);
+  CHECK(s.route->deviation_bound == sc.planner.clearance);
+  CHECK(s.route->max_deviation > 0.0);
+  CHECK(s.route->max_deviation < s.route->deviation_bound);
   // Every robot turned onto every goal line from its own odometry (the run ends on
   // entering the goal region, on the last line).
   REQUIRE(r.plan);
-  REQUIRE(std::regex_search(j, m, std::regex("\"segments_done_min\": ([0-9]+)")));
-  CHECK(std::stoul(m[1]) + 1 >= r.plan->segments.size());
+  CHECK(static_cast<std::size_t>(s.route->segments_done_min) + 1 >= r.plan->segments.size());
 }
 
 TEST_CASE("planning: every offered planner plans without crashing", "[planning][cli]") {

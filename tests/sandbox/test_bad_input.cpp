@@ -4,6 +4,7 @@
 //   # expect: KEY-PATH LINE
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -112,9 +113,9 @@ TEST_CASE("sandbox: welds that come apart stop the run with a clear error", "[sa
   CHECK(torn.exit_code == 1);
   CHECK(torn.output.find("the welds came apart") != std::string::npos);
   CHECK(torn.output.find("simulation.attachment: rigid") != std::string::npos);
-  const std::string summary = carry::test::read_text(dir + "/summary.json");
-  CHECK(summary.find("\"welds_failed\": true") != std::string::npos);
-  CHECK(summary.find("\"completed\": false") != std::string::npos);
+  const auto summary = nlohmann::json::parse(carry::test::read_text(dir + "/summary.json"));
+  CHECK(summary.at("welds_failed") == true);
+  CHECK(summary.at("completed") == false);
   // Either remedy the message names holds the same team.
   CHECK(run_carry("run " + good + team + " --out '" + dir + "' --set simulation.attachment=rigid").exit_code == 0);
   CHECK(run_carry("run " + good + team + " --out '" + dir + "' --set simulation.velocity_iterations=16").exit_code == 0);

@@ -2,6 +2,7 @@
 // length, and the payload drawn where the camera transform puts it.
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -167,5 +168,5 @@ TEST_CASE("video: a run stopped by a signal halfway leaves a playable MP4 and a 
     ++rows;
   }
   CHECK(rows > 10);
-  CHECK(carry::test::read_text(dir + "/summary.json").find("\"interrupted\": true") != std::string::npos);
+  CHECK(nlohmann::json::parse(carry::test::read_text(dir + "/summary.json")).at("interrupted") == true);
 }
