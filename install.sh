@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 packages=(
-  cmake g++ make
+  cmake g++ make python3
   libbox2d-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev catch2
   libopencv-dev ffmpeg   # drawing, H.264 MP4 through FFmpeg; ffprobe for the tests
   libompl-dev            # planning

@@ -73,3 +73,7 @@ add_test(NAME "examples: embedding and a user-defined law, built out of tree aga
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples_out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties("examples: embedding and a user-defined law, built out of tree against the installed package"
                      PROPERTIES LABELS integration TIMEOUT 600)
+
+# Layers: no include cycle between files, every include one way (check_include_graph.py).
+add_test(NAME "architecture: no include cycle, every layer includes only the layers below it"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_include_graph.py ${PROJECT_SOURCE_DIR})
