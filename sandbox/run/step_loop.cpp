@@ -23,9 +23,10 @@ bool StepLoop::step() {
     over_ = true;
     return false;
   }
-  for (StepObserver* o : observers_) o->step(sim_);
-  for (StepObserver* o : observers_)
+  for (StepObserver* o : observers_) {
+    o->step(sim_);
     if (o->done(sim_)) info_.stopped_by_observer = true;
+  }
   over_ = sim_.finished() || info_.stopped_by_observer;
   return !over_;
 }

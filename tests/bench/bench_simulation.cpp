@@ -32,8 +32,10 @@ void measure(const std::string& label, const Scenario& sc, double seconds) {
   const double dt = sc.simulation.dt;
 
   double final_angle = 0.0;  // of the controlled payload, at the end of the last full run
+  Scenario endless = sc;  // the loop stops at the duration; the benchmark decides how many steps
+  endless.simulation.duration = 1e7;
   auto full_loop = [&](long long n) {
-    Simulation sim(sc);
+    Simulation sim(endless);
     StepLoop loop(sim);  // with the observers of carry run's defaults
     SummaryRecorder rec;
     TelemetryCsv csv("/dev/null", sim.world().robot_count(),
