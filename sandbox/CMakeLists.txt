@@ -62,6 +62,7 @@ target_link_libraries(carry_run PUBLIC carry::recording carry::planning PRIVATE 
 carry_library(carry_run run HEADERS run/route.h run/run.h run/step_loop.h)
 
 add_library(carry_app
+  app/commands.cpp
   app/course_edits.cpp
   app/viewer.cpp
 )
@@ -77,6 +78,6 @@ set_target_properties(carry_sandbox PROPERTIES EXPORT_NAME sandbox)
 install(TARGETS carry_sandbox EXPORT carryTargets)
 
 add_executable(carry app/carry_main.cpp)
-target_link_libraries(carry PRIVATE carry::app carry::video CLI11::CLI11)
+target_link_libraries(carry PRIVATE carry::app CLI11::CLI11)
 set_target_properties(carry PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 install(TARGETS carry EXPORT carryTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,120 @@
+#include "sandbox/app/commands.h"
+
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "sandbox/model/input_error.h"
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/run/route.h"
+#include "sandbox/run/run.h"
+#include "sandbox/simulation/breakdown.h"
+
+namespace carry::sandbox {
+
+namespace {
+
+// "1280x720" -> width, height; even sides of at least 320x240 (H.264 wants even sizes).
+std::pair<int, int> parse_size(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+    throw InputError("--size " + text + ": expected WIDTHxHEIGHT, e.g. 1280x720");
+  if (w < 320 || h < 240 || w > 7680 || h > 4320 || w % 2 || h % 2)
+    throw InputError("--size " + text + ": width and height must be even, from 320x240 to 7680x4320");
+  return {w, h};
+}
+
+// The writer makes H.264 in an MP4 container; another extension would make FFmpeg
+// pick another container, which browsers and slides do not play.
+void require_mp4(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".mp4") throw InputError("--video " + path + ": the video is an H.264 MP4; give a file name ending in .mp4");
+}
+
+std::string out_dir_of(const CommandArgs& c) {
+  if (!c.out_dir.empty()) return c.out_dir;
+  return (std::filesystem::path("out") / std::filesystem::path(c.scenario_path).stem()).string();
+}
+
+}  // namespace
+
+int validate_command(const CommandArgs& c) {
+  const Scenario s = load_scenario(c.scenario_path, c.overrides);
+  std::cout << c.scenario_path << ": ok (" << s.robots.attach.size() << " robots, " << s.controller.gains.law
+            << " controller, " << s.simulation.duration << " s)\n";
+  return 0;
+}
+
+int view_command(const CommandArgs& c, ViewArgs v) {
+  const Scenario s = load_scenario(c.scenario_path, c.overrides);
+  std::tie(v.options.width, v.options.height) = parse_size(v.size);
+  if (!v.center.empty()) {
+    double x = 0, y = 0;
+    char extra = 0;
+    if (std::sscanf(v.center.c_str(), "%lf,%lf%c", &x, &y, &extra) != 2)
+      throw InputError("--center " + v.center + ": expected X,Y in metres, e.g. 10,0");
+    v.options.has_center = true;
+    v.options.center = {x, y};
+  }
+  return run_viewer(s, v.options);
+}
+
+int plan_command(const CommandArgs& c) {
+  const Scenario s = load_scenario(c.scenario_path, c.overrides);
+  if (!s.planner.enabled) throw InputError(c.scenario_path + ": has no planner block (and task.goal) to plan with");
+  const planning::Plan p = plan_route(s);
+  std::cout << plan_json(p).dump() << "\n";
+  for (const auto& f : write_plan(s, p, out_dir_of(c))) std::cerr << "wrote " << f << "\n";
+  return 0;
+}
+
+int run_command(const CommandArgs& c, const RunArgs& a, StopFlag& stop) {
+  Scenario s = load_scenario(c.scenario_path, c.overrides);
+  RunOptions options;
+  options.out_dir = out_dir_of(c);
+  options.stop = &stop.stop;
+  options.figures = a.figures || a.figures_only;
+  if (a.figures_only) {
+    s.outputs.telemetry.clear();
+    s.outputs.summary.clear();
+  } else if (!a.video_path.empty()) {
+    require_mp4(a.video_path);
+    VideoOptions v;
+    v.path = a.video_path;
+    v.fps = a.fps;
+    v.speed = a.speed;
+    std::tie(v.width, v.height) = parse_size(a.size);
+    v.follow = a.follow;
+    v.charts = !a.no_charts;
+    options.video = v;
+  }
+  const RunResult r = run_scenario(s, options);
+  if (!a.figures_only) std::cout << r.summary_json;
+  if (!r.telemetry_path.empty()) std::cerr << "wrote " << r.telemetry_path << "\n";
+  if (!r.summary_path.empty()) std::cerr << "wrote " << r.summary_path << "\n";
+  if (!r.video_path.empty()) std::cerr << "wrote " << r.video_path << " (" << r.video_frames << " frames)\n";
+  for (const auto& f : r.figure_paths) std::cerr << "wrote " << f << "\n";
+  if (r.info.welds_failed) {
+    std::cerr << "error: the welds came apart at t = " << r.info.stopped_at << " s (a robot more than "
+              << kWeldFailure << " m from its attachment point): Box2D's solver did not hold "
+              << s.robots.attach.size() << " welded robots with " << s.simulation.velocity_iterations
+              << " velocity iterations; set simulation.attachment: rigid (exact for a rigid team), or raise "
+                 "simulation.velocity_iterations (16 holds 200 robots on the paper's payload)\n";
+    return kRuntimeFailure;
+  }
+  if (r.info.diverged) {
+    std::cerr << "error: the simulation diverged (non-finite state) at t = " << r.info.stopped_at
+              << " s; reduce simulation.dt or the gains\n";
+    return kRuntimeFailure;
+  }
+  if (r.info.interrupted) {
+    std::cerr << "interrupted: outputs hold the run up to the signal\n";
+    return 128 + static_cast<int>(stop.signal);
+  }
+  return 0;
+}
+
+}  // namespace carry::sandbox

@@ -1,0 +1,47 @@
+#pragma once
+// The carry commands, one handler each; carry_main.cpp wires them to the command
+// line and maps errors to exit codes (0 success, 2 bad input, 1 runtime failure,
+// 128 + N when stopped by signal N).
+
+#include <atomic>
+#include <csignal>
+#include <string>
+#include <vector>
+
+#include "sandbox/app/viewer.h"
+
+namespace carry::sandbox {
+
+constexpr int kBadInput = 2;
+constexpr int kRuntimeFailure = 1;
+
+/// What every command takes: the scenario file, its --set overrides, --out.
+struct CommandArgs {
+  std::string scenario_path, out_dir;
+  std::vector<std::string> overrides;
+};
+
+struct RunArgs {
+  std::string video_path, size = "1280x720";
+  double fps = 30.0, speed = 10.0;
+  bool follow = false, no_charts = false, figures = false;
+  bool figures_only = false;  ///< `carry figures`: no telemetry, summary or video
+};
+
+struct ViewArgs {
+  ViewOptions options;
+  std::string size = "1280x720", center;
+};
+
+/// A stop request (the signal handler sets both) for the commands that run long.
+struct StopFlag {
+  std::atomic<bool> stop{false};
+  volatile std::sig_atomic_t signal = 0;
+};
+
+int run_command(const CommandArgs& c, const RunArgs& r, StopFlag& stop);
+int plan_command(const CommandArgs& c);
+int view_command(const CommandArgs& c, ViewArgs v);
+int validate_command(const CommandArgs& c);
+
+}  // namespace carry::sandbox
