@@ -41,7 +41,27 @@ Window::~Window() { cv::destroyAllWindows(); }
 
 void Window::show(const cv::Mat& frame) { cv::imshow(title_, frame); }
 
-int Window::wait_key(int ms) { return cv::waitKeyEx(ms); }
+KeyPress Window::wait_key(int ms) {
+  const int code = cv::waitKeyEx(ms);
+  KeyPress k;
+  if (code < 0) return k;
+  using Kind = KeyPress::Kind;
+  switch (code) {  // GTK and Qt codes of the special keys
+    case 65361: case 0x1000012: k.kind = Kind::Left; return k;
+    case 65363: case 0x1000014: k.kind = Kind::Right; return k;
+    case 65362: case 0x1000013: k.kind = Kind::Up; return k;
+    case 65364: case 0x1000015: k.kind = Kind::Down; return k;
+    case 0xFFFF: case 0x1000007: k.kind = Kind::Delete; return k;
+    case 27: k.kind = Kind::Escape; return k;
+    default: break;
+  }
+  const int c = code & 0xFFFF;
+  if (c > 0 && c < 128) {
+    k.kind = Kind::Character;
+    k.character = static_cast<char>(c);
+  }
+  return k;
+}
 
 std::vector<MouseEvent> Window::take_mouse_events() {
   std::vector<MouseEvent> out;
@@ -50,7 +70,19 @@ std::vector<MouseEvent> Window::take_mouse_events() {
 }
 
 void Window::on_mouse(int event, int x, int y, int flags, void* self) {
-  static_cast<Window*>(self)->events_.push_back({event, {x, y}, flags});
+  MouseEvent e;
+  e.position = {x, y};
+  switch (event) {
+    case cv::EVENT_LBUTTONDOWN: e.kind = MouseEvent::Kind::LeftDown; break;
+    case cv::EVENT_LBUTTONUP: e.kind = MouseEvent::Kind::LeftUp; break;
+    case cv::EVENT_RBUTTONDOWN: e.kind = MouseEvent::Kind::RightDown; break;
+    case cv::EVENT_MOUSEMOVE: e.kind = MouseEvent::Kind::Move; break;
+    case cv::EVENT_MOUSEWHEEL: e.kind = MouseEvent::Kind::Wheel; e.wheel = cv::getMouseWheelDelta(flags); break;
+    default: break;
+  }
+  e.left_held = flags & cv::EVENT_FLAG_LBUTTON;
+  e.right_held = flags & cv::EVENT_FLAG_RBUTTON;
+  static_cast<Window*>(self)->events_.push_back(e);
 }
 
 void Window::on_slider(int position, void* slider) {

@@ -11,10 +11,21 @@
 
 namespace carry::video {
 
+/// A key press, translated from the toolkit's codes (GTK and Qt differ for arrows).
+struct KeyPress {
+  enum class Kind { None, Character, Left, Right, Up, Down, Delete, Escape };
+  Kind kind = Kind::None;
+  char character = 0;  ///< for Kind::Character
+  bool is(char c) const { return kind == Kind::Character && character == c; }
+};
+
+/// A mouse event, translated from OpenCV's event codes and flags.
 struct MouseEvent {
-  int event = 0;  ///< cv::EVENT_LBUTTONDOWN, EVENT_MOUSEMOVE, EVENT_MOUSEWHEEL, ...
+  enum class Kind { LeftDown, LeftUp, RightDown, Move, Wheel, Other };
+  Kind kind = Kind::Other;
   cv::Point position;
-  int flags = 0;
+  bool left_held = false, right_held = false;  ///< buttons held during a Move
+  int wheel = 0;                               ///< > 0 away from the user, < 0 towards
 };
 
 class Window {
@@ -29,8 +40,8 @@ class Window {
   Window& operator=(const Window&) = delete;
 
   void show(const cv::Mat& frame);
-  /// The next key (cv::waitKeyEx), or -1 after `ms` milliseconds.
-  int wait_key(int ms);
+  /// The next key, or Kind::None after `ms` milliseconds.
+  KeyPress wait_key(int ms);
   std::vector<MouseEvent> take_mouse_events();
   /// A slider 0..steps in the controls window; `on_change` gets the position.
   void add_slider(const std::string& name, int steps, int position, std::function<void(int)> on_change);

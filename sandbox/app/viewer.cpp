@@ -33,11 +33,6 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 constexpr int kStatusHeight = 24;     // the status line under the world view [px]
 
 
-bool is_key(int key, std::initializer_list<int> codes) {
-  for (int c : codes)
-    if (key == c) return true;
-  return false;
-}
 
 class Viewer {
  public:
@@ -55,8 +50,8 @@ class Viewer {
     const auto start = last;
     long frames = 0;
     while (window_.open()) {
-      const int key = window_.wait_key(1);
-      if (key >= 0 && !handle_key(key)) break;
+      const video::KeyPress key = window_.wait_key(1);
+      if (key.kind != video::KeyPress::Kind::None && !handle_key(key)) break;
       for (const auto& e : window_.take_mouse_events()) handle_mouse(e);
       const auto now = clock::now();
       const double wall = std::min(0.1, std::chrono::duration<double>(now - last).count());
@@ -145,9 +140,10 @@ class Viewer {
   }
 
   // --- input ---------------------------------------------------------------
-  bool handle_key(int key) {
-    const int k = key & 0xFFFF;
-    if (is_key(k, {'q', 27})) return false;
+  bool handle_key(const video::KeyPress& key) {
+    using Kind = video::KeyPress::Kind;
+    const char k = key.kind == Kind::Character ? key.character : 0;
+    if (k == 'q' || key.kind == Kind::Escape) return false;
     if (k == ' ') paused_ = !paused_, status(paused_ ? "paused" : "running");
     else if (k == '.' || k == 'n') paused_ = true, advance(kStepSeconds), status("stepped 0.1 s");
     else if (k == 'r') restart(), status("reset");
@@ -162,38 +158,39 @@ class Viewer {
     else if (k == 'b') add_box_ = true, status("clicks add boxes");
     else if (k == 'c') add_box_ = false, status("clicks add circles");
     else if (k == 'a') toggle_avoidance();
-    else if (k == 'd' || key == 0xFFFF || key == 0x1000007) delete_at(mouse_world_);
+    else if (k == 'd' || key.kind == Kind::Delete) delete_at(mouse_world_);
     else if (k == 's') save();
     else if (k == 'm') recorder_ ? stop_recording() : start_recording();
-    else if (is_key(key, {65361, 0x1000012})) pan({-60, 0});  // arrows: GTK and Qt key codes
-    else if (is_key(key, {65363, 0x1000014})) pan({60, 0});
-    else if (is_key(key, {65362, 0x1000013})) pan({0, -60});
-    else if (is_key(key, {65364, 0x1000015})) pan({0, 60});
+    else if (key.kind == Kind::Left) pan({-60, 0});
+    else if (key.kind == Kind::Right) pan({60, 0});
+    else if (key.kind == Kind::Up) pan({0, -60});
+    else if (key.kind == Kind::Down) pan({0, 60});
     return true;
   }
 
   void handle_mouse(const video::MouseEvent& e) {
     const Eigen::Vector2d w = renderer_->camera().to_world(e.position);
     mouse_world_ = w;
-    switch (e.event) {
-      case cv::EVENT_LBUTTONDOWN:
+    using Kind = video::MouseEvent::Kind;
+    switch (e.kind) {
+      case Kind::LeftDown:
         press_ = e.position;
         moved_ = false;
         dragging_goal_ = scenario_.task.goal.enabled && (w - scenario_.task.goal.position).norm() <= goal_grab_radius();
         dragging_ = dragging_goal_ ? -1 : sim_->world().obstacle_at(w);
         drag_from_ = w;
         break;
-      case cv::EVENT_MOUSEMOVE:
-        if (e.flags & cv::EVENT_FLAG_LBUTTON) {
+      case Kind::Move:
+        if (e.left_held) {
           if (std::abs(e.position.x - press_.x) + std::abs(e.position.y - press_.y) > 3) moved_ = true;
           if (dragging_goal_) scenario_.task.goal.position = w;
           else if (dragging_ >= 0) move_obstacle(dragging_, w - drag_from_), drag_from_ = w;
-        } else if (e.flags & cv::EVENT_FLAG_RBUTTON) {
+        } else if (e.right_held) {
           pan({double(panning_from_.x - e.position.x), double(panning_from_.y - e.position.y)});
           panning_from_ = e.position;
         }
         break;
-      case cv::EVENT_LBUTTONUP:
+      case Kind::LeftUp:
         if (dragging_goal_) {
           dragging_goal_ = false;
           if (scenario_.planner.enabled) replan();
@@ -206,12 +203,12 @@ class Viewer {
         }
         dragging_ = -1;
         break;
-      case cv::EVENT_RBUTTONDOWN:
+      case Kind::RightDown:
         panning_from_ = e.position;
         if (sim_->world().obstacle_at(w) >= 0) delete_at(w);
         break;
-      case cv::EVENT_MOUSEWHEEL:
-        zoom(cv::getMouseWheelDelta(e.flags) > 0 ? 1.25 : 0.8);
+      case Kind::Wheel:
+        zoom(e.wheel > 0 ? 1.25 : 0.8);
         break;
       default:
         break;
