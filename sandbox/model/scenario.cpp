@@ -14,14 +14,14 @@ RobotsDef default_robots() {
   return r;
 }
 
-double system_mass(const Scenario& s) {
-  return s.payload.mass + s.robots.mass * static_cast<double>(s.robots.attach.size());
+double system_mass(const PayloadDef& p, const RobotsDef& r) {
+  return p.mass + r.mass * static_cast<double>(r.attach.size());
 }
 
-Eigen::Vector2d system_com_local(const Scenario& s) {
+Eigen::Vector2d system_com_local(const PayloadDef& p, const RobotsDef& r) {
   Eigen::Vector2d c = Eigen::Vector2d::Zero();  // the payload's own centre is the origin
-  for (const auto& a : s.robots.attach) c += s.robots.mass * a;
-  return c / system_mass(s);
+  for (const auto& a : r.attach) c += r.mass * a;
+  return c / system_mass(p, r);
 }
 
 agents::AgentConfig agent_config(const Scenario& s) {

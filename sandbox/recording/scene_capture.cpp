@@ -17,9 +17,9 @@ Eigen::Vector2d motion_direction(const Simulation& sim) {
 }  // namespace
 
 std::vector<Eigen::Vector2d> coulomb_errors(const Simulation& sim) {
-  const auto& sc = sim.scenario();
   const World& w = sim.world();
-  const double share = sc.floor.mu_f * w.total_mass() * sc.floor.g / w.robot_count();
+  const FloorDef& floor = w.definition().floor;  // with the window's edits
+  const double share = floor.mu_f * w.total_mass() * floor.g / w.robot_count();
   const Eigen::Vector2d truth = share * motion_direction(sim);
   std::vector<Eigen::Vector2d> e;
   e.reserve(w.robot_count());

@@ -81,8 +81,9 @@ Summary SummaryRecorder::summary(const Simulation& sim, const RunInfo& info) con
     s.estimates.viscous_sum += a.estimates()(3);
   }
   s.estimates.coulomb_sum_along_heading = s.estimates.coulomb_sum.dot(sim.heading());
-  s.estimates.coulomb_true = sc.floor.mu_f * w.total_mass() * sc.floor.g;
-  s.estimates.viscous_true = sc.floor.mu_v;
+  const FloorDef& floor = w.definition().floor;
+  s.estimates.coulomb_true = floor.mu_f * w.total_mass() * floor.g;
+  s.estimates.viscous_true = floor.mu_v;
   s.path_length = path_length_;
 
   s.obstacles.count = w.obstacle_count();

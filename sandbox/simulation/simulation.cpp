@@ -5,7 +5,7 @@
 
 namespace carry::sandbox {
 
-Simulation::Simulation(const Scenario& scenario) : world_(scenario) {
+Simulation::Simulation(const Scenario& scenario) : scenario_(scenario), world_(world_def(scenario)) {
   const agents::AgentConfig config = agent_config(scenario);
   agents_.reserve(world_.robot_count());
   for (int i = 0; i < world_.robot_count(); ++i) agents_.emplace_back(config);

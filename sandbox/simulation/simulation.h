@@ -39,7 +39,7 @@ class Simulation {
 
   const World& world() const { return world_; }
   const std::vector<agents::TransportAgent>& agents() const { return agents_; }
-  const Scenario& scenario() const { return world_.scenario(); }
+  const Scenario& scenario() const { return scenario_; }
   TrackingErrors tracking() const;
   /// With a planned route, eq. (6) per goal line, in the frame of the line robot 1
   /// follows now (d_k along it, n_k to its left; past the last line, the last line's):
@@ -63,6 +63,7 @@ class Simulation {
  private:
   void control_tick();
 
+  Scenario scenario_;  // the obstacles and floor of the window's edits live in world_'s definition
   World world_;
   std::vector<agents::TransportAgent> agents_;
   std::vector<obstacles::RangeSensor> sensors_;           // one per robot, when sensing

@@ -13,13 +13,13 @@ using detail::cross;
 using detail::from_b2;
 using detail::to_b2;
 
-World::World(const Scenario& scenario)
-    : scenario_(scenario), world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
-  const auto& p = scenario_.payload;
-  const auto& r = scenario_.robots;
+World::World(const WorldDef& def)
+    : def_(def), world_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
+  const auto& p = def_.payload;
+  const auto& r = def_.robots;
   const int n = static_cast<int>(r.attach.size());
   if (n == 0) throw std::invalid_argument("World: the scenario has no robots");
-  dt_ = scenario_.simulation.dt;
+  dt_ = def_.dt;
   world_->SetAllowSleeping(false);
   world_->SetContactListener(&contacts_);
   forces_.assign(n, Eigen::Vector2d::Zero());
@@ -28,15 +28,15 @@ World::World(const Scenario& scenario)
   const double robot_inertia = 0.5 * r.mass * r.radius * r.radius;  // a disc; Box2D needs > 0
   robot_mass_ = r.mass;
   robot_inertia_ = robot_inertia;
-  mass_ = system_mass(scenario_);
-  com_local_ = system_com_local(scenario_);
+  mass_ = system_mass(def_.payload, def_.robots);
+  com_local_ = system_com_local(def_.payload, def_.robots);
   inertia_ = p.inertia + p.mass * com_local_.squaredNorm();
   for (const auto& a : r.attach) {
     inertia_ += robot_inertia + r.mass * (a - com_local_).squaredNorm();
     arm_local_.push_back(a - com_local_);
   }
 
-  set_floor(scenario_.floor.mu_f, scenario_.floor.mu_v);  // eq. (1): the Coulomb limits, the viscous rate
+  set_floor(def_.floor.mu_f, def_.floor.mu_v);  // eq. (1): the Coulomb limits, the viscous rate
 
   // The pose in double; the bodies are placed from it below.
   angle_ = p.angle;
@@ -48,7 +48,7 @@ World::World(const Scenario& scenario)
   box.SetAsBox(static_cast<float>(p.size.x() / 2), static_cast<float>(p.size.y() / 2));
   team_fixtures_.push_back(detail::add_team_fixture(payload_, box));
 
-  if (scenario_.simulation.attachment == Attachment::Weld)
+  if (def_.attachment == Attachment::Weld)
     build_weld(robot_inertia);
   else
     build_rigid(to_b2(com_local_));
@@ -69,17 +69,17 @@ World::World(const Scenario& scenario)
 }
 
 void World::set_floor(double mu_f, double mu_v) {
-  scenario_.floor.mu_f = mu_f;
-  scenario_.floor.mu_v = mu_v;
-  coulomb_limit_ = mu_f * mass_ * scenario_.floor.g;
-  moment_limit_ = coulomb_limit_ * scenario_.floor.coulomb_moment_arm;
+  def_.floor.mu_f = mu_f;
+  def_.floor.mu_v = mu_v;
+  coulomb_limit_ = mu_f * mass_ * def_.floor.g;
+  moment_limit_ = coulomb_limit_ * def_.floor.coulomb_moment_arm;
   const double rate = mu_v / mass_;  // c: mu_v / m per body gives the totals of eq. (1), see header
   viscous_gain_ = rate / (1.0 + dt_ * rate);
 }
 
 void World::build_weld(double robot_inertia) {
-  const auto& p = scenario_.payload;
-  const auto& r = scenario_.robots;
+  const auto& p = def_.payload;
+  const auto& r = def_.robots;
   detail::set_mass(payload_, p.mass, b2Vec2(0.0f, 0.0f), p.inertia);
 
   b2CircleShape disc;
@@ -104,7 +104,7 @@ void World::build_weld(double robot_inertia) {
 }
 
 void World::build_rigid(const b2Vec2& c) {
-  const auto& r = scenario_.robots;
+  const auto& r = def_.robots;
   b2CircleShape disc;
   disc.m_radius = static_cast<float>(r.radius);
   for (const auto& a : r.attach) {
@@ -139,8 +139,8 @@ void World::update_com_velocity() {
     com_velocity_ = from_b2(payload_->GetLinearVelocity());
     return;
   }
-  Eigen::Vector2d v = scenario_.payload.mass * from_b2(payload_->GetLinearVelocity());
-  for (const b2Body* b : robots_) v += scenario_.robots.mass * from_b2(b->GetLinearVelocity());
+  Eigen::Vector2d v = def_.payload.mass * from_b2(payload_->GetLinearVelocity());
+  for (const b2Body* b : robots_) v += def_.robots.mass * from_b2(b->GetLinearVelocity());
   com_velocity_ = v / mass_;
 }
 
@@ -158,8 +158,8 @@ void World::adopt_box2d_pose() {
   if (robots_.empty()) {
     com_ = from_b2(payload_->GetWorldCenter());
   } else {
-    Eigen::Vector2d c = scenario_.payload.mass * from_b2(payload_->GetWorldCenter());
-    for (const b2Body* b : robots_) c += scenario_.robots.mass * from_b2(b->GetWorldCenter());
+    Eigen::Vector2d c = def_.payload.mass * from_b2(payload_->GetWorldCenter());
+    for (const b2Body* b : robots_) c += def_.robots.mass * from_b2(b->GetWorldCenter());
     com_ = c / mass_;
   }
   set_rotation();
@@ -167,7 +167,7 @@ void World::adopt_box2d_pose() {
 
 double World::weld_flex() const {
   double worst2 = 0.0;  // squared: one square root per call, not one per robot
-  const auto& attach = scenario_.robots.attach;
+  const auto& attach = def_.robots.attach;
   for (std::size_t i = 0; i < robots_.size(); ++i)
     worst2 = std::max(worst2, (from_b2(robots_[i]->GetPosition()) -
                                from_b2(payload_->GetWorldPoint(to_b2(attach[i])))).squaredNorm());
@@ -218,13 +218,13 @@ void World::step() {
     force += viscous(payload_, mass_, force);
     torque += viscous_moment(inertia_, w, torque);
   } else {
-    force += viscous(payload_, scenario_.payload.mass, force);
-    torque += viscous_moment(scenario_.payload.inertia, w, torque);
+    force += viscous(payload_, def_.payload.mass, force);
+    torque += viscous_moment(def_.payload.inertia, w, torque);
   }
   payload_->ApplyForceToCenter(to_b2(force), true);
   if (torque != 0.0) payload_->ApplyTorque(static_cast<float>(torque), true);
-  world_->Step(static_cast<float>(dt_), scenario_.simulation.velocity_iterations,
-               scenario_.simulation.position_iterations);
+  world_->Step(static_cast<float>(dt_), def_.velocity_iterations,
+               def_.position_iterations);
   time_ = static_cast<double>(++steps_) * dt_;  // no round-off drift over long runs
   update_com_velocity();
   flex_ = weld_flex();

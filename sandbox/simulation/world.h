@@ -26,13 +26,14 @@
 #include <memory>
 #include <vector>
 
-#include "sandbox/model/scenario.h"
+#include "sandbox/simulation/world_def.h"
 
 namespace carry::sandbox {
 
 class World {
  public:
-  explicit World(const Scenario& scenario);
+  /// Throws std::invalid_argument without robots.
+  explicit World(const WorldDef& def);
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
@@ -68,7 +69,8 @@ class World {
   double max_attachment_error() const { return flex_; }
   /// The Coulomb force applied over the last step [N].
   const Eigen::Vector2d& coulomb_force() const { return coulomb_; }
-  const Scenario& scenario() const { return scenario_; }
+  /// What it was built from, with the edits made since (obstacles, floor).
+  const WorldDef& definition() const { return def_; }
 
   b2World& box2d() { return *world_; }
   const b2World& box2d() const { return *world_; }
@@ -117,7 +119,7 @@ class World {
 
   void build_obstacles();
 
-  Scenario scenario_;
+  WorldDef def_;
   std::unique_ptr<b2World> world_;
   ContactCounter contacts_;
   b2Body* obstacle_body_ = nullptr;

@@ -14,13 +14,13 @@ void World::set_obstacles(const std::vector<obstacles::ObstacleDef>& list) {
   if (obstacle_body_) world_->DestroyBody(obstacle_body_);  // and its fixtures and contacts
   obstacle_body_ = nullptr;
   obstacle_fixtures_.clear();
-  scenario_.course.obstacles = list;
+  def_.obstacles = list;
   build_obstacles();
 }
 
 int World::obstacle_at(const Eigen::Vector2d& p, double reach) const {
   const b2Vec2 q(float(p.x()), float(p.y()));
-  const auto& list = scenario_.course.obstacles;
+  const auto& list = def_.obstacles;
   for (int i = static_cast<int>(obstacle_fixtures_.size()) - 1; i >= 0; --i) {  // topmost first
     if (obstacles::is_closed(list[i].shape)) {
       for (const b2Fixture* f : obstacle_fixtures_[i])
@@ -38,7 +38,7 @@ int World::obstacle_at(const Eigen::Vector2d& p, double reach) const {
 }
 
 void World::build_obstacles() {
-  const auto& list = scenario_.course.obstacles;
+  const auto& list = def_.obstacles;
   if (list.empty()) return;
   b2BodyDef def;  // static, at the origin: fixtures are in world coordinates
   obstacle_body_ = world_->CreateBody(&def);

@@ -62,7 +62,7 @@ void measure(const std::string& label, const Scenario& sc, double seconds) {
   bare_sc.payload.velocity = sc.task.v_des * Eigen::Vector2d(std::cos(sc.task.heading), std::sin(sc.task.heading));
   auto bare_loop = [&](long long n) {
     bare_sc.payload.angle = final_angle;
-    World w(bare_sc);  // Step() alone: no controllers, friction or telemetry
+    World w(world_def(bare_sc));  // Step() alone: no controllers, friction or telemetry
     for (long long k = 0; k < n; ++k)
       w.box2d().Step(static_cast<float>(dt), sc.simulation.velocity_iterations,
                      sc.simulation.position_iterations);

@@ -101,7 +101,7 @@ TEST_CASE("obstacles: rays see neither the payload nor the teammates", "[obstacl
   sandbox::Scenario sc = carry::test::scenario_from("robots: {count: 8, placement: even}\n"
                                                      "sensing: {rays: 32, range: 3.0}\n");
   {
-    sandbox::World w(sc);
+    sandbox::World w(sandbox::world_def(sc));
     obstacles::RangeSensor sensor(sc.sensing.sensor, 1);
     std::vector<obstacles::RangeRay> rays;
     for (int i = 0; i < w.robot_count(); ++i) {
@@ -113,7 +113,7 @@ TEST_CASE("obstacles: rays see neither the payload nor the teammates", "[obstacl
   sc = carry::test::scenario_from("robots: {attach: [[-1.0, 0.0]]}\n"
                                    "course: {obstacles: [{type: circle, center: [3.0, 0.0], radius: 0.5}]}\n"
                                    "sensing: {rays: 4, range: 5.0}\n");
-  sandbox::World w(sc);
+  sandbox::World w(sandbox::world_def(sc));
   obstacles::RangeSensor sensor(sc.sensing.sensor, 1);
   std::vector<obstacles::RangeRay> rays;
   sensor.sense(w.box2d(), w.robot_position(0), rays);

@@ -31,7 +31,7 @@ struct Stop {
 
 // Coasts from the scenario's initial velocity until the centre of mass stops.
 Stop coast(const Scenario& sc) {
-  World w(sc);
+  World w(world_def(sc));
   const Eigen::Vector2d x0 = w.com_position();
   const double decel_c = sc.floor.mu_f * sc.floor.g, rate = sc.floor.mu_v / w.total_mass();
   while (w.time() < 5.0) {
@@ -82,7 +82,7 @@ TEST_CASE("sandbox: a coasting payload stops at the closed-form time and distanc
 TEST_CASE("sandbox: pure viscous friction decays the speed at rate mu_v/m", "[sandbox][world][friction]") {
   const std::string mode = GENERATE("weld", "rigid");
   const Scenario sc = floor_scenario(mode, 0.002, 0.0, 0.3, "velocity: [0.0, -1.0]");
-  World w(sc);
+  World w(world_def(sc));
   const double rate = 0.3 / w.total_mass();
   while (w.time() < 5.0 - 1e-9) {
     w.step();
@@ -94,7 +94,7 @@ TEST_CASE("sandbox: pure viscous friction decays the speed at rate mu_v/m", "[sa
 TEST_CASE("sandbox: a steady push below mu_f m g moves nothing", "[sandbox][world][friction]") {
   const std::string mode = GENERATE("weld", "rigid");
   const Scenario sc = floor_scenario(mode, 0.002, 0.1, 0.3, "");
-  World w(sc);
+  World w(world_def(sc));
   const double limit = 0.1 * w.total_mass() * 9.81;
   const Eigen::Vector2d each = 0.95 * limit / 4 * Eigen::Vector2d(std::cos(0.3), std::sin(0.3));
   for (int i = 0; i < 4; ++i) w.set_robot_force(i, each);
@@ -103,7 +103,7 @@ TEST_CASE("sandbox: a steady push below mu_f m g moves nothing", "[sandbox][worl
   CHECK((w.com_position() - x0).norm() < 1e-5);
   CHECK(w.com_velocity().norm() < 1e-6);
   // ... and the same push just above the limit does move it.
-  World w2(sc);
+  World w2(world_def(sc));
   for (int i = 0; i < 4; ++i) w2.set_robot_force(i, each * (1.05 / 0.95));
   while (w2.time() < 1.0) w2.step();
   CHECK((w2.com_position() - x0).norm() > 1e-3);
@@ -113,7 +113,7 @@ TEST_CASE("sandbox: in the paper's mode a spinning payload decays at rate mu_v/m
   const std::string mode = GENERATE("weld", "rigid");
   // Coulomb friction is on, but eq. (1) has no Coulomb moment.
   const Scenario sc = floor_scenario(mode, 0.002, 0.1, 0.3, "angular_velocity: 1.0");
-  World w(sc);
+  World w(world_def(sc));
   const double rate = 0.3 / w.total_mass();
   const Eigen::Vector2d x0 = w.com_position();
   while (w.time() < 5.0 - 1e-9) {
@@ -126,7 +126,7 @@ TEST_CASE("sandbox: in the paper's mode a spinning payload decays at rate mu_v/m
 TEST_CASE("sandbox: with a Coulomb moment arm the spin stops at the closed-form time", "[sandbox][world][friction]") {
   const double arm = 0.3;
   const Scenario sc = floor_scenario("rigid", 0.001, 0.1, 0.3, "angular_velocity: 1.0", arm);
-  World w(sc);
+  World w(world_def(sc));
   const double m = w.total_mass(), J = w.total_inertia(), c = 0.3 / m;
   const double Tc = 0.1 * m * 9.81 * arm;
   // J w' = -Tc - c J w  =>  t* = ln(1 + c J w0 / Tc) / c.
@@ -150,7 +150,7 @@ TEST_CASE("sandbox: far from the origin and turning slowly the pose in double fo
   const double w0 = 1e-5;
   Scenario sc = floor_scenario(mode, 0.002, 0.0, 0.0,
                                "position: [30.0, 20.0], angle: 0.7, velocity: [0.1, 0.0], angular_velocity: 1e-5");
-  World w(sc);
+  World w(world_def(sc));
   const Eigen::Vector2d x0 = w.com_position(), v0 = w.com_velocity();
   const double a0 = w.payload_angle();
   for (int k = 0; k < 10000; ++k) w.step();
