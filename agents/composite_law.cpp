@@ -1,23 +1,15 @@
 #include "agents/composite_law.h"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+
+#include "agents/checks.h"
 
 namespace carry::agents {
 
 namespace {
 
-[[noreturn, gnu::cold, gnu::noinline]] void fail(const char* what, double value) {
-  std::ostringstream msg;
-  msg << "control law: " << what << ", got " << value;
-  throw std::invalid_argument(msg.str());
-}
-
-// Inline and allocation-free on the hot path; the message is built only on failure.
-inline void require(bool ok, const char* what, double value) {
-  if (__builtin_expect(!ok, 0)) fail(what, value);
-}
+inline void require(bool ok, const char* what, double value) { detail::require(ok, "control law", what, value); }
 
 void check(const ControllerGains& g) {
   require(std::isfinite(g.k) && g.k > 0.0, "k must be finite and > 0", g.k);

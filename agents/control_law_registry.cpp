@@ -2,7 +2,6 @@
 // entered when a registry is first used, so that no static-initialization order
 // or linker pruning of static libraries can lose them.
 
-#include <algorithm>
 #include <map>
 #include <stdexcept>
 
@@ -15,66 +14,60 @@ namespace carry::agents {
 
 namespace {
 
+// One registry of factories by name, for laws of one kind.
 template <class Factory>
-std::string unknown(const char* what, const std::string& name, const std::map<std::string, Factory>& table) {
-  std::string known;
-  for (const auto& [n, f] : table) known += (known.empty() ? "" : ", ") + n;
-  return std::string("unknown ") + what + " '" + name + "' (known: " + known + ")";
-}
+class Registry {
+ public:
+  Registry(const char* what, std::map<std::string, Factory> builtins) : what_(what), table_(std::move(builtins)) {}
 
-std::map<std::string, ControlLawFactory>& control_laws() {
-  static std::map<std::string, ControlLawFactory> table = [] {
+  void add(const std::string& name, Factory f) {
+    if (name.empty() || !f) throw std::invalid_argument(std::string("registering a ") + what_ + " needs a name and a factory");
+    table_[name] = std::move(f);
+  }
+  template <class Gains>
+  auto make(const Gains& gains) const {
+    const auto it = table_.find(gains.law);
+    if (it == table_.end()) {
+      std::string known;
+      for (const auto& [n, f] : table_) known += (known.empty() ? "" : ", ") + n;
+      throw std::invalid_argument(std::string("unknown ") + what_ + " '" + gains.law + "' (known: " + known + ")");
+    }
+    return it->second(gains);
+  }
+  std::vector<std::string> names() const {
+    std::vector<std::string> n;
+    for (const auto& [name, f] : table_) n.push_back(name);
+    return n;  // a std::map is sorted
+  }
+
+ private:
+  const char* what_;
+  std::map<std::string, Factory> table_;
+};
+
+Registry<ControlLawFactory>& control_laws() {
+  static Registry<ControlLawFactory> r("control law", [] {
     std::map<std::string, ControlLawFactory> t;
     for (auto& [name, factory] : composite_laws()) t[name] = factory;
     return t;
-  }();
-  return table;
+  }());
+  return r;
 }
 
-std::map<std::string, AvoidanceLawFactory>& avoidance_laws() {
-  static std::map<std::string, AvoidanceLawFactory> table = [] {
-    std::map<std::string, AvoidanceLawFactory> t;
-    t["firas"] = [](const AvoidanceGains& g) { return std::make_unique<FirasLaw>(g); };
-    return t;
-  }();
-  return table;
-}
-
-template <class Factory>
-std::vector<std::string> names(const std::map<std::string, Factory>& table) {
-  std::vector<std::string> n;
-  for (const auto& [name, f] : table) n.push_back(name);
-  return n;  // a std::map is sorted
+Registry<AvoidanceLawFactory>& avoidance_laws() {
+  static Registry<AvoidanceLawFactory> r(
+      "avoidance law", {{"firas", [](const AvoidanceGains& g) { return std::make_unique<FirasLaw>(g); }}});
+  return r;
 }
 
 }  // namespace
 
-void register_control_law(const std::string& name, ControlLawFactory factory) {
-  if (name.empty() || !factory) throw std::invalid_argument("register_control_law: a name and a factory are needed");
-  control_laws()[name] = std::move(factory);
-}
+void register_control_law(const std::string& name, ControlLawFactory f) { control_laws().add(name, std::move(f)); }
+std::unique_ptr<ControlLaw> make_control_law(const ControllerGains& gains) { return control_laws().make(gains); }
+std::vector<std::string> control_law_names() { return control_laws().names(); }
 
-std::unique_ptr<ControlLaw> make_control_law(const ControllerGains& gains) {
-  const auto& table = control_laws();
-  const auto it = table.find(gains.law);
-  if (it == table.end()) throw std::invalid_argument(unknown("control law", gains.law, table));
-  return it->second(gains);
-}
-
-std::vector<std::string> control_law_names() { return names(control_laws()); }
-
-void register_avoidance_law(const std::string& name, AvoidanceLawFactory factory) {
-  if (name.empty() || !factory) throw std::invalid_argument("register_avoidance_law: a name and a factory are needed");
-  avoidance_laws()[name] = std::move(factory);
-}
-
-std::unique_ptr<AvoidanceLaw> make_avoidance_law(const AvoidanceGains& gains) {
-  const auto& table = avoidance_laws();
-  const auto it = table.find(gains.law);
-  if (it == table.end()) throw std::invalid_argument(unknown("avoidance law", gains.law, table));
-  return it->second(gains);
-}
-
-std::vector<std::string> avoidance_law_names() { return names(avoidance_laws()); }
+void register_avoidance_law(const std::string& name, AvoidanceLawFactory f) { avoidance_laws().add(name, std::move(f)); }
+std::unique_ptr<AvoidanceLaw> make_avoidance_law(const AvoidanceGains& gains) { return avoidance_laws().make(gains); }
+std::vector<std::string> avoidance_law_names() { return avoidance_laws().names(); }
 
 }  // namespace carry::agents

@@ -1,23 +1,15 @@
 #include "agents/transport_agent.h"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+
+#include "agents/checks.h"
 
 namespace carry::agents {
 
 namespace {
 
-[[noreturn, gnu::cold, gnu::noinline]] void fail(const char* what, double value) {
-  std::ostringstream msg;
-  msg << "TransportAgent: " << what << ", got " << value;
-  throw std::invalid_argument(msg.str());
-}
-
-// Inline and allocation-free on the hot path; the message is built only on failure.
-inline void require(bool ok, const char* what, double value) {
-  if (__builtin_expect(!ok, 0)) fail(what, value);
-}
+inline void require(bool ok, const char* what, double value) { detail::require(ok, "TransportAgent", what, value); }
 
 void check_task(const TransportTask& task) {
   require(std::isfinite(task.v_des) && task.v_des > 0.0, "v_des must be finite and > 0", task.v_des);
