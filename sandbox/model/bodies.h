@@ -21,6 +21,9 @@ struct PayloadDef {
 
 enum class Placement { Explicit, Even, Random };
 
+/// The paper's Section V team size, the default (placed evenly).
+constexpr int kPaperTeamSize = 6;
+
 struct RobotsDef {
   double mass = 0.05;    ///< m_r, each robot [kg], > 0
   double radius = 0.03;  ///< drawn and collision radius [m], > 0

@@ -9,7 +9,7 @@ namespace carry::sandbox {
 RobotsDef default_robots() {
   RobotsDef r;
   const Eigen::Vector2d size = PayloadDef{}.size;
-  const int n = 6;
+  const int n = kPaperTeamSize;
   r.attach = even_placement(size, n, 0.5 * perimeter_length(size) / n);
   return r;
 }

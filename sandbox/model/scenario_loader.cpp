@@ -66,7 +66,7 @@ void read_robots(Section sec, const Eigen::Vector2d& payload_size, std::uint64_t
                           " are at the same point");
     }
   } else {
-    const int count = sec.integer("count", 6, 1, kMaxRobots);
+    const int count = sec.integer("count", kPaperTeamSize, 1, kMaxRobots);
     const std::string rule = sec.choice("placement", "even", {"even", "random"});
     const double offset = sec.number("offset", -1.0, Range::any());
     const double spacing = perimeter_length(payload_size) / count;
@@ -99,7 +99,7 @@ void read_controller(Section sec, double dt, ControllerDef& c) {
   g.gamma = sec.vec4("gamma", g.gamma, Range::positive());
   g.lambda = sec.number("lambda", g.lambda, Range::positive());
   g.theta0 = sec.vec4("theta0", g.theta0, Range::any());
-  c.control_dt = sec.number("control_dt", 0.0, Range::non_negative());
+  c.control_dt = sec.number("control_dt", c.control_dt, Range::non_negative());
   if (c.control_dt > 0.0) {
     const double ratio = c.control_dt / dt;
     if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6)
