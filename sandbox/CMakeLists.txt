@@ -1,7 +1,8 @@
 # sandbox/: one library per layer, each in its own folder, depending one way:
 #   model (the scenario file model) <- simulation (Box2D world, loop state)
 #   <- recording (observers: telemetry, summary, video, figures) <- run (one loop,
-#   planning glue) <- app (the carry CLI and the window). docs/architecture.md.
+#   planning glue) <- experiments (sweeps, shards, aggregation) <- app (the carry CLI
+#   and the window). docs/architecture.md.
 configure_file(model/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sandbox/model/version.h @ONLY)
 
 add_library(carry_model
@@ -62,13 +63,24 @@ add_library(carry::run ALIAS carry_run)
 target_link_libraries(carry_run PUBLIC carry::recording carry::planning PRIVATE carry::video)
 carry_library(carry_run run HEADERS run/route.h run/run.h run/step_loop.h)
 
+add_library(carry_experiments
+  experiments/aggregate.cpp
+  experiments/slurm.cpp
+  experiments/sweep.cpp
+  experiments/sweep_runner.cpp
+)
+add_library(carry::experiments ALIAS carry_experiments)
+target_link_libraries(carry_experiments PUBLIC carry::run PRIVATE yaml-cpp)
+carry_library(carry_experiments experiments HEADERS
+  experiments/aggregate.h experiments/slurm.h experiments/sweep.h experiments/sweep_runner.h)
+
 add_library(carry_app
   app/commands.cpp
   app/course_edits.cpp
   app/viewer.cpp
 )
 add_library(carry::app ALIAS carry_app)
-target_link_libraries(carry_app PUBLIC carry::run PRIVATE carry::video)
+target_link_libraries(carry_app PUBLIC carry::run carry::experiments PRIVATE carry::video)
 carry_library(carry_app app HEADERS app/viewer.h)
 
 # Everything at once.

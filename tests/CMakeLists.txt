@@ -48,6 +48,9 @@ carry_tests(sandbox LIBRARIES carry::sandbox carry_test_support SOURCES
   sandbox/test_steady_state.cpp
   sandbox/test_world.cpp)
 
+carry_tests(experiments LIBRARIES carry::experiments carry_test_support SOURCES
+  experiments/test_sweep.cpp)
+
 carry_tests(video LIBRARIES carry::video carry::run carry_test_support SOURCES
   video/test_camera_plot.cpp
   video/test_mp4_output.cpp)

@@ -4,7 +4,7 @@ library includes a header of a library above it. The layers, lowest first (a fil
 include its own layer and the layers below):
 
   agents < obstacles < planning < video < sandbox/model < sandbox/simulation
-  < sandbox/recording < sandbox/run < sandbox/app
+  < sandbox/recording < sandbox/run < sandbox/experiments < sandbox/app
 
 video/ may include neither obstacles/ nor planning/ (it draws plain views), and agents/
 only itself (the controllers see only their own Measurement).
@@ -15,7 +15,7 @@ from pathlib import Path
 
 root = Path(sys.argv[1])
 layers = ["agents", "obstacles", "planning", "video", "sandbox/model", "sandbox/simulation",
-          "sandbox/recording", "sandbox/run", "sandbox/app"]
+          "sandbox/recording", "sandbox/run", "sandbox/experiments", "sandbox/app"]
 forbidden = {"video": {"obstacles", "planning"}}
 
 

@@ -98,6 +98,20 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   view->add_flag("--report-fps", view_options.report_fps, "Print the frames per second drawn on exit");
 
+  auto* sweep = app.add_subcommand(
+      "sweep", "Run an experiment file: every point on every core (or one shard), results.csv and aggregate.csv in --out");
+  SweepArgs sweep_args;
+  sweep->add_option("sweep", sweep_args.sweep_path, "Sweep file (YAML): base scenario, axes, seeds, metrics, success");
+  sweep->add_option("--out", sweep_args.out_dir, "Output folder (created if missing); default out/<sweep name>");
+  sweep->add_option("-j,--jobs", sweep_args.jobs, "Worker processes (default: every core)")->check(CLI::PositiveNumber);
+  sweep->add_option("--shard", sweep_args.shard, "Run only part I of N of the points, e.g. 2/8 (Slurm arrays, GNU parallel)");
+  sweep->add_flag("--emit-slurm", sweep_args.emit_slurm,
+                  "Write --out/sweep.sbatch, an sbatch array script (one shard per task; its time limit from one timed run)");
+  sweep->add_option("--tasks", sweep_args.tasks, "Array tasks for --emit-slurm (default: one per 10 runs)")
+      ->check(CLI::PositiveNumber);
+  sweep->add_option("--aggregate", sweep_args.aggregate_dir,
+                    "Only merge: write results.csv and aggregate.csv of a sweep folder (after shards)");
+
   auto* validate = app.add_subcommand("validate", "Check a scenario file without running it");
   validate->add_option("scenario", scenario_path, "Scenario file (YAML)")->required();
   validate->add_option("--set", overrides, "Override a scenario value before checking (repeatable)")
@@ -127,6 +141,12 @@ int main(int argc, char** argv) {
     if (validate->parsed()) return validate_command(args);
     if (view->parsed()) return view_command(args, view_args);
     if (plan->parsed()) return plan_command(args);
+    if (sweep->parsed()) {
+      for (int i = 0; i < argc; ++i) sweep_args.command_line += (i ? " " : "") + std::string(argv[i]);
+      std::signal(SIGINT, on_signal);
+      std::signal(SIGTERM, on_signal);
+      return sweep_command(sweep_args, g_stop);
+    }
     run_args.figures_only = fig->parsed();
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);

@@ -1,10 +1,15 @@
 #include "sandbox/app/commands.h"
 
 #include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
+#include "sandbox/experiments/aggregate.h"
+#include "sandbox/experiments/slurm.h"
+#include "sandbox/experiments/sweep_runner.h"
+#include "sandbox/model/atomic_file.h"
 #include "sandbox/model/input_error.h"
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/run/route.h"
@@ -69,6 +74,63 @@ int plan_command(const CommandArgs& c) {
   std::cout << plan_json(p).dump() << "\n";
   for (const auto& f : write_plan(s, p, out_dir_of(c))) std::cerr << "wrote " << f << "\n";
   return 0;
+}
+
+int sweep_command(const SweepArgs& a, StopFlag& stop) {
+  if (!a.aggregate_dir.empty()) {
+    const AggregateReport g = aggregate_sweep(a.aggregate_dir);
+    std::cerr << g.complete << " of " << g.points << " runs complete; wrote " << g.results_path << " and "
+              << g.aggregate_path << "\n";
+    return 0;
+  }
+  if (a.sweep_path.empty()) throw InputError("carry sweep: give a sweep file, or --aggregate DIR");
+  const Sweep sweep = load_sweep(a.sweep_path);
+  const std::string out = a.out_dir.empty()
+                              ? (std::filesystem::path("out") / std::filesystem::path(a.sweep_path).stem()).string()
+                              : a.out_dir;
+  SweepOptions o;
+  o.out_dir = out;
+  o.jobs = a.jobs;
+  o.stop = &stop.stop;
+  o.command_line = a.command_line;
+  if (!a.shard.empty()) {
+    char slash = 0, extra = 0;
+    if (std::sscanf(a.shard.c_str(), "%d%c%d%c", &o.shard, &slash, &o.shards, &extra) != 3 || slash != '/' ||
+        o.shards < 1 || o.shard < 1 || o.shard > o.shards)
+      throw InputError("--shard " + a.shard + ": expected I/N with 1 <= I <= N, e.g. 2/8");
+  }
+  if (a.emit_slurm) {
+    SlurmJob job;
+    job.tasks = a.tasks > 0 ? a.tasks : std::max(1, static_cast<int>((sweep.points.size() + 9) / 10));
+    job.sweep_path = std::filesystem::absolute(a.sweep_path).string();
+    job.out_dir = std::filesystem::absolute(out).string();
+    job.carry_path = std::filesystem::read_symlink("/proc/self/exe").string();
+    // One point, timed, to size the tasks' time limit.
+    const std::string probe = (std::filesystem::path(out) / "slurm" / "timing_run").string();
+    RunOptions r;
+    r.out_dir = probe;
+    r.progress = false;
+    const auto t0 = std::chrono::steady_clock::now();
+    run_scenario(sweep.points.front().scenario, r);
+    job.seconds_per_run = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::string path = (std::filesystem::path(out) / "sweep.sbatch").string();
+    write_file_atomically(path, slurm_script(sweep, job));
+    std::cerr << "wrote " << path << ": " << sweep.points.size() << " runs in " << job.tasks << " array tasks, "
+              << task_time_limit(sweep, job) << " each at most (one run took " << job.seconds_per_run << " s)\n";
+    return 0;
+  }
+  const SweepReport r = run_sweep(sweep, o);
+  std::cerr << sweep.points.size() << " points";
+  if (o.shards > 1) std::cerr << ", shard " << o.shard << "/" << o.shards << " has " << r.selected;
+  std::cerr << ": " << r.ran << " ran, " << r.skipped << " complete already, " << r.failed << " failed\n";
+  const AggregateReport g = aggregate_sweep(out);
+  std::cerr << "wrote " << g.results_path << " and " << g.aggregate_path << " (" << g.complete << " of " << g.points
+            << " runs complete)\n";
+  if (r.interrupted) {
+    std::cerr << "interrupted: the completed runs are kept; run the same command again to resume\n";
+    return 128 + static_cast<int>(stop.signal);
+  }
+  return r.failed > 0 ? kRuntimeFailure : 0;
 }
 
 int run_command(const CommandArgs& c, const RunArgs& a, StopFlag& stop) {

@@ -39,7 +39,15 @@ struct StopFlag {
   volatile std::sig_atomic_t signal = 0;
 };
 
+struct SweepArgs {
+  std::string sweep_path, out_dir, shard, aggregate_dir, command_line;
+  int jobs = 0;            ///< 0: every core
+  bool emit_slurm = false;
+  int tasks = 0;           ///< array tasks for --emit-slurm; 0: one per 10 runs
+};
+
 int run_command(const CommandArgs& c, const RunArgs& r, StopFlag& stop);
+int sweep_command(const SweepArgs& a, StopFlag& stop);
 int plan_command(const CommandArgs& c);
 int view_command(const CommandArgs& c, ViewArgs v);
 int validate_command(const CommandArgs& c);

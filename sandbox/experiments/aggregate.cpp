@@ -1,0 +1,208 @@
+#include "sandbox/experiments/aggregate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "sandbox/experiments/sweep.h"
+#include "sandbox/experiments/sweep_runner.h"
+#include "sandbox/model/atomic_file.h"
+#include "sandbox/recording/summary_json.h"
+
+namespace carry::sandbox {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Fields that differ between two runs of the same scenario, or are not results.
+const std::vector<std::string> kNotMetrics = {"program", "version", "scenario", "seed", "wall_seconds",
+                                              "realtime_factor"};
+
+const Json* lookup(const Json& j, const std::string& dotted) {
+  const Json* at = &j;
+  std::size_t from = 0;
+  while (true) {
+    const std::size_t dot = dotted.find('.', from);
+    const std::string key = dotted.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+    if (!at->is_object() || !at->contains(key)) return nullptr;
+    at = &(*at)[key];
+    if (dot == std::string::npos) return at;
+    from = dot + 1;
+  }
+}
+
+std::string cell(const Json* v) {
+  if (!v || v->is_null()) return "";
+  if (v->is_string()) return v->get<std::string>();
+  return v->dump();
+}
+
+std::string csv(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string number(double x) {
+  if (!std::isfinite(x)) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
+
+bool holds(const Json* v, const std::string& op, const std::string& want) {
+  if (!v) return false;
+  if (v->is_number() && want != "true" && want != "false" && want != "null") {
+    const double a = v->get<double>(), b = std::stod(want);
+    return op == "==" ? a == b : op == "!=" ? a != b : op == "<" ? a < b : op == "<=" ? a <= b : op == ">" ? a > b : a >= b;
+  }
+  const bool equal = v->dump() == want || (v->is_string() && v->get<std::string>() == want);
+  return op == "==" ? equal : op == "!=" ? !equal : false;
+}
+
+}  // namespace
+
+double t_quantile_95(int df) {
+  static const double t[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                             2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                             2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  if (df < 1) return NAN;
+  if (df <= 30) return t[df - 1];
+  return 1.96 + 2.4 / df;  // within 0.002 of the exact quantile beyond 30
+}
+
+void wilson_interval(int k, int n, double& lo, double& hi) {
+  if (n <= 0) {
+    lo = hi = NAN;
+    return;
+  }
+  const double z = 1.96, p = static_cast<double>(k) / n, z2n = z * z / n;
+  const double centre = (p + z2n / 2) / (1 + z2n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z2n / (4 * n)) / (1 + z2n);
+  lo = std::max(0.0, centre - half);
+  hi = std::min(1.0, centre + half);
+}
+
+AggregateReport aggregate_sweep(const std::string& dir) {
+  std::ifstream in(fs::path(dir) / "sweep.json");
+  if (!in) throw std::runtime_error(dir + ": no sweep.json (not a sweep folder)");
+  const Json sweep = Json::parse(in);
+  std::vector<std::string> axes = sweep.at("axes").get<std::vector<std::string>>();
+  std::vector<std::string> metrics = sweep.at("metrics").get<std::vector<std::string>>();
+
+  struct Row {
+    int id = 0;
+    std::vector<std::string> values;
+    Json summary;
+    bool success = false;
+  };
+  std::vector<Row> rows;
+  AggregateReport report;
+  for (const auto& p : sweep.at("points")) {
+    ++report.points;
+    const int id = p.at("id").get<int>();
+    const std::string rdir = run_dir(dir, id);
+    if (!run_complete(rdir, p.at("hash").get<std::string>())) continue;
+    std::ifstream s(fs::path(rdir) / "summary.json");
+    Row r;
+    r.id = id;
+    r.summary = Json::parse(s);
+    for (const auto& a : axes) r.values.push_back(p.at("values").value(a, ""));
+    r.success = sweep.at("success").empty() ? r.summary.value("completed", false) : true;
+    for (const auto& c : sweep.at("success"))
+      r.success = r.success && holds(lookup(r.summary, c.at("field").get<std::string>()), c.at("op").get<std::string>(),
+                                     c.at("value").get<std::string>());
+    rows.push_back(std::move(r));
+  }
+  report.complete = static_cast<int>(rows.size());
+  if (metrics.empty()) {  // every scalar of the summaries, in summary order
+    for (const auto& f : summary_fields())
+      if (std::find(kNotMetrics.begin(), kNotMetrics.end(), f) == kNotMetrics.end())
+        for (const auto& r : rows)
+          if (lookup(r.summary, f)) {
+            metrics.push_back(f);
+            break;
+          }
+  }
+
+  std::ostringstream out;
+  out << "run";
+  for (const auto& a : axes) out << "," << csv(a);
+  for (const auto& m : metrics) out << "," << csv(m);
+  out << ",success\n";
+  for (const auto& r : rows) {
+    out << r.id;
+    for (const auto& v : r.values) out << "," << csv(v);
+    for (const auto& m : metrics) out << "," << csv(cell(lookup(r.summary, m)));
+    out << "," << (r.success ? "true" : "false") << "\n";
+  }
+  report.results_path = (fs::path(dir) / "results.csv").string();
+  write_file_atomically(report.results_path, out.str());
+
+  // Cells: the axis values but the seed's, in order of first appearance.
+  std::vector<std::size_t> cell_axes;
+  for (std::size_t a = 0; a < axes.size(); ++a)
+    if (axes[a] != "simulation.seed") cell_axes.push_back(a);
+  std::vector<std::vector<std::string>> cells;
+  std::map<std::vector<std::string>, std::vector<const Row*>> members;
+  for (const auto& r : rows) {
+    std::vector<std::string> key;
+    for (std::size_t a : cell_axes) key.push_back(r.values[a]);
+    if (!members.count(key)) cells.push_back(key);
+    members[key].push_back(&r);
+  }
+  std::ostringstream ag;
+  for (std::size_t a : cell_axes) ag << csv(axes[a]) << ",";
+  ag << "metric,count,mean,sd,median,min,max,ci95_lo,ci95_hi,runs,successes,success_rate,wilson_lo,wilson_hi\n";
+  for (const auto& key : cells) {
+    const auto& rs = members[key];
+    int successes = 0;
+    for (const Row* r : rs) successes += r->success;
+    double wlo = 0, whi = 0;
+    wilson_interval(successes, static_cast<int>(rs.size()), wlo, whi);
+    for (const auto& m : metrics) {
+      std::vector<double> x;
+      for (const Row* r : rs) {
+        const Json* v = lookup(r->summary, m);
+        if (v && (v->is_number() || v->is_boolean())) x.push_back(v->is_boolean() ? double(v->get<bool>()) : v->get<double>());
+      }
+      const std::size_t n = x.size();
+      double mean = NAN, sd = NAN, median = NAN, lo = NAN, hi = NAN, clo = NAN, chi = NAN;
+      if (n > 0) {
+        mean = 0;
+        for (double v : x) mean += v;
+        mean /= n;
+        std::sort(x.begin(), x.end());
+        median = n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
+        lo = x.front();
+        hi = x.back();
+      }
+      if (n > 1) {
+        double ss = 0;
+        for (double v : x) ss += (v - mean) * (v - mean);
+        sd = std::sqrt(ss / (n - 1));
+        const double half = t_quantile_95(static_cast<int>(n) - 1) * sd / std::sqrt(static_cast<double>(n));
+        clo = mean - half;
+        chi = mean + half;
+      }
+      for (const auto& v : key) ag << csv(v) << ",";
+      ag << csv(m) << "," << n << "," << number(mean) << "," << number(sd) << "," << number(median) << ","
+         << number(lo) << "," << number(hi) << "," << number(clo) << "," << number(chi) << "," << rs.size() << ","
+         << successes << "," << number(double(successes) / rs.size()) << "," << number(wlo) << "," << number(whi)
+         << "\n";
+    }
+  }
+  report.aggregate_path = (fs::path(dir) / "aggregate.csv").string();
+  write_file_atomically(report.aggregate_path, ag.str());
+  return report;
+}
+
+}  // namespace carry::sandbox

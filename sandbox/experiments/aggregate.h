@@ -1,0 +1,31 @@
+#pragma once
+// Aggregation of a sweep directory, a separate and idempotent step over the run
+// directories (so local, parallel and sharded runs merge the same way):
+//
+//   results.csv    one row per complete run: run, each axis value, each metric, success
+//   aggregate.csv  per cell of the axes (every axis but the seed) and metric: count, mean,
+//                  standard deviation, median, min, max, a 95 % interval of the mean
+//                  (Student's t), and the cell's success rate with its Wilson interval
+//
+// Values are written as summary.json has them, so the files are byte-identical
+// whichever way the runs were made.
+
+#include <string>
+
+namespace carry::sandbox {
+
+struct AggregateReport {
+  int points = 0, complete = 0;
+  std::string results_path, aggregate_path;
+};
+
+/// Reads DIR/sweep.json and DIR/runs/; writes DIR/results.csv and DIR/aggregate.csv.
+/// Throws std::runtime_error when DIR holds no sweep.
+AggregateReport aggregate_sweep(const std::string& dir);
+
+/// The Wilson score interval of k successes in n trials at 95 % (z = 1.96).
+void wilson_interval(int k, int n, double& lo, double& hi);
+/// Student's t quantile for a two-sided 95 % interval with df degrees of freedom.
+double t_quantile_95(int df);
+
+}  // namespace carry::sandbox

@@ -1,0 +1,293 @@
+#include "sandbox/experiments/sweep.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "sandbox/model/input_error.h"
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/model/scenario_writer.h"
+#include "sandbox/model/yaml_reader.h"
+#include "sandbox/recording/summary_json.h"
+
+namespace carry::sandbox {
+
+namespace {
+
+constexpr int kMaxPoints = 1000000;
+
+// One axis group: its keys and, per value index, one YAML value per key.
+struct Group {
+  std::vector<std::string> keys;
+  std::vector<YAML::Node> at;                     // where each key stands, for messages
+  std::vector<std::vector<std::string>> rows;     // rows[i][k]: value i of key k
+};
+
+std::string yaml_text(const YAML::Node& n) {
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+void flatten(const Json& j, const std::string& prefix, std::vector<std::string>& out) {
+  for (const auto& [k, v] : j.items()) {
+    const std::string key = prefix.empty() ? k : prefix + "." + k;
+    if (v.is_object())
+      flatten(v, key, out);
+    else if (!v.is_array() && !v.is_string())
+      out.push_back(key);
+  }
+}
+
+// grid: {key: [v1, v2], ...} -> the cartesian product, last key fastest.
+Group grid(Section& top, const std::string& name) {
+  Group g;
+  const YAML::Node n = top.node(name);
+  if (!n.IsMap() || n.size() == 0) top.fail(name, "expected a map of key paths to non-empty lists of values");
+  std::vector<std::vector<std::string>> values;
+  for (const auto& kv : n) {
+    const std::string key = kv.first.as<std::string>();
+    if (!kv.second.IsSequence() || kv.second.size() == 0)
+      top.fail_at(kv.second, name + "." + key, "expected a non-empty list of values");
+    g.keys.push_back(key);
+    g.at.push_back(kv.second);
+    values.emplace_back();
+    for (const auto& v : kv.second) values.back().push_back(yaml_text(v));
+  }
+  std::vector<std::size_t> index(values.size(), 0);
+  for (;;) {
+    std::vector<std::string> row;
+    for (std::size_t k = 0; k < values.size(); ++k) row.push_back(values[k][index[k]]);
+    g.rows.push_back(row);
+    if (g.rows.size() > static_cast<std::size_t>(kMaxPoints)) top.fail(name, "more than a million points");
+    std::size_t k = values.size();
+    while (k > 0 && ++index[k - 1] == values[k - 1].size()) index[--k] = 0;
+    if (k == 0) break;
+  }
+  return g;
+}
+
+// zip: {key: [...], ...} with lists of one length -> value i of every key together.
+Group zip(Section& top) {
+  Group g;
+  const YAML::Node n = top.node("zip");
+  if (!n.IsMap() || n.size() == 0) top.fail("zip", "expected a map of key paths to lists of one length");
+  std::size_t length = 0;
+  for (const auto& kv : n) {
+    const std::string key = kv.first.as<std::string>();
+    if (!kv.second.IsSequence() || kv.second.size() == 0)
+      top.fail_at(kv.second, "zip." + key, "expected a non-empty list of values");
+    if (length && kv.second.size() != length)
+      top.fail_at(kv.second, "zip." + key, "has " + std::to_string(kv.second.size()) + " values, the other lists " +
+                                               std::to_string(length));
+    length = kv.second.size();
+    g.keys.push_back(key);
+    g.at.push_back(kv.second);
+  }
+  for (std::size_t i = 0; i < length; ++i) {
+    std::vector<std::string> row;
+    for (const auto& kv : n) row.push_back(yaml_text(kv.second[i]));
+    g.rows.push_back(row);
+  }
+  return g;
+}
+
+// random: {samples: N, seed: S, ranges: {key: [lo, hi]}} -> N uniform samples.
+Group random_group(Section& top) {
+  Section r = top.section("random");
+  Group g;
+  const int samples = r.integer("samples", 10, 1, kMaxPoints);
+  std::mt19937_64 rng(r.unsigned_integer("seed", 1));
+  const YAML::Node ranges = r.node("ranges");
+  if (!ranges.IsMap() || ranges.size() == 0) r.fail("ranges", "expected a map of key paths to [low, high]");
+  std::vector<std::pair<double, double>> bounds;
+  for (const auto& kv : ranges) {
+    const std::string key = kv.first.as<std::string>();
+    double lo = 0, hi = 0;
+    try {
+      if (!kv.second.IsSequence() || kv.second.size() != 2) throw YAML::Exception(YAML::Mark(), "");
+      lo = kv.second[0].as<double>();
+      hi = kv.second[1].as<double>();
+    } catch (const YAML::Exception&) {
+      r.fail_at(kv.second, "random.ranges." + key, "expected [low, high], two numbers");
+    }
+    if (!(lo < hi)) r.fail_at(kv.second, "random.ranges." + key, "low must be below high");
+    g.keys.push_back(key);
+    g.at.push_back(kv.second);
+    bounds.emplace_back(lo, hi);
+  }
+  r.finish();
+  for (int i = 0; i < samples; ++i) {
+    std::vector<std::string> row;
+    for (const auto& [lo, hi] : bounds) {
+      const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // the same on every platform
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.17g", lo + u * (hi - lo));
+      row.push_back(buf);
+    }
+    g.rows.push_back(row);
+  }
+  return g;
+}
+
+Group seeds(Section& top) {
+  Group g;
+  g.keys = {"simulation.seed"};
+  const YAML::Node n = top.node("seeds");
+  g.at = {n};
+  if (n.IsScalar()) {
+    const int count = top.integer("seeds", 1, 1, kMaxPoints);
+    for (int s = 1; s <= count; ++s) g.rows.push_back({std::to_string(s)});
+  } else if (n.IsSequence() && n.size() > 0) {
+    for (const auto& v : n) {
+      try {
+        g.rows.push_back({std::to_string(v.as<std::uint64_t>())});
+      } catch (const YAML::Exception&) {
+        top.fail_at(v, "seeds", "expected whole numbers >= 0");
+      }
+    }
+  } else {
+    top.fail("seeds", "expected a count or a non-empty list of seeds");
+  }
+  return g;
+}
+
+Condition condition(Section& top, const YAML::Node& n, const std::vector<std::string>& fields) {
+  Condition c;
+  c.text = n.IsScalar() ? n.as<std::string>() : "";
+  std::istringstream in(c.text);
+  static const std::vector<std::string> ops = {"==", "!=", "<", "<=", ">", ">="};
+  if (!(in >> c.field >> c.op >> c.value) || !in.eof() || std::find(ops.begin(), ops.end(), c.op) == ops.end())
+    top.fail_at(n, "success", "expected 'field op value', e.g. 'obstacles.contacts == 0', got '" + c.text + "'");
+  if (std::find(fields.begin(), fields.end(), c.field) == fields.end())
+    top.fail_at(n, "success", "unknown summary field '" + c.field + "'");
+  return c;
+}
+
+}  // namespace
+
+std::string text_hash(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::vector<std::string> summary_fields() {
+  Summary s;
+  s.route = Summary::Route{};
+  s.goal = Summary::Goal{};
+  std::vector<std::string> out;
+  flatten(to_json(s), "", out);
+  return out;
+}
+
+Sweep load_sweep(const std::string& path) {
+  std::ifstream in(path);
+  if (!in || std::filesystem::is_directory(path)) throw InputError(path + ": cannot open the sweep file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  auto origin = std::make_shared<Origin>();
+  origin->file = path;
+  const YAML::Node root = load_yaml(buf.str(), path);
+  if (!root.IsMap()) origin->fail(root, "", "expected a map: base, grid, zip, random, seeds, metrics, success");
+  Section top(origin, root, "");
+
+  Sweep sweep;
+  SweepDef& d = sweep.def;
+  d.file = path;
+  const std::string base = top.text("base", "");
+  if (base.empty()) top.fail_here("needs 'base': the scenario file the points vary");
+  d.base = (std::filesystem::path(path).parent_path() / base).lexically_normal().string();
+  if (!std::filesystem::is_regular_file(d.base)) top.fail("base", "no scenario file at " + d.base);
+  std::vector<YAML::Node> set_at;
+  if (top.has("set")) {
+    const YAML::Node n = top.node("set");
+    if (!n.IsMap()) top.fail("set", "expected a map of key paths to values");
+    for (const auto& kv : n) {
+      d.set.push_back(kv.first.as<std::string>() + "=" + yaml_text(kv.second));
+      set_at.push_back(kv.second);
+    }
+  }
+  std::vector<Group> groups;
+  if (top.has("grid")) groups.push_back(grid(top, "grid"));
+  if (top.has("zip")) groups.push_back(zip(top));
+  if (top.has("random")) groups.push_back(random_group(top));
+  if (top.has("seeds")) groups.push_back(seeds(top));
+  const std::vector<std::string> fields = summary_fields();
+  if (top.has("metrics")) {
+    const YAML::Node n = top.node("metrics");
+    if (!n.IsSequence() || n.size() == 0) top.fail("metrics", "expected a non-empty list of summary fields");
+    for (const auto& m : n) {
+      const std::string f = m.IsScalar() ? m.as<std::string>() : "";
+      if (std::find(fields.begin(), fields.end(), f) == fields.end())
+        top.fail_at(m, "metrics", "unknown summary field '" + f + "'");
+      d.metrics.push_back(f);
+    }
+  }
+  if (top.has("success")) {
+    const YAML::Node n = top.node("success");
+    if (n.IsScalar()) {
+      d.success.push_back(condition(top, n, fields));
+    } else if (n.IsSequence() && n.size() > 0) {
+      for (const auto& c : n) d.success.push_back(condition(top, c, fields));
+    } else {
+      top.fail("success", "expected a condition or a list of them");
+    }
+  }
+  Section out = top.section("outputs");
+  d.telemetry = out.boolean("telemetry", false);
+  d.video = out.boolean("video", false);
+  d.figures = out.boolean("figures", false);
+  out.finish();
+  top.finish();
+
+  std::vector<const YAML::Node*> where;  // per axis, for messages
+  for (const auto& g : groups)
+    for (std::size_t k = 0; k < g.keys.size(); ++k) {
+      if (std::find(d.axes.begin(), d.axes.end(), g.keys[k]) != d.axes.end())
+        top.fail_at(g.at[k], g.keys[k], "varies in two places of the sweep");
+      d.axes.push_back(g.keys[k]);
+      where.push_back(&g.at[k]);
+    }
+  // The product of the groups, the last group fastest.
+  std::vector<std::size_t> index(groups.size(), 0);
+  for (int id = 0;; ++id) {
+    SweepPoint p;
+    p.id = id;
+    std::vector<std::string> overrides = d.set;
+    for (std::size_t gi = 0; gi < groups.size(); ++gi)
+      for (std::size_t k = 0; k < groups[gi].keys.size(); ++k) {
+        p.values.emplace_back(groups[gi].keys[k], groups[gi].rows[index[gi]][k]);
+        overrides.push_back(groups[gi].keys[k] + "=" + groups[gi].rows[index[gi]][k]);
+      }
+    try {
+      p.scenario = load_scenario(d.base, overrides);
+    } catch (const InputError& e) {
+      // Blame the sweep file: the axis (or set key) whose value the scenario refused.
+      const std::string msg = e.what();
+      for (std::size_t a = 0; a < d.axes.size(); ++a)
+        if (msg.find("--set " + d.axes[a]) != std::string::npos ||
+            msg.find(d.axes[a] + ":") != std::string::npos)
+          origin->fail(*where[a], d.axes[a], "at " + p.values[a].second + ": " + msg);
+      for (std::size_t s = 0; s < d.set.size(); ++s)
+        if (msg.find("--set " + d.set[s].substr(0, d.set[s].find('='))) != std::string::npos)
+          origin->fail(set_at[s], "set." + d.set[s].substr(0, d.set[s].find('=')), msg);
+      origin->fail(root, "", "point " + std::to_string(id) + ": " + msg);
+    }
+    p.scenario_yaml = scenario_yaml(p.scenario);
+    p.hash = text_hash(p.scenario_yaml);
+    sweep.points.push_back(std::move(p));
+    if (sweep.points.size() > static_cast<std::size_t>(kMaxPoints)) top.fail_here("more than a million points");
+    std::size_t gi = groups.size();
+    while (gi > 0 && ++index[gi - 1] == groups[gi - 1].rows.size()) index[--gi] = 0;
+    if (gi == 0) break;
+  }
+  return sweep;
+}
+
+}  // namespace carry::sandbox

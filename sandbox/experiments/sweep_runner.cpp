@@ -1,0 +1,171 @@
+#include "sandbox/experiments/sweep_runner.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "sandbox/model/atomic_file.h"
+#include "sandbox/model/version.h"
+#include "sandbox/recording/summary_json.h"
+#include "sandbox/run/run.h"
+
+namespace carry::sandbox {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Json sweep_manifest(const Sweep& sweep, const std::string& command_line) {
+  Json j;
+  j["program"] = "carry";
+  j["version"] = kVersion;
+  j["command_line"] = command_line;
+  j["sweep_file"] = sweep.def.file;
+  j["sweep_text"] = read_file(sweep.def.file);
+  j["base"] = sweep.def.base;
+  j["axes"] = sweep.def.axes;
+  j["metrics"] = sweep.def.metrics;
+  Json success = Json::array();
+  for (const auto& c : sweep.def.success) success.push_back({{"field", c.field}, {"op", c.op}, {"value", c.value}});
+  j["success"] = success;
+  Json points = Json::array();
+  for (const auto& p : sweep.points) {
+    Json values = Json::object();
+    for (const auto& [k, v] : p.values) values[k] = v;
+    points.push_back({{"id", p.id}, {"hash", p.hash}, {"values", values}});
+  }
+  j["points"] = points;
+  return j;
+}
+
+// In the child: one point, start to end. Returns the process's exit code.
+int run_point(const Sweep& sweep, const SweepPoint& p, const std::string& dir, const SweepOptions& o) {
+  try {
+    fs::create_directories(dir);
+    Json m;
+    m["program"] = "carry";
+    m["version"] = kVersion;
+    m["command_line"] = o.command_line;
+    m["sweep_file"] = sweep.def.file;
+    m["point"] = p.id;
+    m["hash"] = p.hash;
+    Json values = Json::object();
+    for (const auto& [k, v] : p.values) values[k] = v;
+    m["values"] = values;
+    m["scenario"] = p.scenario_yaml;
+    write_file_atomically((fs::path(dir) / "scenario.yaml").string(), p.scenario_yaml);
+    write_file_atomically((fs::path(dir) / "manifest.json").string(), m.dump(2) + "\n");
+    fs::remove(fs::path(dir) / "summary.json");  // an older run's, of another scenario or unfinished
+    Scenario s = p.scenario;
+    if (!sweep.def.telemetry) s.outputs.telemetry.clear();
+    RunOptions r;
+    r.out_dir = dir;
+    r.stop = o.stop;
+    r.progress = false;
+    r.figures = sweep.def.figures;
+    if (sweep.def.video) {
+      VideoOptions v;
+      v.path = (fs::path(dir) / "run.mp4").string();
+      r.video = v;
+    }
+    const RunResult result = run_scenario(s, r);
+    return result.info.interrupted ? 3 : 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: point %d (%s): %s\n", p.id, dir.c_str(), e.what());
+    return 1;
+  }
+}
+
+std::string clock_text(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
+  return buf;
+}
+
+}  // namespace
+
+std::string run_dir(const std::string& out_dir, int id) {
+  char name[16];
+  std::snprintf(name, sizeof name, "%05d", id);
+  return (fs::path(out_dir) / "runs" / name).string();
+}
+
+bool run_complete(const std::string& dir, const std::string& hash) {
+  try {
+    const auto m = Json::parse(read_file((fs::path(dir) / "manifest.json").string()));
+    if (m.value("hash", "") != hash) return false;
+    const auto s = Json::parse(read_file((fs::path(dir) / "summary.json").string()));
+    return s.value("interrupted", true) == false;
+  } catch (const std::exception&) {
+    return false;  // missing or half-written: not complete
+  }
+}
+
+SweepReport run_sweep(const Sweep& sweep, const SweepOptions& o) {
+  fs::create_directories(fs::path(o.out_dir) / "runs");
+  write_file_atomically((fs::path(o.out_dir) / "sweep.json").string(), sweep_manifest(sweep, o.command_line).dump(2) + "\n");
+  SweepReport report;
+  std::vector<const SweepPoint*> todo;
+  for (const auto& p : sweep.points) {
+    if (p.id % o.shards != o.shard - 1) continue;
+    ++report.selected;
+    if (run_complete(run_dir(o.out_dir, p.id), p.hash))
+      ++report.skipped;
+    else
+      todo.push_back(&p);
+  }
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  const bool bar = o.progress && isatty(STDERR_FILENO);
+  const auto start = std::chrono::steady_clock::now();
+  std::map<pid_t, const SweepPoint*> running;
+  std::size_t next = 0;
+  int done = 0;
+  while (next < todo.size() || !running.empty()) {
+    const bool stopping = o.stop && o.stop->load();
+    while (!stopping && next < todo.size() && static_cast<int>(running.size()) < jobs) {
+      const SweepPoint* p = todo[next++];
+      std::fflush(nullptr);  // nothing buffered is written twice
+      const pid_t pid = fork();
+      if (pid == 0) _exit(run_point(sweep, *p, run_dir(o.out_dir, p->id), o));
+      if (pid < 0) throw std::runtime_error("cannot start a worker process");
+      running[pid] = p;
+    }
+    if (running.empty()) break;
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) continue;  // interrupted by a signal: look again
+    const SweepPoint* p = running[pid];
+    running.erase(pid);
+    ++done;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && run_complete(run_dir(o.out_dir, p->id), p->hash))
+      ++report.ran;
+    else
+      ++report.failed;
+    if (bar) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double eta = elapsed / done * static_cast<double>(todo.size() - done);
+      std::fprintf(stderr, "\r  %d/%zu runs (%d skipped), %s elapsed, ETA %s   ", done, todo.size(), report.skipped,
+                   clock_text(elapsed).c_str(), clock_text(eta).c_str());
+    }
+  }
+  if (bar) std::fprintf(stderr, "\n");
+  report.interrupted = o.stop && o.stop->load();
+  return report;
+}
+
+}  // namespace carry::sandbox

@@ -1,0 +1,3 @@
+# expect: seeds 3
+base: ../../../assets/scenarios/paper_n3.yaml
+seeds: [1, two]

@@ -1,0 +1,4 @@
+# expect: grid.controller.k 4
+base: ../../../assets/scenarios/paper_n3.yaml
+grid:
+  controller.k: []

@@ -1,0 +1,141 @@
+// carry sweep: the same results.csv whichever way the points were run (one worker,
+// two, two shards merged), resuming, a signal that keeps the completed runs, bad
+// sweep files located to file:line:col, and the statistics against hand values.
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <thread>
+
+#include "sandbox/experiments/aggregate.h"
+#include "sandbox/experiments/sweep.h"
+#include "test_support.h"
+
+using carry::test::read_text;
+using carry::test::run_carry;
+using carry::test::source_path;
+using carry::test::temp_dir;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+
+std::string q(const std::string& s) { return "'" + s + "'"; }
+
+const std::string kSmall = source_path("tests/data/sweeps/small.yaml");
+
+}  // namespace
+
+TEST_CASE("experiments: results.csv is byte-identical with -j1, -j2 and two shards merged", "[experiments][sweep]") {
+  const std::string a = temp_dir("sweep_j1"), b = temp_dir("sweep_j2"), c = temp_dir("sweep_shards");
+  const auto one = run_carry("sweep " + q(kSmall) + " --out " + q(a) + " -j 1");
+  INFO(one.output);
+  REQUIRE(one.exit_code == 0);
+  REQUIRE(run_carry("sweep " + q(kSmall) + " --out " + q(b) + " -j 2").exit_code == 0);
+  REQUIRE(run_carry("sweep " + q(kSmall) + " --out " + q(c) + " -j 1 --shard 1/2").exit_code == 0);
+  REQUIRE(run_carry("sweep " + q(kSmall) + " --out " + q(c) + " -j 1 --shard 2/2").exit_code == 0);
+  REQUIRE(run_carry("sweep --aggregate " + q(c)).exit_code == 0);
+  const std::string results = read_text(a + "/results.csv");
+  // 2 teams x 2 gain pairs x 3 seeds, a header and a row each.
+  CHECK(std::count(results.begin(), results.end(), '\n') == 13);
+  CHECK(results == read_text(b + "/results.csv"));
+  CHECK(results == read_text(c + "/results.csv"));
+  CHECK(read_text(a + "/aggregate.csv") == read_text(c + "/aggregate.csv"));
+  // Every run folder holds a manifest whose resolved scenario `carry run` runs to the same result.
+  const auto manifest = nlohmann::json::parse(read_text(a + "/runs/00007/manifest.json"));
+  CHECK(manifest.at("hash").get<std::string>().size() == 16);
+  const std::string again = temp_dir("sweep_rerun");
+  REQUIRE(run_carry("run " + q(a + "/runs/00007/scenario.yaml") + " --out " + q(again)).exit_code == 0);
+  const auto s1 = nlohmann::json::parse(read_text(a + "/runs/00007/summary.json"));
+  const auto s2 = nlohmann::json::parse(read_text(again + "/summary.json"));
+  CHECK(s1.at("final_drift") == s2.at("final_drift"));
+  CHECK(s1.at("total_rotation") == s2.at("total_rotation"));
+}
+
+TEST_CASE("experiments: a second call skips the complete runs and redoes an unfinished one", "[experiments][sweep]") {
+  const std::string dir = temp_dir("sweep_resume");
+  REQUIRE(run_carry("sweep " + q(kSmall) + " --out " + q(dir) + " -j 2").exit_code == 0);
+  const std::string first = read_text(dir + "/results.csv");
+  // Run 3 was interrupted, run 5 never wrote its summary.
+  auto s = nlohmann::json::parse(read_text(dir + "/runs/00003/summary.json"));
+  s["interrupted"] = true;
+  std::ofstream(dir + "/runs/00003/summary.json") << s.dump(2);
+  std::filesystem::remove(dir + "/runs/00005/summary.json");
+  const auto r = run_carry("sweep " + q(kSmall) + " --out " + q(dir) + " -j 2");
+  INFO(r.output);
+  CHECK(r.exit_code == 0);
+  CHECK(r.output.find("2 ran, 10 complete already, 0 failed") != std::string::npos);
+  CHECK(read_text(dir + "/results.csv") == first);
+}
+
+TEST_CASE("experiments: a signal keeps the completed runs, and the sweep resumes to the same results",
+          "[experiments][sweep][signal]") {
+  const std::string dir = temp_dir("sweep_signal"), whole = temp_dir("sweep_whole");
+  // 40 runs of paper_n3's 300 s: several seconds of work, stopped after one.
+  const std::string file = temp_dir("sweep_signal_file") + "/long.yaml";
+  std::ofstream(file) << "base: " << source_path("assets/scenarios/paper_n3.yaml") << "\n"
+                      << "grid: {controller.k: [0.15, 0.2, 0.25, 0.3]}\nseeds: 10\n";
+  const int pid = carry::test::spawn_carry({"sweep", file, "--out", dir, "-j", "2"}, dir + "_log.txt");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  kill(pid, SIGINT);
+  const auto e = carry::test::wait_carry(pid);
+  INFO(read_text(dir + "_log.txt"));
+  CHECK(e.exit_code == 128 + SIGINT);
+  const std::string partial = read_text(dir + "/results.csv");
+  const auto rows = std::count(partial.begin(), partial.end(), '\n') - 1;
+  CHECK(rows > 0);
+  CHECK(rows < 40);
+  REQUIRE(run_carry("sweep " + q(file) + " --out " + q(dir) + " -j 2").exit_code == 0);
+  REQUIRE(run_carry("sweep " + q(file) + " --out " + q(whole) + " -j 2").exit_code == 0);
+  CHECK(read_text(dir + "/results.csv") == read_text(whole + "/results.csv"));
+}
+
+TEST_CASE("experiments: bad sweep files exit 2 naming file, line and key", "[experiments][sweep][bad-input]") {
+  int n = 0;
+  for (const auto& f : std::filesystem::directory_iterator(source_path("tests/data/bad_sweeps"))) {
+    std::ifstream in(f.path());
+    std::string first;
+    std::getline(in, first);
+    std::smatch m;
+    REQUIRE(std::regex_search(first, m, std::regex("# expect: (\\S+) (\\d+)")));
+    const auto r = run_carry("sweep " + q(f.path().string()) + " --out " + q(temp_dir("bad_sweep")));
+    INFO(f.path() << " said: " << r.output);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find(f.path().filename().string() + ":" + std::string(m[2]) + ":") != std::string::npos);
+    CHECK(r.output.find(std::string(m[1])) != std::string::npos);
+    ++n;
+  }
+  CHECK(n >= 8);
+}
+
+TEST_CASE("experiments: Wilson interval and Student's t against tabulated values", "[experiments][stats]") {
+  double lo = 0, hi = 0;
+  // 8 of 10: Wilson 95 % = [0.4902, 0.9433] (Newcombe 1998, method 3).
+  carry::sandbox::wilson_interval(8, 10, lo, hi);
+  CHECK_THAT(lo, WithinAbs(0.4902, 1e-4));
+  CHECK_THAT(hi, WithinAbs(0.9433, 1e-4));
+  carry::sandbox::wilson_interval(0, 20, lo, hi);
+  CHECK(lo == 0.0);
+  CHECK_THAT(hi, WithinAbs(0.1611, 1e-4));
+  CHECK_THAT(carry::sandbox::t_quantile_95(9), WithinAbs(2.262, 1e-3));
+  CHECK_THAT(carry::sandbox::t_quantile_95(60), WithinAbs(2.000, 2e-3));
+  CHECK_THAT(carry::sandbox::t_quantile_95(1000), WithinAbs(1.962, 2e-3));
+}
+
+TEST_CASE("experiments: grid, zip and seeds expand to their product, the seeds fastest", "[experiments][sweep]") {
+  const auto sweep = carry::sandbox::load_sweep(kSmall);
+  REQUIRE(sweep.points.size() == 12);
+  CHECK(sweep.def.axes == std::vector<std::string>{"robots", "controller.k", "controller.k_i", "simulation.seed"});
+  CHECK(sweep.points[4].values[1].second == "0.4");
+  CHECK(sweep.points[4].values[2].second == "0.02");
+  CHECK(sweep.points[4].values[3].second == "2");
+  CHECK(sweep.points[4].scenario.controller.gains.k == 0.4);
+  CHECK(sweep.points[4].scenario.simulation.seed == 2);
+  CHECK(sweep.points[7].scenario.robots.attach.size() == 6);
+  // Seeds through the placement: two seeds of one cell, two teams.
+  CHECK(sweep.points[6].scenario.robots.attach != sweep.points[7].scenario.robots.attach);
+  CHECK(sweep.points[6].hash != sweep.points[7].hash);
+}
