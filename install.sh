@@ -12,6 +12,7 @@ packages=(
   libompl-dev            # planning
   chromium               # the test that plays an MP4 in a browser
   xvfb xdotool imagemagick  # the test that drives carry view with real X input
+  slurm-wlm munge        # the test that runs a sweep as a real Slurm job array
 )
 
 missing=()

@@ -80,3 +80,10 @@ set_tests_properties("examples: embedding and a user-defined law, built out of t
 # Layers: no include cycle between files, every include one way (check_include_graph.py).
 add_test(NAME "architecture: no include cycle, every layer includes only the layers below it"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_include_graph.py ${PROJECT_SOURCE_DIR})
+
+# Integration: a real single-node Slurm (munged, slurmctld, slurmd on localhost) runs a
+# sweep's emitted array script; its merged results equal a local run's.
+add_test(NAME "experiments: a sweep as a real Slurm job array gives the local run's results"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiments/slurm_sweep.sh $<TARGET_FILE:carry> ${PROJECT_SOURCE_DIR})
+set_tests_properties("experiments: a sweep as a real Slurm job array gives the local run's results"
+                     PROPERTIES LABELS integration TIMEOUT 600 SKIP_REGULAR_EXPRESSION "^SKIP:")
