@@ -9,6 +9,7 @@ packages=(
   cmake g++ make python3
   libbox2d-dev libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev catch2
   libopencv-dev ffmpeg   # drawing, H.264 MP4 through FFmpeg; ffprobe for the tests
+  libcairo2-dev pkg-config  # the sweep plots in PNG and SVG
   libompl-dev            # planning
   chromium               # the test that plays an MP4 in a browser
   xvfb xdotool imagemagick  # the test that drives carry view with real X input

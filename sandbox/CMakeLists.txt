@@ -70,7 +70,7 @@ add_library(carry_experiments
   experiments/sweep_runner.cpp
 )
 add_library(carry::experiments ALIAS carry_experiments)
-target_link_libraries(carry_experiments PUBLIC carry::run PRIVATE yaml-cpp)
+target_link_libraries(carry_experiments PUBLIC carry::run PRIVATE carry::video yaml-cpp)
 carry_library(carry_experiments experiments HEADERS
   experiments/aggregate.h experiments/slurm.h experiments/sweep.h experiments/sweep_runner.h)
 

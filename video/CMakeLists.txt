@@ -2,6 +2,9 @@
 # SceneView; no Box2D, no sandbox/ headers.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui)
 
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED cairo)  # the sweep plots, PNG and SVG
+
 add_library(carry_video
   camera.cpp
   figures.cpp
@@ -9,8 +12,11 @@ add_library(carry_video
   palette.cpp
   plot.cpp
   renderer.cpp
+  sweep_plots.cpp
   window.cpp
 )
 add_library(carry::video ALIAS carry_video)
 target_link_libraries(carry_video PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_highgui Eigen3::Eigen ${CMAKE_DL_LIBS})
-carry_library(carry_video video HEADERS camera.h figures.h mp4_writer.h palette.h plot.h renderer.h scene.h window.h)
+carry_library(carry_video video HEADERS camera.h figures.h mp4_writer.h palette.h plot.h renderer.h scene.h sweep_plots.h window.h)
+target_include_directories(carry_video SYSTEM PRIVATE ${CAIRO_INCLUDE_DIRS})
+target_link_libraries(carry_video PRIVATE ${CAIRO_LIBRARIES})

@@ -125,7 +125,9 @@ int sweep_command(const SweepArgs& a, StopFlag& stop) {
   std::cerr << ": " << r.ran << " ran, " << r.skipped << " complete already, " << r.failed << " failed\n";
   const AggregateReport g = aggregate_sweep(out);
   std::cerr << "wrote " << g.results_path << " and " << g.aggregate_path << " (" << g.complete << " of " << g.points
-            << " runs complete)\n";
+            << " runs complete)";
+  if (!g.plots.empty()) std::cerr << " and " << g.plots.size() << " plots in " << out << "/plots";
+  std::cerr << "\n";
   if (r.interrupted) {
     std::cerr << "interrupted: the completed runs are kept; run the same command again to resume\n";
     return 128 + static_cast<int>(stop.signal);

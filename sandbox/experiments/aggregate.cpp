@@ -1,6 +1,8 @@
 #include "sandbox/experiments/aggregate.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +16,7 @@
 #include "sandbox/experiments/sweep_runner.h"
 #include "sandbox/model/atomic_file.h"
 #include "sandbox/recording/summary_json.h"
+#include "video/sweep_plots.h"
 
 namespace carry::sandbox {
 
@@ -58,6 +61,14 @@ std::string number(double x) {
   return buf;
 }
 
+struct Stats {
+  std::size_t n = 0;
+  double mean = NAN, sd = NAN, median = NAN, min = NAN, max = NAN, ci_lo = NAN, ci_hi = NAN;
+};
+
+template <class Rows>
+Stats stats(const Rows& rows, const std::string& metric);
+
 bool holds(const Json* v, const std::string& op, const std::string& want) {
   if (!v) return false;
   if (v->is_number() && want != "true" && want != "false" && want != "null") {
@@ -66,6 +77,40 @@ bool holds(const Json* v, const std::string& op, const std::string& want) {
   }
   const bool equal = v->dump() == want || (v->is_string() && v->get<std::string>() == want);
   return op == "==" ? equal : op == "!=" ? !equal : false;
+}
+
+}  // namespace
+
+double t_quantile_95(int df);
+
+namespace {
+
+template <class Rows>
+Stats stats(const Rows& rows, const std::string& metric) {
+  std::vector<double> x;
+  for (const auto* r : rows) {
+    const Json* v = lookup(r->summary, metric);
+    if (v && (v->is_number() || v->is_boolean())) x.push_back(v->is_boolean() ? double(v->get<bool>()) : v->get<double>());
+  }
+  Stats s;
+  s.n = x.size();
+  if (s.n == 0) return s;
+  s.mean = 0;
+  for (double v : x) s.mean += v;
+  s.mean /= s.n;
+  std::sort(x.begin(), x.end());
+  s.median = s.n % 2 ? x[s.n / 2] : 0.5 * (x[s.n / 2 - 1] + x[s.n / 2]);
+  s.min = x.front();
+  s.max = x.back();
+  if (s.n > 1) {
+    double ss = 0;
+    for (double v : x) ss += (v - s.mean) * (v - s.mean);
+    s.sd = std::sqrt(ss / (s.n - 1));
+    const double half = t_quantile_95(static_cast<int>(s.n) - 1) * s.sd / std::sqrt(static_cast<double>(s.n));
+    s.ci_lo = s.mean - half;
+    s.ci_hi = s.mean + half;
+  }
+  return s;
 }
 
 }  // namespace
@@ -159,6 +204,12 @@ AggregateReport aggregate_sweep(const std::string& dir) {
     if (!members.count(key)) cells.push_back(key);
     members[key].push_back(&r);
   }
+  std::map<std::string, std::vector<Stats>> band;  // per metric, per cell in order
+  struct Rate {
+    double rate, lo, hi;
+    int runs;
+  };
+  std::vector<Rate> rate;  // per cell in order
   std::ostringstream ag;
   for (std::size_t a : cell_axes) ag << csv(axes[a]) << ",";
   ag << "metric,count,mean,sd,median,min,max,ci95_lo,ci95_hi,runs,successes,success_rate,wilson_lo,wilson_hi\n";
@@ -169,39 +220,77 @@ AggregateReport aggregate_sweep(const std::string& dir) {
     double wlo = 0, whi = 0;
     wilson_interval(successes, static_cast<int>(rs.size()), wlo, whi);
     for (const auto& m : metrics) {
-      std::vector<double> x;
-      for (const Row* r : rs) {
-        const Json* v = lookup(r->summary, m);
-        if (v && (v->is_number() || v->is_boolean())) x.push_back(v->is_boolean() ? double(v->get<bool>()) : v->get<double>());
-      }
-      const std::size_t n = x.size();
-      double mean = NAN, sd = NAN, median = NAN, lo = NAN, hi = NAN, clo = NAN, chi = NAN;
-      if (n > 0) {
-        mean = 0;
-        for (double v : x) mean += v;
-        mean /= n;
-        std::sort(x.begin(), x.end());
-        median = n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
-        lo = x.front();
-        hi = x.back();
-      }
-      if (n > 1) {
-        double ss = 0;
-        for (double v : x) ss += (v - mean) * (v - mean);
-        sd = std::sqrt(ss / (n - 1));
-        const double half = t_quantile_95(static_cast<int>(n) - 1) * sd / std::sqrt(static_cast<double>(n));
-        clo = mean - half;
-        chi = mean + half;
-      }
+      const Stats st = stats(rs, m);
+      band[m].push_back(st);
       for (const auto& v : key) ag << csv(v) << ",";
-      ag << csv(m) << "," << n << "," << number(mean) << "," << number(sd) << "," << number(median) << ","
-         << number(lo) << "," << number(hi) << "," << number(clo) << "," << number(chi) << "," << rs.size() << ","
-         << successes << "," << number(double(successes) / rs.size()) << "," << number(wlo) << "," << number(whi)
-         << "\n";
+      ag << csv(m) << "," << st.n << "," << number(st.mean) << "," << number(st.sd) << "," << number(st.median) << ","
+         << number(st.min) << "," << number(st.max) << "," << number(st.ci_lo) << "," << number(st.ci_hi) << ","
+         << rs.size() << "," << successes << "," << number(double(successes) / rs.size()) << "," << number(wlo) << ","
+         << number(whi) << "\n";
     }
+    rate.push_back({static_cast<double>(successes) / rs.size(), wlo, whi, static_cast<int>(rs.size())});
   }
   report.aggregate_path = (fs::path(dir) / "aggregate.csv").string();
   write_file_atomically(report.aggregate_path, ag.str());
+  if (cells.empty()) return report;
+
+  // Plots: each metric against the sweep's one axis, with its 95 % band; the success
+  // rate against it (Wilson band); with two axes, the success rate as a heat map.
+  const fs::path plots = fs::path(dir) / "plots";
+  fs::create_directories(plots);
+  auto stem = [&](const std::string& name) {
+    std::string s = name;
+    for (char& c : s)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
+    return (plots / s).string();
+  };
+  const std::string title = fs::path(sweep.at("sweep_file").get<std::string>()).stem().string();
+  if (cell_axes.size() == 1) {
+    const std::string& axis = axes[cell_axes[0]];
+    auto point = [&](std::size_t c, double mean, double lo, double hi, int n) {
+      video::BandPoint b;
+      b.label = cells[c][0];
+      char* end = nullptr;
+      b.x = std::strtod(b.label.c_str(), &end);
+      b.numeric = end && *end == '\0' && !b.label.empty();
+      b.mean = mean;
+      b.lo = std::isfinite(lo) ? lo : mean;
+      b.hi = std::isfinite(hi) ? hi : mean;
+      b.count = n;
+      return b;
+    };
+    for (const auto& m : metrics) {
+      video::BandPlot plot{title + ": " + m + " against " + axis + " (mean, 95 % interval)", axis, m, {}};
+      bool any = false;
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        const Stats& st = band[m][c];
+        any = any || st.n > 0;
+        plot.points.push_back(point(c, st.mean, st.ci_lo, st.ci_hi, st.n));
+      }
+      if (any) for (auto& f : video::write_band_plot(plot, stem(m + "_vs_" + axis))) report.plots.push_back(f);
+    }
+    video::BandPlot success{title + ": success rate against " + axis + " (Wilson 95 %)", axis, "success rate", {}};
+    for (std::size_t c = 0; c < cells.size(); ++c) success.points.push_back(point(c, rate[c].rate, rate[c].lo, rate[c].hi, rate[c].runs));
+    for (auto& f : video::write_band_plot(success, stem("success_vs_" + axis))) report.plots.push_back(f);
+  } else if (cell_axes.size() == 2) {
+    video::HeatMap map;
+    map.title = title + ": success rate (runs)";
+    map.x_label = axes[cell_axes[0]];
+    map.y_label = axes[cell_axes[1]];
+    for (const auto& key : cells) {
+      if (std::find(map.xs.begin(), map.xs.end(), key[0]) == map.xs.end()) map.xs.push_back(key[0]);
+      if (std::find(map.ys.begin(), map.ys.end(), key[1]) == map.ys.end()) map.ys.push_back(key[1]);
+    }
+    map.rate.assign(map.ys.size(), std::vector<double>(map.xs.size(), NAN));
+    map.runs.assign(map.ys.size(), std::vector<int>(map.xs.size(), 0));
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      const auto x = std::find(map.xs.begin(), map.xs.end(), cells[c][0]) - map.xs.begin();
+      const auto y = std::find(map.ys.begin(), map.ys.end(), cells[c][1]) - map.ys.begin();
+      map.rate[y][x] = rate[c].rate;
+      map.runs[y][x] = rate[c].runs;
+    }
+    for (auto& f : video::write_heat_map(map, stem("success_" + map.x_label + "_" + map.y_label))) report.plots.push_back(f);
+  }
   return report;
 }
 

@@ -11,12 +11,14 @@
 // whichever way the runs were made.
 
 #include <string>
+#include <vector>
 
 namespace carry::sandbox {
 
 struct AggregateReport {
   int points = 0, complete = 0;
   std::string results_path, aggregate_path;
+  std::vector<std::string> plots;  ///< PNG and SVG files under DIR/plots
 };
 
 /// Reads DIR/sweep.json and DIR/runs/; writes DIR/results.csv and DIR/aggregate.csv.

@@ -139,3 +139,22 @@ TEST_CASE("experiments: grid, zip and seeds expand to their product, the seeds f
   CHECK(sweep.points[6].scenario.robots.attach != sweep.points[7].scenario.robots.attach);
   CHECK(sweep.points[6].hash != sweep.points[7].hash);
 }
+
+TEST_CASE("experiments: plots of a metric against one axis and a success heat map over two, PNG and SVG",
+          "[experiments][plots]") {
+  const std::string base = source_path("assets/scenarios/paper_n3.yaml");
+  const std::string one = temp_dir("sweep_plot1"), two = temp_dir("sweep_plot2");
+  std::ofstream(one + "/s.yaml") << "base: " << base << "\nset: {simulation.duration: 10}\n"
+                                 << "grid: {controller.k: [0.2, 0.4]}\nseeds: 2\nmetrics: [final_drift]\n";
+  std::ofstream(two + "/s.yaml") << "base: " << base << "\nset: {simulation.duration: 10}\n"
+                                 << "grid: {controller.k: [0.2, 0.4], controller.k_i: [0.01, 0.02]}\n";
+  REQUIRE(run_carry("sweep " + q(one + "/s.yaml") + " --out " + q(one + "/out")).exit_code == 0);
+  REQUIRE(run_carry("sweep " + q(two + "/s.yaml") + " --out " + q(two + "/out")).exit_code == 0);
+  const auto is_png = [](const std::string& path) { return read_text(path).rfind("\x89PNG\r\n\x1a\n", 0) == 0; };
+  CHECK(is_png(one + "/out/plots/final_drift_vs_controller_k.png"));
+  CHECK(is_png(one + "/out/plots/success_vs_controller_k.png"));
+  const std::string svg = read_text(one + "/out/plots/final_drift_vs_controller_k.svg");
+  CHECK(svg.find("<svg") != std::string::npos);
+  CHECK(is_png(two + "/out/plots/success_controller_k_controller_k_i.png"));
+  CHECK(read_text(two + "/out/plots/success_controller_k_controller_k_i.svg").find("<svg") != std::string::npos);
+}

@@ -1,0 +1,158 @@
+#include "video/sweep_plots.h"
+
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <stdexcept>
+
+namespace carry::video {
+
+namespace {
+
+constexpr double kW = 800, kH = 500;                                  // [pt]
+constexpr double kLeft = 90, kRight = 30, kTop = 50, kBottom = 80;    // margins [pt]
+
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
+
+void text(cairo_t* cr, const std::string& s, double x, double y, double size, double align_x = 0.0,
+          double angle = 0.0) {
+  cairo_save(cr);
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  cairo_translate(cr, x, y);
+  cairo_rotate(cr, angle);
+  cairo_move_to(cr, -align_x * e.x_advance, 0);
+  cairo_show_text(cr, s.c_str());
+  cairo_restore(cr);
+}
+
+// Draws with `draw` onto a PNG and an SVG surface of the same size.
+std::vector<std::string> render(const std::string& stem, const std::function<void(cairo_t*)>& draw) {
+  const std::string png = stem + ".png", svg = stem + ".svg";
+  cairo_surface_t* vector = cairo_svg_surface_create(svg.c_str(), kW, kH);
+  cairo_surface_t* raster = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(2 * kW), static_cast<int>(2 * kH));
+  for (cairo_surface_t* s : {vector, raster}) {
+    cairo_t* cr = cairo_create(s);
+    if (s == raster) cairo_scale(cr, 2.0, 2.0);  // a sharp PNG at twice the size
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    draw(cr);
+    cairo_destroy(cr);
+  }
+  cairo_surface_finish(vector);
+  const bool svg_ok = cairo_surface_status(vector) == CAIRO_STATUS_SUCCESS;
+  cairo_surface_destroy(vector);
+  const bool png_ok = cairo_surface_write_to_png(raster, png.c_str()) == CAIRO_STATUS_SUCCESS;
+  cairo_surface_destroy(raster);
+  if (!svg_ok || !png_ok) throw std::runtime_error(stem + ": cannot write the plot");
+  return {png, svg};
+}
+
+void frame(cairo_t* cr, const std::string& title, const std::string& xl, const std::string& yl) {
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  text(cr, title, kW / 2, 28, 16, 0.5);
+  text(cr, xl, kLeft + (kW - kLeft - kRight) / 2, kH - 22, 13, 0.5);
+  text(cr, yl, 24, kTop + (kH - kTop - kBottom) / 2, 13, 0.5, -M_PI / 2);
+}
+
+}  // namespace
+
+std::vector<std::string> write_band_plot(const BandPlot& p, const std::string& stem) {
+  return render(stem, [&](cairo_t* cr) {
+    frame(cr, p.title, p.x_label, p.y_label);
+    const bool numeric = !p.points.empty() && std::all_of(p.points.begin(), p.points.end(), [](const BandPoint& b) { return b.numeric; });
+    double x0 = 0, x1 = std::max<double>(1, p.points.size() - 1), y0 = INFINITY, y1 = -INFINITY;
+    if (numeric) {
+      x0 = INFINITY, x1 = -INFINITY;
+      for (const auto& b : p.points) x0 = std::min(x0, b.x), x1 = std::max(x1, b.x);
+      if (x1 == x0) x0 -= 1, x1 += 1;
+    }
+    for (const auto& b : p.points)
+      for (double v : {b.mean, b.lo, b.hi})
+        if (std::isfinite(v)) y0 = std::min(y0, v), y1 = std::max(y1, v);
+    if (!std::isfinite(y0)) y0 = 0, y1 = 1;
+    if (y1 - y0 < 1e-12 * std::max(1.0, std::abs(y0))) y0 -= 0.5 * std::max(1e-9, std::abs(y0)), y1 += 0.5 * std::max(1e-9, std::abs(y1));
+    const double pad = 0.05 * (y1 - y0);
+    y0 -= pad, y1 += pad;
+    const double w = kW - kLeft - kRight, h = kH - kTop - kBottom;
+    auto X = [&](std::size_t i) { return kLeft + w * ((numeric ? p.points[i].x : double(i)) - x0) / (x1 - x0); };
+    auto Y = [&](double v) { return kTop + h * (1.0 - (v - y0) / (y1 - y0)); };
+    cairo_set_line_width(cr, 1.0);
+    cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+    cairo_rectangle(cr, kLeft, kTop, w, h);
+    cairo_stroke(cr);
+    for (int k = 0; k <= 4; ++k) {  // y ticks
+      const double v = y0 + k * (y1 - y0) / 4;
+      text(cr, fmt(v), kLeft - 6, Y(v) + 4, 11, 1.0);
+    }
+    for (std::size_t i = 0; i < p.points.size(); ++i) text(cr, p.points[i].label, X(i), kTop + h + 18, 11, 0.5);
+    // The band, then the mean.
+    cairo_set_source_rgba(cr, 0.12, 0.47, 0.71, 0.25);
+    bool started = false;
+    for (std::size_t i = 0; i < p.points.size(); ++i) {
+      if (!std::isfinite(p.points[i].hi)) continue;
+      if (started)
+        cairo_line_to(cr, X(i), Y(p.points[i].hi));
+      else
+        cairo_move_to(cr, X(i), Y(p.points[i].hi));
+      started = true;
+    }
+    for (std::size_t i = p.points.size(); i-- > 0;)
+      if (std::isfinite(p.points[i].lo)) cairo_line_to(cr, X(i), Y(p.points[i].lo));
+    cairo_close_path(cr);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0.12, 0.47, 0.71);
+    cairo_set_line_width(cr, 2.0);
+    for (std::size_t i = 0; i < p.points.size(); ++i) {
+      if (i == 0)
+        cairo_move_to(cr, X(i), Y(p.points[i].mean));
+      else
+        cairo_line_to(cr, X(i), Y(p.points[i].mean));
+    }
+    cairo_stroke(cr);
+    for (std::size_t i = 0; i < p.points.size(); ++i) {
+      cairo_arc(cr, X(i), Y(p.points[i].mean), 3.5, 0, 2 * M_PI);
+      cairo_fill(cr);
+    }
+  });
+}
+
+std::vector<std::string> write_heat_map(const HeatMap& m, const std::string& stem) {
+  return render(stem, [&](cairo_t* cr) {
+    frame(cr, m.title, m.x_label, m.y_label);
+    const double w = kW - kLeft - kRight - 70, h = kH - kTop - kBottom;
+    const double cw = w / std::max<std::size_t>(1, m.xs.size()), ch = h / std::max<std::size_t>(1, m.ys.size());
+    for (std::size_t r = 0; r < m.ys.size(); ++r)
+      for (std::size_t c = 0; c < m.xs.size(); ++c) {
+        const double v = m.rate[r][c];
+        const double x = kLeft + c * cw, y = kTop + (m.ys.size() - 1 - r) * ch;
+        if (std::isfinite(v))
+          cairo_set_source_rgb(cr, 0.9 - 0.75 * v, 0.35 + 0.45 * v, 0.3);  // red (0) to green (1)
+        else
+          cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+        cairo_rectangle(cr, x, y, cw, ch);
+        cairo_fill(cr);
+        cairo_set_source_rgb(cr, 1, 1, 1);
+        cairo_rectangle(cr, x, y, cw, ch);
+        cairo_stroke(cr);
+        cairo_set_source_rgb(cr, 0.05, 0.05, 0.05);
+        if (std::isfinite(v)) text(cr, fmt(100 * v) + " % (" + std::to_string(m.runs[r][c]) + ")", x + cw / 2, y + ch / 2 + 4, 11, 0.5);
+      }
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    for (std::size_t c = 0; c < m.xs.size(); ++c) text(cr, m.xs[c], kLeft + (c + 0.5) * cw, kTop + h + 18, 11, 0.5);
+    for (std::size_t r = 0; r < m.ys.size(); ++r) text(cr, m.ys[r], kLeft - 6, kTop + (m.ys.size() - 0.5 - r) * ch + 4, 11, 1.0);
+    text(cr, "success rate (runs)", kW - kRight - 60, kTop + h / 2, 11, 0.5, -M_PI / 2);
+  });
+}
+
+}  // namespace carry::video
