@@ -1,15 +1,18 @@
 #include "sandbox/app/commands.h"
 
 #include <cctype>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "sandbox/experiments/aggregate.h"
 #include "sandbox/experiments/slurm.h"
 #include "sandbox/experiments/sweep_runner.h"
 #include "sandbox/model/atomic_file.h"
+#include "sandbox/model/engine_limits.h"
 #include "sandbox/model/input_error.h"
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/run/route.h"
@@ -146,6 +149,15 @@ int run_command(const CommandArgs& c, const RunArgs& a, StopFlag& stop) {
     s.outputs.summary.clear();
   } else if (!a.video_path.empty()) {
     require_mp4(a.video_path);
+    if (!std::isfinite(a.fps) || !std::isfinite(a.speed)) throw InputError("--fps and --speed must be finite numbers");
+    const double frames = s.simulation.duration * a.fps / a.speed;
+    if (frames > limits::kMaxFrames)
+    {
+      std::ostringstream msg;
+      msg << "--speed " << a.speed << ", --fps " << a.fps << ": the video would have " << frames
+          << " frames, more than 1e6; raise --speed or lower --fps";
+      throw InputError(msg.str());
+    }
     VideoOptions v;
     v.path = a.video_path;
     v.fps = a.fps;

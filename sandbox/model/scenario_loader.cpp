@@ -9,6 +9,7 @@
 
 #include "sandbox/model/course_loader.h"
 #include "sandbox/model/input_error.h"
+#include "sandbox/model/engine_limits.h"
 #include "sandbox/model/names.h"
 #include "sandbox/model/perimeter.h"
 #include "sandbox/model/yaml_reader.h"
@@ -22,22 +23,23 @@ constexpr double kPerimeterTolerance = 1e-3;  // [m] how far an explicit point m
 constexpr int kMaxRobots = 10000;
 
 void read_payload(Section sec, PayloadDef& p) {
-  p.size = sec.vec2("size", p.size, Range::positive());
-  p.mass = sec.number("mass", p.mass, Range::positive());
-  p.inertia = sec.number("inertia", p.inertia, Range::positive());
-  p.position = sec.vec2("position", p.position, Range::any());
+  p.size = sec.vec2("size", p.size, limits::kLength);
+  p.mass = sec.number("mass", p.mass, limits::kMass);
+  p.inertia = sec.number("inertia", p.inertia, limits::kInertia);
+  p.position = sec.vec2("position", p.position, limits::kPosition);
   if (sec.has("angle") && sec.has("angle_deg")) sec.fail("angle_deg", "give angle or angle_deg, not both");
-  p.angle = sec.number("angle", p.angle, Range::any());
-  if (sec.has("angle_deg")) p.angle = sec.number("angle_deg", 0.0, Range::any()) * kPi / 180.0;
-  p.velocity = sec.vec2("velocity", p.velocity, Range::any());
-  p.angular_velocity = sec.number("angular_velocity", p.angular_velocity, Range::any());
+  p.angle = sec.number("angle", p.angle, limits::kAngle);
+  if (sec.has("angle_deg"))
+    p.angle = sec.number("angle_deg", 0.0, limits::between(-1e4 * 180.0 / kPi, 1e4 * 180.0 / kPi)) * kPi / 180.0;
+  p.velocity = sec.vec2("velocity", p.velocity, limits::kSpeed);
+  p.angular_velocity = sec.number("angular_velocity", p.angular_velocity, limits::kSpeed);
   sec.finish();
 }
 
 void read_robots(Section sec, const Eigen::Vector2d& payload_size, std::uint64_t seed,
                  RobotsDef& r) {
-  r.mass = sec.number("mass", r.mass, Range::positive());
-  r.radius = sec.number("radius", r.radius, Range::positive());
+  r.mass = sec.number("mass", r.mass, limits::kMass);
+  r.radius = sec.number("radius", r.radius, limits::kRadius);
   const bool explicit_points = sec.has("attach");
   const bool has_rule = sec.has("placement") || sec.has("count");
   if (explicit_points && has_rule)
@@ -99,11 +101,11 @@ void read_controller(Section sec, double dt, ControllerDef& c) {
   g.gamma = sec.vec4("gamma", g.gamma, Range::positive());
   g.lambda = sec.number("lambda", g.lambda, Range::positive());
   g.theta0 = sec.vec4("theta0", g.theta0, Range::any());
-  c.control_dt = sec.number("control_dt", c.control_dt, Range::non_negative());
+  c.control_dt = sec.number("control_dt", c.control_dt, limits::between(0.0, 1e4));
   if (c.control_dt > 0.0) {
     const double ratio = c.control_dt / dt;
-    if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6)
-    {
+    if (ratio > limits::kMaxSteps) sec.fail("control_dt", "is more than 1e9 simulation steps");
+    if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6) {
       std::ostringstream msg;
       msg << "must be a whole multiple of simulation.dt (" << dt << " s)";
       sec.fail("control_dt", msg.str());
@@ -175,8 +177,11 @@ void read_planner(Section sec, const TaskDef& task, PlannerDef& p) {
 }
 
 void read_simulation(Section sec, SimulationDef& s) {
-  s.dt = sec.number("dt", s.dt, {0.0, 0.1, true, false});
+  s.dt = sec.number("dt", s.dt, limits::kStep);
   s.duration = sec.number("duration", s.duration, {0.0, 1e7, true, false});
+  if (s.duration / s.dt > limits::kMaxSteps)
+    sec.fail("duration", "duration / dt is " + std::to_string(static_cast<long long>(s.duration / s.dt)) +
+                             " steps, more than the 1e9 a run may take");
   s.seed = sec.unsigned_integer("seed", s.seed);
   s.attachment = value_of(sec.choice("attachment", name_of(s.attachment, attachment_names()), names(attachment_names())),
                           attachment_names());
@@ -193,7 +198,7 @@ void read_outputs(Section sec, double dt, OutputsDef& o) {
     if (name.find('/') != std::string::npos)
       sec.fail(key, "a file name inside the output folder (--out), without '/'");
   }
-  o.telemetry_interval = sec.number("telemetry_interval", o.telemetry_interval, Range::non_negative());
+  o.telemetry_interval = sec.number("telemetry_interval", o.telemetry_interval, limits::between(0.0, 1e7));
   if (o.telemetry_interval > 0.0 && o.telemetry_interval < dt)
     sec.fail("telemetry_interval", "must be 0 (every step) or >= simulation.dt");
   sec.finish();

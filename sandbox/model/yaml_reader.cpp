@@ -44,7 +44,9 @@ void Origin::fail(const YAML::Node& at, const std::string& path,
                   const std::string& message) const {
   // A value from --set has no line in the file: name the option instead.
   for (std::string p = path;; p = p.substr(0, p.rfind('.'))) {
-    if (overridden.count(p)) throw InputError("--set " + p + ": " + path + ": " + message);
+    const std::string element_of = p.substr(0, p.find('['));  // "a.b[1]" is a value of "a.b"
+    if (overridden.count(p) || overridden.count(element_of))
+      throw InputError("--set " + (overridden.count(p) ? p : element_of) + ": " + path + ": " + message);
     if (p.find('.') == std::string::npos) break;
   }
   std::ostringstream s;

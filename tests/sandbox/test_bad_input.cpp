@@ -120,3 +120,15 @@ TEST_CASE("sandbox: welds that come apart stop the run with a clear error", "[sa
   CHECK(run_carry("run " + good + team + " --out '" + dir + "' --set simulation.attachment=rigid").exit_code == 0);
   CHECK(run_carry("run " + good + team + " --out '" + dir + "' --set simulation.velocity_iterations=16").exit_code == 0);
 }
+
+TEST_CASE("sandbox: video counts that cannot be made exit 2 before anything runs", "[sandbox][cli][bad-input]") {
+  const std::string good = "'" + source_path("assets/scenarios/paper_n6.yaml") + "'";
+  const std::string dir = temp_dir("bad_video");
+  for (const std::string option : {"--speed 1e-9", "--fps nan", "--speed inf"}) {
+    const auto r = run_carry("run " + good + " --out '" + dir + "' --video '" + dir + "/v.mp4' " + option);
+    INFO(option << " said: " << r.output);
+    CHECK(r.signal == 0);
+    CHECK(r.exit_code == 2);
+    CHECK(!std::filesystem::exists(dir + "/v.mp4"));
+  }
+}

@@ -46,7 +46,7 @@ TEST_CASE("sandbox: --set overrides any value and errors name the option", "[san
   CHECK(s.simulation.attachment == Attachment::Rigid);
   CHECK(s.floor.mu_f == 0.2);
   CHECK(s.floor.mu_v == 0.3);  // a replaced section takes defaults for the rest
-  CHECK_THROWS_WITH(load_scenario(file, {"payload.mass=-2"}), Contains("--set payload.mass") && Contains("> 0"));
+  CHECK_THROWS_WITH(load_scenario(file, {"payload.mass=-2"}), Contains("--set payload.mass") && Contains("must be in [0.0001, 1e+06], got -2"));
   CHECK_THROWS_WITH(load_scenario(file, {"payload.colour=red"}), Contains("--set payload.colour") && Contains("unknown key"));
   CHECK_THROWS_WITH(load_scenario(file, {"controller.k"}), Contains("key.path=value"));
   CHECK_THROWS_WITH(load_scenario(file, {"controller..k=1"}), Contains("empty key"));
@@ -77,7 +77,7 @@ TEST_CASE("sandbox: a course file of its own is read, and its errors name it", "
 
 TEST_CASE("sandbox: errors carry 1-based line and column", "[sandbox][scenario]") {
   const std::string text = "payload:\n  size: [2.0, 1.0]\n  mass: -3\n";
-  CHECK_THROWS_WITH(parse_scenario(text, "x.yaml"), Contains("x.yaml:3:9: payload.mass: must be > 0"));
+  CHECK_THROWS_WITH(parse_scenario(text, "x.yaml"), Contains("x.yaml:3:9: payload.mass: must be in [0.0001, 1e+06], got -3"));
   CHECK_THROWS_AS(parse_scenario("", "x.yaml"), InputError);
   CHECK_THROWS_AS(parse_scenario("- 1\n- 2\n", "x.yaml"), InputError);
 }

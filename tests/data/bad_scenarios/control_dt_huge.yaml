@@ -1,0 +1,3 @@
+# expect: controller.control_dt 3
+controller:
+  control_dt: 4294967.296

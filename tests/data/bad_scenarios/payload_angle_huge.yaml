@@ -1,0 +1,3 @@
+# expect: payload.angle 3
+payload:
+  angle: 1.0e39

@@ -1,0 +1,3 @@
+# expect: payload.position 3
+payload:
+  position: [1.0e39, 0.0]

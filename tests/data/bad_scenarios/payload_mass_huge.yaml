@@ -1,0 +1,3 @@
+# expect: payload.mass 3
+payload:
+  mass: 1.0e39

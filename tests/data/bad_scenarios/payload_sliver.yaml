@@ -1,0 +1,3 @@
+# expect: payload.size 3
+payload:
+  size: [2.0, 5.0e-8]

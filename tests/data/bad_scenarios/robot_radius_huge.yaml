@@ -1,0 +1,3 @@
+# expect: robots.radius 3
+robots:
+  radius: 1.0e20
