@@ -187,13 +187,10 @@ std::vector<std::string> summary_fields() {
 }
 
 Sweep load_sweep(const std::string& path) {
-  std::ifstream in(path);
-  if (!in || std::filesystem::is_directory(path)) throw InputError(path + ": cannot open the sweep file");
-  std::stringstream buf;
-  buf << in.rdbuf();
+  const std::string text = read_input_file(path, "sweep file");
   auto origin = std::make_shared<Origin>();
   origin->file = path;
-  const YAML::Node root = load_yaml(buf.str(), path);
+  const YAML::Node root = load_yaml(text, path);
   if (!root.IsMap()) origin->fail(root, "", "expected a map: base, grid, zip, random, seeds, metrics, success");
   Section top(origin, root, "");
 

@@ -176,13 +176,15 @@ CourseDef read_course(Section& top, const Scenario& s) {
   // A course file of its own, relative to the scenario file.
   namespace fs = std::filesystem;
   const fs::path path = fs::path(top.origin()->file).parent_path() / n.Scalar();
-  std::ifstream in(path);
-  if (!in) top.fail("course", "cannot open the course file " + path.string());
-  std::stringstream buf;
-  buf << in.rdbuf();
+  std::string text;
+  try {
+    text = read_input_file(path.string(), "course file");
+  } catch (const InputError& e) {
+    top.fail("course", e.what());
+  }
   auto origin = std::make_shared<Origin>();
   origin->file = path.string();
-  return read_course_section(Section(origin, load_yaml(buf.str(), path.string()), ""), s, path.string());
+  return read_course_section(Section(origin, load_yaml(text, path.string()), ""), s, path.string());
 }
 
 }  // namespace carry::sandbox

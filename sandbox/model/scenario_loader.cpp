@@ -198,6 +198,8 @@ void read_outputs(Section sec, double dt, OutputsDef& o) {
     if (name.find('/') != std::string::npos)
       sec.fail(key, "a file name inside the output folder (--out), without '/'");
   }
+  if (!o.telemetry.empty() && o.telemetry == o.summary)
+    sec.fail("summary", "must not be the telemetry's file name too (one would overwrite the other)");
   o.telemetry_interval = sec.number("telemetry_interval", o.telemetry_interval, limits::between(0.0, 1e7));
   if (o.telemetry_interval > 0.0 && o.telemetry_interval < dt)
     sec.fail("telemetry_interval", "must be 0 (every step) or >= simulation.dt");
@@ -256,11 +258,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name,
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the scenario file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return parse_scenario(buf.str(), path, overrides);
+  return parse_scenario(read_input_file(path, "scenario file"), path, overrides);
 }
 
 }  // namespace carry::sandbox

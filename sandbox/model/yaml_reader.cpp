@@ -1,6 +1,8 @@
 #include "sandbox/model/yaml_reader.h"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "sandbox/model/input_error.h"
@@ -253,9 +255,26 @@ void Section::finish() const {
   }
 }
 
+std::string read_input_file(const std::string& path, const std::string& what) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path + ": cannot open the " + what + ": no such file");
+  if (!fs::is_regular_file(path, ec)) throw InputError(path + ": the " + what + " must be a regular file");
+  if (fs::file_size(path, ec) > kMaxInputBytes)
+    throw InputError(path + ": the " + what + " is larger than 16 MiB; that is not a scenario");
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the " + what);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
 YAML::Node load_yaml(const std::string& text, const std::string& file) {
   try {
-    return YAML::Load(text);
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1)
+      throw InputError(file + ": holds " + std::to_string(docs.size()) + " YAML documents (separated by ---); give one");
+    return docs.empty() ? YAML::Node() : docs.front();
   } catch (const YAML::ParserException& e) {
     std::ostringstream msg;
     msg << file << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": YAML syntax: " << e.msg;

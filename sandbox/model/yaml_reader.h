@@ -91,7 +91,15 @@ class Section {
   std::set<std::string> known_;
 };
 
-/// Parses YAML text; a syntax error is an InputError "file:line:column: YAML syntax: ...".
+/// Input files are at most this large [bytes].
+constexpr std::uintmax_t kMaxInputBytes = 16u << 20;
+
+/// The text of an input file (what: "scenario file", ...): a regular file of at most
+/// kMaxInputBytes, else an InputError naming it.
+std::string read_input_file(const std::string& path, const std::string& what);
+
+/// Parses YAML text of one document; a syntax error is an InputError
+/// "file:line:column: YAML syntax: ...", more than one document an InputError too.
 YAML::Node load_yaml(const std::string& text, const std::string& file);
 
 /// Applies "a.b.c=value" (value parsed as YAML) to `root`. Throws InputError

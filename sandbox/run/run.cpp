@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "sandbox/model/atomic_file.h"
+#include "sandbox/model/input_error.h"
 #include "sandbox/recording/figure_recorder.h"
 #include "sandbox/recording/progress.h"
 #include "sandbox/recording/summary.h"
@@ -50,6 +51,12 @@ RunResult run_scenario(const Scenario& unplanned, const RunOptions& options) {
   fs::create_directories(options.out_dir, ec);
   if (ec) throw std::runtime_error(options.out_dir + ": cannot create the output folder: " + ec.message());
 
+  if (options.video) {  // one file must not be written as two outputs
+    const auto video = fs::weakly_canonical(options.video->path);
+    for (const std::string& name : {scenario.outputs.telemetry, scenario.outputs.summary})
+      if (!name.empty() && fs::weakly_canonical(fs::path(options.out_dir) / name) == video)
+        throw InputError("--video " + options.video->path + ": is also the run's " + name + "; give another file");
+  }
   Simulation sim(scenario);
   StepLoop loop(sim);
   // The video first: if its writer cannot open, nothing else has been written.

@@ -132,3 +132,20 @@ TEST_CASE("sandbox: video counts that cannot be made exit 2 before anything runs
     CHECK(!std::filesystem::exists(dir + "/v.mp4"));
   }
 }
+
+TEST_CASE("sandbox: input files must be one regular YAML document, outputs distinct files", "[sandbox][cli][bad-input]") {
+  const std::string dir = temp_dir("bad_files");
+  std::ofstream(dir + "/multi.yaml") << "payload: {mass: 1.0}\n---\npayload: {mass: 2.0}\n";
+  for (const std::string path : {dir + "/multi.yaml", std::string("/dev/zero"), dir}) {
+    const auto r = run_carry("validate '" + path + "'");
+    INFO(path << " said: " << r.output);
+    CHECK(r.signal == 0);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find(path) != std::string::npos);
+  }
+  const std::string good = "'" + source_path("assets/scenarios/paper_n6.yaml") + "'";
+  const auto r = run_carry("run " + good + " --set outputs.summary=v.mp4 --out '" + dir + "' --video '" + dir + "/v.mp4'");
+  INFO(r.output);
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("is also the run's v.mp4") != std::string::npos);
+}

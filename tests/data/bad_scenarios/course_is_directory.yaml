@@ -1,0 +1,2 @@
+# expect: course 2
+course: .

@@ -1,0 +1,4 @@
+# expect: outputs.summary 3
+outputs:
+  summary: same.txt
+  telemetry: same.txt
