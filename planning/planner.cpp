@@ -79,7 +79,7 @@ void seed_once(std::uint32_t seed) {
 
 }  // namespace
 
-Plan plan(const PlanningProblem& p) {
+Plan plan(const PlanningProblem& p, const std::atomic<bool>* stop) {
   const auto& cfg = p.config;
   if (!(cfg.time_limit > 0.0)) throw PlanningError(PlanningError::Kind::BadPlanner, "the time budget must be > 0");
   seed_once(cfg.seed);
@@ -141,10 +141,12 @@ Plan plan(const PlanningProblem& p) {
   const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                  std::chrono::duration<double>(cfg.time_limit));
   const ob::PlannerTerminationCondition ptc([&] {
+    if (stop && stop->load(std::memory_order_relaxed)) return true;  // the user's signal
     if (cfg.iterations > 0 && ++iterations > cfg.iterations) return true;
     return std::chrono::steady_clock::now() > deadline;
   });
   const ob::PlannerStatus status = ss.solve(ptc);
+  if (stop && stop->load()) throw PlanningError(PlanningError::Kind::Interrupted, "interrupted while planning");
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !ss.haveExactSolutionPath()) {
     std::ostringstream msg;
     msg << "no collision-free path from " << point(p.start) << " to " << point(p.goal) << " found by "

@@ -58,11 +58,11 @@ struct Plan {
 
 class PlanningError : public std::runtime_error {
  public:
-  enum class Kind { StartInCollision, GoalInCollision, GoalOffMap, NoExactSolution, BadPlanner };
+  enum class Kind { StartInCollision, GoalInCollision, GoalOffMap, NoExactSolution, BadPlanner, Interrupted };
   PlanningError(Kind kind, const std::string& what) : std::runtime_error(what), kind_(kind) {}
   Kind kind() const { return kind_; }
   /// A problem of the scenario (2) rather than of the search (1).
-  bool input_error() const { return kind_ != Kind::NoExactSolution; }
+  bool input_error() const { return kind_ != Kind::NoExactSolution && kind_ != Kind::Interrupted; }
 
  private:
   Kind kind_;

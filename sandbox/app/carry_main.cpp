@@ -140,18 +140,20 @@ int main(int argc, char** argv) {
   try {
     if (validate->parsed()) return validate_command(args);
     if (view->parsed()) return view_command(args, view_args);
-    if (plan->parsed()) return plan_command(args);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    if (plan->parsed()) return plan_command(args, g_stop);
     if (sweep->parsed()) {
       for (int i = 0; i < argc; ++i) sweep_args.command_line += (i ? " " : "") + std::string(argv[i]);
-      std::signal(SIGINT, on_signal);
-      std::signal(SIGTERM, on_signal);
       return sweep_command(sweep_args, g_stop);
     }
     run_args.figures_only = fig->parsed();
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
     return run_command(args, run_args, g_stop);
   } catch (const carry::planning::PlanningError& e) {
+    if (e.kind() == carry::planning::PlanningError::Kind::Interrupted) {
+      std::cerr << "interrupted while planning " << scenario_path << ": nothing was written\n";
+      return 128 + static_cast<int>(g_stop.signal);
+    }
     std::cerr << "error: planning " << scenario_path << ": " << e.what() << "\n";
     return e.input_error() ? kBadInput : kRuntimeFailure;
   } catch (const InputError& e) {

@@ -70,10 +70,10 @@ int view_command(const CommandArgs& c, ViewArgs v) {
   return run_viewer(s, v.options);
 }
 
-int plan_command(const CommandArgs& c) {
+int plan_command(const CommandArgs& c, StopFlag& stop) {
   const Scenario s = load_scenario(c.scenario_path, c.overrides);
   if (!s.planner.enabled) throw InputError(c.scenario_path + ": has no planner block (and task.goal) to plan with");
-  const planning::Plan p = plan_route(s);
+  const planning::Plan p = plan_route(s, &stop.stop);
   std::cout << plan_json(p).dump() << "\n";
   for (const auto& f : write_plan(s, p, out_dir_of(c))) std::cerr << "wrote " << f << "\n";
   return 0;

@@ -48,7 +48,7 @@ struct SweepArgs {
 
 int run_command(const CommandArgs& c, const RunArgs& r, StopFlag& stop);
 int sweep_command(const SweepArgs& a, StopFlag& stop);
-int plan_command(const CommandArgs& c);
+int plan_command(const CommandArgs& c, StopFlag& stop);
 int view_command(const CommandArgs& c, ViewArgs v);
 int validate_command(const CommandArgs& c);
 

@@ -30,7 +30,9 @@ planning::PlanningProblem planning_problem(const Scenario& s) {
   return p;
 }
 
-planning::Plan plan_route(const Scenario& s) { return planning::plan(planning_problem(s)); }
+planning::Plan plan_route(const Scenario& s, const std::atomic<bool>* stop) {
+  return planning::plan(planning_problem(s), stop);
+}
 
 Scenario with_route(const Scenario& s, const planning::Plan& plan) {
   Scenario out = s;

@@ -3,6 +3,7 @@
 // and the scenario with the planned goal lines in place.
 
 #include <Eigen/Core>
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -16,8 +17,8 @@ namespace carry::sandbox {
 /// from the system's centre of mass at the start to task.goal.
 planning::PlanningProblem planning_problem(const Scenario& s);
 
-/// Plans (throws planning::PlanningError) and returns the plan.
-planning::Plan plan_route(const Scenario& s);
+/// Plans (throws planning::PlanningError; Kind::Interrupted once *stop is set) and returns the plan.
+planning::Plan plan_route(const Scenario& s, const std::atomic<bool>* stop = nullptr);
 
 /// The scenario with task.route set to the plan's polyline.
 Scenario with_route(const Scenario& s, const planning::Plan& plan);

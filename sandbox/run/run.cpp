@@ -44,7 +44,7 @@ RunResult run_scenario(const Scenario& unplanned, const RunOptions& options) {
   RunResult result;
   Scenario scenario = unplanned;
   if (scenario.planner.enabled && scenario.task.route.empty()) {
-    result.plan = plan_route(scenario);
+    result.plan = plan_route(scenario, options.stop);
     scenario = with_route(scenario, *result.plan);
   }
   std::error_code ec;

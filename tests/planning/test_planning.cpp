@@ -3,6 +3,9 @@
 // and the closed loop: the team follows the goal lines from its own odometry.
 
 #include <catch2/catch.hpp>
+#include <csignal>
+#include <filesystem>
+#include <thread>
 #include <nlohmann/json.hpp>
 #include <cmath>
 #include <regex>
@@ -117,5 +120,26 @@ TEST_CASE("planning: every offered planner plans without crashing", "[planning][
     INFO(name << ": " << r.output);
     CHECK(r.signal == 0);
     CHECK(r.exit_code == 0);
+  }
+}
+
+TEST_CASE("planning: a signal stops the planner at once in carry plan and carry run", "[planning][cli][signal]") {
+  for (const std::string cmd : {"plan", "run"}) {
+    const std::string dir = temp_dir("plan_signal_" + cmd);
+    // An optimizing planner uses its whole budget: 60 s, unless the signal stops it.
+    const int pid = carry::test::spawn_carry({cmd, source_path("assets/courses/planned_gap.yaml"), "--set",
+                                              "planner.kind=rrtstar", "--set", "planner.time=60", "--out", dir},
+                                             dir + "/../" + cmd + "_log.txt");
+    REQUIRE(pid > 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    const auto t0 = std::chrono::steady_clock::now();
+    kill(pid, SIGINT);
+    const auto e = carry::test::wait_carry(pid);
+    const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    INFO(cmd << ": " << read_text(dir + "/../" + cmd + "_log.txt"));
+    CHECK(e.exit_code == 128 + SIGINT);
+    CHECK(waited < 30.0);  // far below the 60 s budget it would otherwise use
+    CHECK(!std::filesystem::exists(dir + "/summary.json"));
+    CHECK(!std::filesystem::exists(dir + "/plan.json"));
   }
 }
