@@ -195,7 +195,7 @@ void read_outputs(Section sec, double dt, OutputsDef& o) {
   o.summary = sec.text("summary", o.summary);
   for (const char* key : {"telemetry", "summary"}) {
     const std::string& name = std::string(key) == "telemetry" ? o.telemetry : o.summary;
-    if (name.find('/') != std::string::npos)
+    if (name.find('/') != std::string::npos || name == "." || name == "..")
       sec.fail(key, "a file name inside the output folder (--out), without '/'");
   }
   if (!o.telemetry.empty() && o.telemetry == o.summary)

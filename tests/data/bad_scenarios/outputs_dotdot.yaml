@@ -1,0 +1,3 @@
+# expect: outputs.telemetry 3
+outputs:
+  telemetry: ..
