@@ -66,9 +66,6 @@ struct Stats {
   double mean = NAN, sd = NAN, median = NAN, min = NAN, max = NAN, ci_lo = NAN, ci_hi = NAN;
 };
 
-template <class Rows>
-Stats stats(const Rows& rows, const std::string& metric);
-
 bool holds(const Json* v, const std::string& op, const std::string& want) {
   if (!v) return false;
   if (v->is_number() && want != "true" && want != "false" && want != "null") {
@@ -78,12 +75,6 @@ bool holds(const Json* v, const std::string& op, const std::string& want) {
   const bool equal = v->dump() == want || (v->is_string() && v->get<std::string>() == want);
   return op == "==" ? equal : op == "!=" ? !equal : false;
 }
-
-}  // namespace
-
-double t_quantile_95(int df);
-
-namespace {
 
 template <class Rows>
 Stats stats(const Rows& rows, const std::string& metric) {
