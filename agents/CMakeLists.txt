@@ -4,6 +4,8 @@ add_library(carry_agents
   first_order_filter.cpp
   power_regressor.cpp
   repulsive_term.cpp
+  vortex_law.cpp
+  gap_law.cpp
   composite_law.cpp
   control_law_registry.cpp
   transport_agent.cpp
@@ -11,5 +13,5 @@ add_library(carry_agents
 add_library(carry::agents ALIAS carry_agents)
 target_link_libraries(carry_agents PUBLIC Eigen3::Eigen)
 carry_library(carry_agents agents HEADERS
-  avoidance_law.h composite_law.h control_law.h controller_config.h first_order_filter.h
-  measurement.h power_regressor.h repulsive_term.h transport_agent.h)
+  avoidance_law.h composite_law.h control_law.h controller_config.h first_order_filter.h gap_law.h
+  measurement.h power_regressor.h repulsive_term.h transport_agent.h vortex_law.h)

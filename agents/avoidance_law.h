@@ -1,9 +1,12 @@
 #pragma once
-// A local avoidance law: the force a robot adds to its control law from its own
-// range readings (the paper's proposed extension, its Fig. 9), and whether an
-// obstacle is near enough to hold the integrators (avoidance.windup: freeze).
-// Registered by name like the control laws (control_law.h); `avoidance.law` in a
-// scenario looks it up. The built-in law is "firas" (repulsive_term.h).
+// A local avoidance law: what a robot adds to its control law from its own range
+// readings (the paper's proposed extension, its Fig. 9). A law may add a force
+// (FIRAS, vortex), steer the velocity its control law tracks (gap), and say when
+// the integrators should be held (avoidance.windup: freeze). Registered by name like
+// the control laws (control_law.h); `avoidance.law` in a scenario looks it up.
+//
+// Input is the robot's own: readings, velocity, odometry and the task. Never the
+// payload's state, the teammates' or anything communicated.
 
 #include <Eigen/Core>
 #include <functional>
@@ -16,14 +19,33 @@
 
 namespace carry::agents {
 
+/// What one robot knows at a control tick, for its avoidance law.
+struct AvoidanceInput {
+  const std::vector<RangeReading>* readings = nullptr;  ///< own range readings (never null in act())
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();         ///< own measured velocity [m/s]
+  Eigen::Vector2d target_velocity = Eigen::Vector2d::Zero();  ///< the task's v_des d [m/s]
+  /// Own signed distance to the left of the current goal line, from own odometry [m].
+  /// Under translation every robot of a team has the same value.
+  double line_offset = 0.0;
+  double t = 0.0;  ///< own clock [s]
+  const Grasp* grasp = nullptr;  ///< where the robot holds the payload (never null in act(); may be unknown)
+};
+
+/// What the law does at this tick.
+struct AvoidanceCommand {
+  Eigen::Vector2d target_velocity = Eigen::Vector2d::Zero();  ///< the velocity the control law tracks
+  Eigen::Vector2d force = Eigen::Vector2d::Zero();            ///< added to the control law's force [N]
+  bool near = false;  ///< an obstacle near: with windup freeze the integrators are held
+  int mode = 0;       ///< the law's mode, 0 = nothing sensed that matters; named by mode_name()
+};
+
 class AvoidanceLaw {
  public:
   virtual ~AvoidanceLaw() = default;
   virtual std::unique_ptr<AvoidanceLaw> clone() const = 0;
-  /// The avoidance force from the robot's own readings at a tick [N].
-  virtual Eigen::Vector2d force(const std::vector<RangeReading>& readings) = 0;
-  /// Whether an obstacle is near (the windup rule holds the integrators then).
-  virtual bool near(const std::vector<RangeReading>& readings) const = 0;
+  virtual AvoidanceCommand act(const AvoidanceInput& in) = 0;
+  /// The name of a mode returned by act() ("free" for 0), for the window and the videos.
+  virtual const char* mode_name(int mode) const { return mode == 0 ? "free" : "avoid"; }
 };
 
 using AvoidanceLawFactory = std::function<std::unique_ptr<AvoidanceLaw>(const AvoidanceGains&)>;

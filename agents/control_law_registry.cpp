@@ -8,7 +8,9 @@
 #include "agents/avoidance_law.h"
 #include "agents/composite_law.h"
 #include "agents/control_law.h"
+#include "agents/gap_law.h"
 #include "agents/repulsive_term.h"
+#include "agents/vortex_law.h"
 
 namespace carry::agents {
 
@@ -56,7 +58,9 @@ Registry<ControlLawFactory>& control_laws() {
 
 Registry<AvoidanceLawFactory>& avoidance_laws() {
   static Registry<AvoidanceLawFactory> r(
-      "avoidance law", {{"firas", [](const AvoidanceGains& g) { return std::make_unique<FirasLaw>(g); }}});
+      "avoidance law", {{"firas", [](const AvoidanceGains& g) { return std::make_unique<FirasLaw>(g); }},
+                        {"vortex", [](const AvoidanceGains& g) { return std::make_unique<VortexLaw>(g); }},
+                        {"gap", [](const AvoidanceGains& g) { return std::make_unique<GapLaw>(g); }}});
   return r;
 }
 

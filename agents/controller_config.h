@@ -38,14 +38,21 @@ enum class Windup {
   Freeze,  ///< hold int s_i and Theta_i^ while any obstacle is within the influence distance
 };
 
-/// The local repulsive obstacle term added to eq. (3) (the paper's future work, Fig. 9):
-/// Khatib's FIRAS potential of the sensed points, averaged over the ray ring.
+/// The local obstacle avoidance added to eq. (3) (the paper's future work, Fig. 9).
+/// "firas": Khatib's FIRAS potential of the sensed points, averaged over the ray ring;
+/// "vortex": FIRAS plus a tangential part that turns every robot to the same side;
+/// "gap": steers the tracked velocity onto the nearest heading whose corridor is free.
 struct AvoidanceGains {
   bool enabled = false;
   std::string law = "firas";  ///< the avoidance law by its registered name (avoidance_law.h)
-  double gain = 0.02;        ///< eta [N m^2], > 0
-  double influence = 0.8;    ///< rho_0: no force from points farther than this [m], > 0
-  double max_force = 0.0;    ///< cap on |u_rep| [N]; 0 for none
+  double gain = 0.02;        ///< firas, vortex: eta [N m^2], > 0
+  double influence = 0.8;    ///< firas, vortex: rho_0, no force from points farther than this [m], > 0
+  double max_force = 0.0;    ///< firas, vortex: cap on |u_rep| [N]; 0 for none
+  double tangential = 1.0;   ///< vortex: tangential over radial magnitude, >= 0
+  double clearance = 0.15;   ///< gap: margin kept around the team's footprint [m], > 0
+  double lookahead = 3.0;    ///< gap: free length a heading needs ahead [m], > 0
+  double max_turn_deg = 80.0;  ///< gap: the farthest heading from the task's [deg], in (0, 90)
+  double return_gain = 0.05;   ///< vortex, gap: back to the goal line when clear [1/s], >= 0
   Windup windup = Windup::None;
 };
 
@@ -70,6 +77,16 @@ struct TransportTask {
   /// (v_des -> 0) at the end of the last. Empty: the straight-heading task.
   std::vector<GoalLine> route;
   CornerIntegral corner = CornerIntegral::Carry;
+};
+
+/// What a robot knows of the payload it holds, fixed at the start: its grasp point and
+/// the payload's footprint, never the payload's state (position, angle, velocity) after.
+/// Avoidance laws that reason about the team's footprint (gap) use it.
+struct Grasp {
+  bool known = false;
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();        ///< own position minus the payload's centre at the start, world frame [m]
+  Eigen::Vector2d half_extents = Eigen::Vector2d::Zero();  ///< the footprint's half size, payload frame [m]
+  double angle = 0.0;                                      ///< the payload's angle at the start [rad]
 };
 
 struct AgentConfig {

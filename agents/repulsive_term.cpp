@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
+
+#include "agents/checks.h"
 
 namespace carry::agents {
 
@@ -24,19 +25,24 @@ Eigen::Vector2d repulsive_force(const std::vector<RangeReading>& readings, const
   return f;
 }
 
-FirasLaw::FirasLaw(const AvoidanceGains& g) : gains_(g) {
-  const auto bad = [](const char* what, double v) {
-    return std::invalid_argument(std::string("avoidance law firas: ") + what + ", got " + std::to_string(v));
-  };
-  if (!(std::isfinite(g.gain) && g.gain > 0.0)) throw bad("gain must be finite and > 0", g.gain);
-  if (!(std::isfinite(g.influence) && g.influence > 0.0)) throw bad("influence must be finite and > 0", g.influence);
-  if (!(std::isfinite(g.max_force) && g.max_force >= 0.0)) throw bad("max_force must be >= 0", g.max_force);
+void check_firas_gains(const AvoidanceGains& g) {
+  const std::string who = "avoidance law " + g.law;
+  detail::require(std::isfinite(g.gain) && g.gain > 0.0, who.c_str(), "gain must be finite and > 0", g.gain);
+  detail::require(std::isfinite(g.influence) && g.influence > 0.0, who.c_str(), "influence must be finite and > 0",
+                  g.influence);
+  detail::require(std::isfinite(g.max_force) && g.max_force >= 0.0, who.c_str(), "max_force must be >= 0",
+                  g.max_force);
 }
 
-Eigen::Vector2d FirasLaw::force(const std::vector<RangeReading>& readings) { return repulsive_force(readings, gains_); }
+FirasLaw::FirasLaw(const AvoidanceGains& g) : gains_(g) { check_firas_gains(g); }
 
-bool FirasLaw::near(const std::vector<RangeReading>& readings) const {
-  return obstacle_within_influence(readings, gains_);
+AvoidanceCommand FirasLaw::act(const AvoidanceInput& in) {
+  AvoidanceCommand c;
+  c.target_velocity = in.target_velocity;
+  c.force = repulsive_force(*in.readings, gains_);
+  c.near = obstacle_within_influence(*in.readings, gains_);
+  c.mode = c.near ? 1 : 0;
+  return c;
 }
 
 bool obstacle_within_influence(const std::vector<RangeReading>& readings, const AvoidanceGains& g) {

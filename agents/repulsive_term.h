@@ -22,8 +22,9 @@ class FirasLaw : public AvoidanceLaw {
   /// Throws std::invalid_argument for a gain or influence that is not finite and > 0.
   explicit FirasLaw(const AvoidanceGains& gains);
   std::unique_ptr<AvoidanceLaw> clone() const override { return std::make_unique<FirasLaw>(*this); }
-  Eigen::Vector2d force(const std::vector<RangeReading>& readings) override;
-  bool near(const std::vector<RangeReading>& readings) const override;
+  /// The task's target velocity, the FIRAS force, near = a point within rho_0.
+  AvoidanceCommand act(const AvoidanceInput& in) override;
+  const char* mode_name(int mode) const override { return mode == 0 ? "free" : "repel"; }
 
  private:
   AvoidanceGains gains_;
@@ -34,5 +35,9 @@ Eigen::Vector2d repulsive_force(const std::vector<RangeReading>& readings, const
 
 /// Whether any reading lies within the influence distance.
 bool obstacle_within_influence(const std::vector<RangeReading>& readings, const AvoidanceGains& g);
+
+/// Throws std::invalid_argument "avoidance law <law>: ..." unless gain and influence are
+/// finite and > 0 and max_force is finite and >= 0 (the FIRAS part of firas and vortex).
+void check_firas_gains(const AvoidanceGains& g);
 
 }  // namespace carry::agents

@@ -24,8 +24,9 @@ void check_task(const TransportTask& task) {
 
 }  // namespace
 
-TransportAgent::TransportAgent(const AgentConfig& config)
+TransportAgent::TransportAgent(const AgentConfig& config, const Grasp& grasp)
     : config_(config),
+      grasp_(grasp),
       law_(make_control_law(config.gains)),
       target_velocity_(config.task.v_des *
                        (config.task.route.empty() ? config.task.heading : config.task.route.front().heading)) {
@@ -35,6 +36,7 @@ TransportAgent::TransportAgent(const AgentConfig& config)
 
 TransportAgent::TransportAgent(const TransportAgent& o)
     : config_(o.config_),
+      grasp_(o.grasp_),
       law_(o.law_->clone()),
       avoidance_(o.avoidance_ ? o.avoidance_->clone() : nullptr),
       target_velocity_(o.target_velocity_),
@@ -43,6 +45,9 @@ TransportAgent::TransportAgent(const TransportAgent& o)
       odometry_(o.odometry_),
       v_prev_(o.v_prev_),
       repulsion_(o.repulsion_),
+      tracked_velocity_(o.tracked_velocity_),
+      mode_(o.mode_),
+      steer_(o.steer_),
       frozen_(o.frozen_),
       started_(o.started_) {}
 
@@ -72,6 +77,33 @@ void TransportAgent::set_config(const AgentConfig& config) {
   target_velocity_ = config_.task.v_des * d;
 }
 
+double TransportAgent::line_offset() const {
+  const auto& route = config_.task.route;
+  if (route.empty()) return config_.task.heading.x() * odometry_.y() - config_.task.heading.y() * odometry_.x();
+  if (segment_ >= route.size()) return 0.0;
+  const Eigen::Vector2d& d = route[segment_].heading;
+  const Eigen::Vector2d r = odometry_ - segment_start_;
+  return d.x() * r.y() - d.y() * r.x();
+}
+
+void TransportAgent::turn_with_steering(const Eigen::Vector2d& tracked) {
+  // A steering law turns the tracked heading away from the task's: the friction it
+  // meets turns with the motion (eq. 1), so the Coulomb estimate and the integral turn
+  // by the change of that angle, as at a goal line's corner with corner: rotate.
+  if (tracked.isZero() || target_velocity_.isZero()) return;
+  const Eigen::Vector2d& a = target_velocity_;
+  const double steer = std::atan2(a.x() * tracked.y() - a.y() * tracked.x(), a.dot(tracked));
+  const double change = steer - steer_;
+  steer_ = steer;
+  if (change == 0.0) return;
+  const double c = std::cos(change), s = std::sin(change);
+  Eigen::Matrix2d turn;
+  turn << c, -s, s, c;
+  law_->corner(CornerIntegral::Rotate, turn, tracked);
+}
+
+const char* TransportAgent::avoidance_mode_name() const { return avoidance_ ? avoidance_->mode_name(mode_) : "off"; }
+
 void TransportAgent::follow_route() {
   const auto& route = config_.task.route;
   const std::size_t before = segment_;
@@ -100,23 +132,33 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
           "last force must be finite, x", m.last_force.x());
   if (started_) {
     require(std::isfinite(m.dt) && m.dt > 0.0, "dt must be finite and > 0", m.dt);
-    if (!config_.task.route.empty()) {  // odometry serves only to follow goal lines
-      odometry_ += 0.5 * m.dt * (v_prev_ + v);
-      follow_route();
-    }
+    odometry_ += 0.5 * m.dt * (v_prev_ + v);
+    if (!config_.task.route.empty()) follow_route();
   }
   started_ = true;
   v_prev_ = v;
 
-  Eigen::Vector2d u = law_->act(m, target_velocity_, frozen_);
-  // The avoidance term, from this robot's own range readings only.
-  repulsion_.setZero();
-  frozen_ = false;
+  // The avoidance law, from this robot's own readings, velocity and odometry only.
+  AvoidanceCommand cmd;
+  cmd.target_velocity = target_velocity_;
   if (avoidance_) {
-    repulsion_ = avoidance_->force(m.ranges);
-    frozen_ = config_.avoidance.windup == Windup::Freeze && avoidance_->near(m.ranges);
-    u += repulsion_;
+    AvoidanceInput in;
+    in.readings = &m.ranges;
+    in.velocity = v;
+    in.target_velocity = target_velocity_;
+    in.line_offset = line_offset();
+    in.t = m.t;
+    in.grasp = &grasp_;
+    cmd = avoidance_->act(in);
   }
+  turn_with_steering(cmd.target_velocity);
+  // The integrators are held over the interval that started with an obstacle near.
+  Eigen::Vector2d u = law_->act(m, cmd.target_velocity, frozen_);
+  repulsion_ = cmd.force;
+  tracked_velocity_ = cmd.target_velocity;
+  mode_ = cmd.mode;
+  frozen_ = avoidance_ && config_.avoidance.windup == Windup::Freeze && cmd.near;
+  u += repulsion_;
   return u;
 }
 

@@ -4,7 +4,10 @@
 // eq. (3) with eqs. (17)-(22) by default, composite_law.h) and, when avoidance is on,
 // a local avoidance law fed by its own range readings (avoidance_law.h):
 //
-//   u_i = law(own Measurement, v_des d of the current goal line) + avoidance(own ranges)
+//   u_i = law(own Measurement, tracked velocity) + avoidance force(own ranges)
+//
+// where the tracked velocity is v_des d of the current goal line, or what a steering
+// avoidance law (gap_law.h) makes of it.
 //
 // Goal lines (TransportTask::route): the robot integrates its own velocity
 // (odometry) and turns onto line k+1 once its progress along line k reaches the
@@ -29,7 +32,7 @@ namespace carry::agents {
 class TransportAgent {
  public:
   /// Throws std::invalid_argument naming the offending value.
-  explicit TransportAgent(const AgentConfig& config);
+  explicit TransportAgent(const AgentConfig& config, const Grasp& grasp = {});
   TransportAgent(const TransportAgent& other);
   TransportAgent& operator=(const TransportAgent& other);
   TransportAgent(TransportAgent&&) noexcept = default;
@@ -46,14 +49,21 @@ class TransportAgent {
 
   /// The goal line being followed (route.size() once past the last).
   std::size_t segment() const { return segment_; }
-  /// Own odometry: the integral of own velocity since the start [m] (kept with goal lines only).
+  /// Own odometry: the integral of own velocity since the start [m].
   const Eigen::Vector2d& odometry() const { return odometry_; }
+  /// Own signed distance to the left of the current goal line, from odometry [m].
+  double line_offset() const;
 
   const ControlLaw& law() const { return *law_; }
   /// The law's Theta_i^ = [m_i^ kg, a_ifx^ N, a_ify^ N, a_iv^ N s/m] (zeros for laws without).
   Eigen::Vector4d estimates() const { return law_->estimates(); }
   /// The avoidance force included in the last force [N].
   const Eigen::Vector2d& repulsion() const { return repulsion_; }
+  /// The velocity the control law tracked at the last tick: v_des d, or the avoidance law's [m/s].
+  const Eigen::Vector2d& tracked_velocity() const { return tracked_velocity_; }
+  /// The avoidance law's mode at the last tick (0 = nothing that matters sensed) and its name ("off" without).
+  int avoidance_mode() const { return mode_; }
+  const char* avoidance_mode_name() const;
   /// Whether the law's integrators are held (Windup::Freeze with an obstacle near).
   bool frozen() const { return frozen_; }
   /// dTheta_i^/dt at the last tick.
@@ -63,12 +73,15 @@ class TransportAgent {
   /// e_i of eq. (20) at the last tick [W]; 0 for laws that do not adapt.
   double prediction_error() const { return law_->prediction_error(); }
   const AgentConfig& config() const { return config_; }
+  const Grasp& grasp() const { return grasp_; }
 
  private:
   void follow_route();  // switch goal lines from own odometry
   void set_avoidance();
+  void turn_with_steering(const Eigen::Vector2d& tracked);
 
   AgentConfig config_;
+  Grasp grasp_;  // kept by set_config: it is the robot's, not the team's
   std::unique_ptr<ControlLaw> law_;
   std::unique_ptr<AvoidanceLaw> avoidance_;  // null when avoidance is off
   Eigen::Vector2d target_velocity_;  // v_des d of the current goal line
@@ -77,6 +90,9 @@ class TransportAgent {
   Eigen::Vector2d odometry_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d v_prev_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d repulsion_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d tracked_velocity_ = Eigen::Vector2d::Zero();
+  int mode_ = 0;
+  double steer_ = 0.0;  // the tracked heading's angle from the task's, last tick [rad]
   bool frozen_ = false;  // decided at a tick, applies to the integration over the next interval
   bool started_ = false;
 };

@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -33,6 +34,21 @@ std::string controller_title(const std::string& kind) {
   if (kind == "peb") return "prediction-error adaptation only";
   if (kind == "pi") return "PI, no adaptation";
   return kind;
+}
+
+// "free 4, left 2": how many robots are in each avoidance mode, in order of first robot.
+std::string mode_counts(const std::vector<RobotView>& robots) {
+  std::vector<std::pair<std::string, int>> counts;
+  for (const auto& r : robots) {
+    auto it = std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == r.avoidance_mode; });
+    if (it == counts.end())
+      counts.emplace_back(r.avoidance_mode, 1);
+    else
+      ++it->second;
+  }
+  std::string out;
+  for (const auto& [mode, n] : counts) out += (out.empty() ? "" : ", ") + mode + " " + std::to_string(n);
+  return out;
 }
 
 }  // namespace
@@ -202,6 +218,7 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
                       cv::LINE_AA, 0, std::min(0.4, 8.0 / f.norm()));
     cv::circle(view, c, r, col, cv::FILLED, cv::LINE_AA);
     cv::circle(view, c, r, cv::Scalar(30, 30, 30), 1, cv::LINE_AA);
+    draw_avoidance_mode(view, rb, c, r, sc);
   }
 
   // Velocity of the centre of mass.
@@ -213,9 +230,23 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
   cv::circle(view, c, 3, palette::kVelocity, cv::FILLED, cv::LINE_AA);
 }
 
+void Renderer::draw_avoidance_mode(cv::Mat& view, const RobotView& rb, const cv::Point& c, int r,
+                                   const SceneView& sc) const {
+  if (rb.avoidance_mode.empty() || rb.avoidance_mode == "free") return;
+  // A ring and the mode's name; a steering law's heading as a thin arrow.
+  const cv::Scalar col = rb.avoidance_mode == "blocked" ? palette::kBlocked : palette::kAvoiding;
+  cv::circle(view, c, r + 4, col, 2, cv::LINE_AA);
+  cv::putText(view, rb.avoidance_mode, c + cv::Point(r + 5, -r - 5), kFont, 0.4, col, 1, cv::LINE_AA);
+  const Eigen::Vector2d task = sc.v_des * sc.line_direction;
+  if (rb.tracked_velocity.isZero() || (rb.tracked_velocity - task).norm() < 1e-3 * sc.v_des) return;
+  const Eigen::Vector2d a = rb.tracked_velocity * (kVelocityArrowPx / std::max(1e-9, sc.v_des));
+  cv::arrowedLine(view, c, c + cv::Point(int(std::lround(a.x())), int(std::lround(-a.y()))), col, 1, cv::LINE_AA,
+                  0, 0.25);
+}
+
 void Renderer::draw_hud(cv::Mat& img, const SceneView& sc) const {
   const double speed = sc.com_velocity.norm();
-  const std::vector<std::string> lines = {
+  std::vector<std::string> lines = {
       format("t = %.1f s", sc.t),
       controller_title(sc.controller) + ", N = " + std::to_string(sc.robots.size()),
       format("speed %.4f m/s", speed) + format(" (v_des %.3f)", sc.v_des) +
@@ -227,6 +258,7 @@ void Renderer::draw_hud(cv::Mat& img, const SceneView& sc) const {
           : format("drift sigma_y %+.1f mm", 1000.0 * sc.sigma.y()),
       format("rotation theta %+.2f deg", sc.rotation * 180.0 / kPi),
   };
+  if (!sc.avoidance.empty()) lines.push_back("avoidance " + sc.avoidance + ": " + mode_counts(sc.robots));
   const double fs = 0.5;
   int base = 0;
   int w = 0;

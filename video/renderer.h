@@ -47,6 +47,8 @@ class Renderer {
   void draw_floor(cv::Mat& img) const;
   void draw_world(cv::Mat& img, const SceneView& scene) const;
   void draw_hud(cv::Mat& img, const SceneView& scene) const;
+  void draw_avoidance_mode(cv::Mat& view, const RobotView& robot, const cv::Point& at, int radius,
+                           const SceneView& scene) const;
   void draw_charts(cv::Mat& img, const cv::Rect& area) const;
 
   RenderOptions options_;

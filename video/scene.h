@@ -26,6 +26,9 @@ struct RobotView {
   Eigen::Vector2d coulomb_error = Eigen::Vector2d::Zero();  ///< a_if^ - a_if, equal shares [N]
   std::vector<RayHitView> ray_hits;  ///< its rays that see an obstacle
   double sensor_range = 0.0;         ///< [m]; 0 without a sensor
+  /// The avoidance law's mode ("free", "left", "blocked", ...); empty without avoidance.
+  std::string avoidance_mode;
+  Eigen::Vector2d tracked_velocity = Eigen::Vector2d::Zero();  ///< what its control law tracks [m/s]
 };
 
 struct SceneView {
@@ -49,6 +52,7 @@ struct SceneView {
   Eigen::Vector2d line_direction = Eigen::Vector2d::UnitX();
   double v_des = 0.1;
   std::string controller;  ///< e.g. "composite"
+  std::string avoidance;   ///< the avoidance law, e.g. "gap"; empty when off
 
   // Eq. (6) in the task frame (with a route: in the frame of the active goal line,
   // Simulation::path_tracking), and the rotation theta - theta(0).

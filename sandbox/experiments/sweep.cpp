@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -149,8 +150,16 @@ Group seeds(Section& top) {
         top.fail_at(v, "seeds", "expected whole numbers >= 0");
       }
     }
+  } else if (n.IsMap()) {  // {from: F, count: N}: seeds F .. F+N-1, e.g. held out from tuning
+    Section r = top.section("seeds");
+    const std::uint64_t from = r.unsigned_integer("from", 1);
+    const int count = r.integer("count", 1, 1, kMaxPoints);
+    r.finish();
+    if (from > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(count))
+      top.fail("seeds", "from + count overflows a 64-bit seed");
+    for (int s = 0; s < count; ++s) g.rows.push_back({std::to_string(from + static_cast<std::uint64_t>(s))});
   } else {
-    top.fail("seeds", "expected a count or a non-empty list of seeds");
+    top.fail("seeds", "expected a count, a non-empty list of seeds or {from: F, count: N}");
   }
   return g;
 }

@@ -147,6 +147,11 @@ void read_avoidance(Section sec, agents::AvoidanceGains& a) {
   a.gain = sec.number("gain", a.gain, Range::positive());
   a.influence = sec.number("influence", a.influence, Range::positive());
   a.max_force = sec.number("max_force", a.max_force, Range::non_negative());
+  a.tangential = sec.number("tangential", a.tangential, Range::non_negative());
+  a.clearance = sec.number("clearance", a.clearance, Range::positive());
+  a.lookahead = sec.number("lookahead", a.lookahead, Range::positive());
+  a.max_turn_deg = sec.number("max_turn_deg", a.max_turn_deg, {0.0, 90.0, true, true});
+  a.return_gain = sec.number("return_gain", a.return_gain, Range::non_negative());
   a.law = sec.choice("law", a.law, agents::avoidance_law_names());  // the registered laws
   a.windup = value_of(sec.choice("windup", name_of(a.windup, windup_names()), names(windup_names())), windup_names());
   sec.finish();

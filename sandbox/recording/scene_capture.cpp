@@ -55,6 +55,10 @@ video::SceneView SceneCapture::operator()(const Simulation& sim) const {
     if (sc.sensing.enabled) v.robots[i].sensor_range = sc.sensing.sensor.range;
     for (const auto& r : sim.rays(i))
       if (r.hit) v.robots[i].ray_hits.push_back({v.robots[i].position + r.distance * r.direction});
+    if (sc.avoidance.enabled) {
+      v.robots[i].avoidance_mode = sim.agents()[i].avoidance_mode_name();
+      v.robots[i].tracked_velocity = sim.agents()[i].tracked_velocity();
+    }
   }
   v.obstacles = obstacles_;
   v.route = sc.task.route;
@@ -66,6 +70,7 @@ video::SceneView SceneCapture::operator()(const Simulation& sim) const {
   v.line_direction = sim.heading();
   v.v_des = sc.task.v_des;
   v.controller = sc.controller.gains.law;
+  if (sc.avoidance.enabled) v.avoidance = sc.avoidance.law;
   const TrackingErrors e = sim.path_tracking();  // eq. (6), per goal line with a plan
   v.sigma = e.sigma;
   v.s = e.s;

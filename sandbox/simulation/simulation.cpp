@@ -8,7 +8,14 @@ namespace carry::sandbox {
 Simulation::Simulation(const Scenario& scenario) : scenario_(scenario), world_(world_def(scenario)) {
   const agents::AgentConfig config = agent_config(scenario);
   agents_.reserve(world_.robot_count());
-  for (int i = 0; i < world_.robot_count(); ++i) agents_.emplace_back(config);
+  for (int i = 0; i < world_.robot_count(); ++i) {
+    agents::Grasp grasp;  // what robot i knows of its hold, fixed now: no payload state
+    grasp.known = true;
+    grasp.offset = world_.robot_position(i) - world_.payload_position();
+    grasp.half_extents = 0.5 * scenario.payload.size + Eigen::Vector2d::Constant(scenario.robots.radius);
+    grasp.angle = world_.payload_angle();
+    agents_.emplace_back(config, grasp);
+  }
   rays_.resize(world_.robot_count());
   measurements_.resize(world_.robot_count());
   set_sensing(scenario.sensing);

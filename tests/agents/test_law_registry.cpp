@@ -49,9 +49,13 @@ AgentConfig config_with(const std::string& law, const std::string& avoidance) {
 TEST_CASE("agents: every registered law depends on its own measurements alone", "[agents][registry]") {
   const std::vector<std::string> laws = control_law_names(), avoidance = avoidance_law_names();
   REQUIRE(laws.size() >= 4);
-  REQUIRE(!avoidance.empty());
+  REQUIRE(avoidance.size() >= 3);  // firas, gap, vortex
   for (const auto& law : laws)
-    for (const std::string& av : {std::string(), avoidance.front()}) {
+    for (const std::string& av : [&] {
+           std::vector<std::string> all = {std::string()};  // none, then every registered avoidance law
+           all.insert(all.end(), avoidance.begin(), avoidance.end());
+           return all;
+         }()) {
       INFO("law " << law << ", avoidance '" << av << "'");
       const AgentConfig c = config_with(law, av);
       const auto mine = readings(1, 200), other = readings(2, 200);

@@ -1,0 +1,153 @@
+#include "agents/gap_law.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "agents/checks.h"
+
+namespace carry::agents {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kStep = 5.0 * kPi / 180.0;    // candidate spacing
+constexpr double kStopFraction = 0.25;         // blocked: speed falls to zero at this fraction of lookahead
+constexpr double kNone = 1e9;                  // no free heading on a side
+constexpr double kTie = 30.0 * kPi / 180.0;    // turns closer than this: the fixed rule decides
+constexpr double kYield = 0.1;                 // sideways speed, over v_des, that shows the team's way
+constexpr double kLateralTau = 1.0;            // [s] low-pass of the own sideways velocity
+constexpr double kBand = 0.2;                   // [m] on the goal line for the side rule
+constexpr double kRelease = 2.0;               // [s] free this long: the side is forgotten
+constexpr double kTurnRate = 20.0 * kPi / 180.0;  // [rad/s] the tracked heading's turn rate
+
+Eigen::Vector2d rotated(const Eigen::Vector2d& d, double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  return {c * d.x() - s * d.y(), s * d.x() + c * d.y()};
+}
+
+}  // namespace
+
+GapLaw::GapLaw(const AvoidanceGains& g) : gains_(g) {
+  const char* who = "avoidance law gap";
+  detail::require(std::isfinite(g.clearance) && g.clearance > 0.0, who, "clearance must be finite and > 0", g.clearance);
+  detail::require(std::isfinite(g.lookahead) && g.lookahead > 0.0, who, "lookahead must be finite and > 0", g.lookahead);
+  detail::require(g.max_turn_deg > 0.0 && g.max_turn_deg < 90.0, who, "max_turn_deg must be in (0, 90)",
+                  g.max_turn_deg);
+  detail::require(std::isfinite(g.return_gain) && g.return_gain >= 0.0, who, "return_gain must be finite and >= 0",
+                  g.return_gain);
+  candidates_ = std::max(1, static_cast<int>(std::floor(g.max_turn_deg * kPi / 180.0 / kStep + 1e-9)));
+  step_ = g.max_turn_deg * kPi / 180.0 / candidates_;
+}
+
+const char* GapLaw::mode_name(int mode) const {
+  switch (mode) {
+    case Free: return "free";
+    case Left: return "left";
+    case Right: return "right";
+    default: return "blocked";
+  }
+}
+
+double GapLaw::free_length(const std::vector<RangeReading>& readings, const Eigen::Vector2d& heading,
+                           const Grasp& grasp, double clearance) {
+  // In the footprint's frame at the start; a robot that does not know its grasp is its own footprint.
+  const Eigen::Vector2d offset = grasp.known ? grasp.offset : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d extent =
+      (grasp.known ? grasp.half_extents : Eigen::Vector2d::Zero()) + Eigen::Vector2d::Constant(clearance);
+  const Eigen::Vector2d h = rotated(heading, -grasp.angle);
+  double free = std::numeric_limits<double>::infinity();
+  for (const auto& r : readings) {
+    if (!r.hit) continue;
+    // The sensed point relative to the footprint's centre; it meets the footprint moving
+    // along h where the ray from it along -h enters the box (slab method).
+    const Eigen::Vector2d q = rotated(offset + r.distance * r.direction, -grasp.angle);
+    double enter = -std::numeric_limits<double>::infinity(), leave = std::numeric_limits<double>::infinity();
+    bool misses = false;
+    for (int k = 0; k < 2; ++k) {
+      const double dir = -h(k);
+      if (std::abs(dir) < 1e-12) {
+        if (std::abs(q(k)) > extent(k)) misses = true;
+        continue;
+      }
+      const double a = (-extent(k) - q(k)) / dir, b = (extent(k) - q(k)) / dir;
+      enter = std::max(enter, std::min(a, b));
+      leave = std::min(leave, std::max(a, b));
+    }
+    if (misses || enter > leave || leave < 0.0) continue;
+    if (enter >= 0.0) {
+      free = std::min(free, enter);
+      continue;
+    }
+    // Already within the clearance: blocked only by a heading towards the nearest side.
+    const int k = extent.x() - std::abs(q.x()) < extent.y() - std::abs(q.y()) ? 0 : 1;
+    if (h(k) * (q(k) > 0.0 ? 1.0 : -1.0) > 1e-9) free = 0.0;
+  }
+  return free;
+}
+
+AvoidanceCommand GapLaw::act(const AvoidanceInput& in) {
+  AvoidanceCommand c;
+  c.target_velocity = in.target_velocity;
+  const double v = in.target_velocity.norm();
+  if (!(v > 0.0)) return c;  // past the last goal line: nothing to steer
+  const Eigen::Vector2d d = in.target_velocity / v, n(-d.y(), d.x());
+  const double h = started_ ? std::max(0.0, in.t - t_prev_) : 0.0;
+  started_ = true;
+  t_prev_ = in.t;
+  // The team's sideways motion as this robot feels it: its own velocity, low-passed.
+  lateral_ += (h > 0.0 ? std::min(1.0, h / kLateralTau) : 1.0) * (in.velocity.dot(n) - lateral_);
+
+  const double max_turn = candidates_ * step_;
+  // The way home: back to the goal line at return_gain, the same for every robot.
+  const double home = std::clamp(std::atan2(-gains_.return_gain * in.line_offset, v), -max_turn, max_turn);
+  const auto free_at = [&](double a) { return free_length(*in.readings, rotated(d, a), *in.grasp, gains_.clearance); };
+
+  double want = home, speed = v;
+  if (free_at(home) >= gains_.lookahead) {
+    c.mode = Free;
+    free_for_ += h;
+    if (free_for_ > kRelease) side_ = 0;
+  } else {
+    free_for_ = 0.0;
+    // The nearest free heading on each side of home, and the freest one of each side.
+    double nearest[2] = {kNone, kNone}, freest[2] = {home, home}, most[2] = {-1.0, -1.0};
+    for (int j = -candidates_; j <= candidates_; ++j) {
+      const double a = j * step_;
+      if (a == home) continue;
+      const int k = a > home ? 1 : 0;  // 1: left of home, 0: right
+      const double f = free_at(a);
+      if (f > most[k]) most[k] = f, freest[k] = a;
+      if (f >= gains_.lookahead && std::abs(a - home) < std::abs(nearest[k] - home)) nearest[k] = a;
+    }
+    const bool open[2] = {nearest[0] != kNone, nearest[1] != kNone};
+    // Which way the team already goes: followed by a robot that has not chosen, and by
+    // one that chose the other way if it sees that way open (the team agrees through
+    // the payload's motion, not by messages).
+    const int team = lateral_ > kYield * v ? 1 : lateral_ < -kYield * v ? -1 : 0;
+    if (team != 0 && team != side_ && open[team > 0]) side_ = team;
+    if (side_ == 0) {
+      const double turn_left = open[1] ? nearest[1] - home : kNone, turn_right = open[0] ? home - nearest[0] : kNone;
+      // A clearly shorter way round; else towards the goal line, or to the right on it.
+      side_ = turn_left + kTie < turn_right    ? 1
+              : turn_right + kTie < turn_left  ? -1
+              : in.line_offset < -kBand        ? 1
+                                               : -1;
+    }
+    const int k = side_ > 0 ? 1 : 0;
+    if (open[k]) {
+      want = nearest[k];
+      c.mode = side_ > 0 ? Left : Right;
+    } else {  // nothing free on our side: its freest heading, slowing to a stop before the obstacle
+      want = freest[k];
+      speed = v * std::clamp((most[k] / gains_.lookahead - kStopFraction) / (1.0 - kStopFraction), 0.0, 1.0);
+      c.mode = Blocked;
+    }
+  }
+  // Turn at a bounded rate: a heading that jumps would jolt the team into rotating.
+  chosen_ += std::clamp(want - chosen_, -kTurnRate * h, kTurnRate * h);
+  c.target_velocity = speed * rotated(d, chosen_);
+  return c;
+}
+
+}  // namespace carry::agents

@@ -1,0 +1,52 @@
+#pragma once
+// The avoidance law "gap": a robot steers the velocity its control law tracks, not
+// its force. Among candidate headings within max_turn of the task's direction d it
+// picks the one nearest its way home (back to the goal line, from its own odometry)
+// along which the team's footprint, grown by `clearance`, can move `lookahead` metres
+// without meeting a point the robot senses; when none can, the freest one at a speed
+// that falls to zero at the obstacle. The footprint is placed from the robot's grasp
+// (where it holds the payload and the payload's size, known at the start; Grasp), so
+// it assumes the payload keeps its starting angle: nothing of the payload is sensed.
+// The agent turns the control law's Coulomb estimate and integral with the heading
+// (transport_agent.h), as at a goal line's corner with corner: rotate.
+//
+// Why the team agrees without communication: every robot places the sensed points in
+// the same frame (the footprint's), so robots that see the same points rank headings
+// alike; the way home is the same for all (equal odometry under translation); ties go
+// to one fixed side; and a chosen heading is kept (hysteresis) until another is
+// clearly better. Robots that see nothing that matters track the way home.
+
+#include "agents/avoidance_law.h"
+
+namespace carry::agents {
+
+class GapLaw : public AvoidanceLaw {
+ public:
+  enum Mode { Free = 0, Left = 1, Right = 2, Blocked = 3 };
+
+  /// Throws std::invalid_argument for clearance, lookahead, max_turn_deg or return_gain out of range.
+  explicit GapLaw(const AvoidanceGains& gains);
+  std::unique_ptr<AvoidanceLaw> clone() const override { return std::make_unique<GapLaw>(*this); }
+  AvoidanceCommand act(const AvoidanceInput& in) override;
+  const char* mode_name(int mode) const override;
+
+  /// How far the footprint (the payload's at its start pose, grown by `clearance`, or the
+  /// robot's own square of half-size `clearance` when the grasp is unknown) can move along
+  /// unit `heading` before a hit reading enters it [m]; +infinity when none does, 0 when a
+  /// point within the clearance lies on the side the heading moves towards.
+  static double free_length(const std::vector<RangeReading>& readings, const Eigen::Vector2d& heading,
+                            const Grasp& grasp, double clearance);
+
+ private:
+  AvoidanceGains gains_;
+  double step_;          // between candidate headings [rad]
+  int candidates_;       // on each side of d
+  double chosen_ = 0.0;   // the heading tracked, relative to d [rad]
+  int side_ = 0;          // +1 passing obstacles to the left, -1 to the right, 0 not chosen
+  double lateral_ = 0.0;  // own sideways velocity, low-passed [m/s]
+  double free_for_ = 0.0; // time the way home has been free [s]
+  double t_prev_ = 0.0;
+  bool started_ = false;
+};
+
+}  // namespace carry::agents
