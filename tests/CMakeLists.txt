@@ -88,3 +88,9 @@ add_test(NAME "experiments: a sweep as a real Slurm job array gives the local ru
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiments/slurm_sweep.sh $<TARGET_FILE:carry> ${PROJECT_SOURCE_DIR})
 set_tests_properties("experiments: a sweep as a real Slurm job array gives the local run's results"
                      PROPERTIES LABELS integration TIMEOUT 600 SKIP_REGULAR_EXPRESSION "^SKIP:")
+
+# Integration: failed writes on a real full disk (a tmpfs the test mounts, as root).
+add_test(NAME "sandbox: outputs on a full disk are named and exit 1 with whole rows and no temporary files"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/full_disk.sh $<TARGET_FILE:carry> ${PROJECT_SOURCE_DIR})
+set_tests_properties("sandbox: outputs on a full disk are named and exit 1 with whole rows and no temporary files"
+                     PROPERTIES LABELS integration TIMEOUT 120 SKIP_REGULAR_EXPRESSION "^SKIP:")

@@ -38,8 +38,25 @@ void Mp4Writer::write(const cv::Mat& frame) {
   ++frames_;
 }
 
+Mp4Writer::~Mp4Writer() {
+  if (writer_.isOpened()) writer_.release();  // no check: a destructor must not throw
+}
+
 void Mp4Writer::close() {
-  if (writer_.isOpened()) writer_.release();
+  if (!writer_.isOpened()) return;
+  writer_.release();
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path_, ec);
+  if (ec || bytes == 0) throw VideoError(path_ + ": the video was not written (" + (ec ? ec.message() : "empty file") + ")");
+  if (frames_ == 0) return;  // nothing to decode
+  cv::VideoCapture check(path_, cv::CAP_FFMPEG);
+  const double frames = check.isOpened() ? check.get(cv::CAP_PROP_FRAME_COUNT) : -1.0;
+  if (!(frames >= frames_))
+    throw VideoError(path_ + ": the video does not decode" +
+                     (frames >= 0 ? " whole (" + std::to_string(static_cast<long long>(frames)) + " of " +
+                                        std::to_string(frames_) + " frames)"
+                                  : std::string()) +
+                     "; is the disk full?");
 }
 
 }  // namespace carry::video

@@ -15,9 +15,14 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   std::FILE* f = std::fopen(tmp.c_str(), "w");
   if (!f) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
-  const bool ok = std::fputs(text.c_str(), f) >= 0;
-  if (std::fclose(f) != 0 || !ok || std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  int err = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (written && !closed) err = errno;
+  if (written && closed && std::rename(tmp.c_str(), path.c_str()) == 0) return;
+  if (written && closed) err = errno;
+  std::remove(tmp.c_str());  // nothing half-written left behind
+  throw std::runtime_error(path + ": cannot write: " + std::strerror(err));
 }
 
 }  // namespace carry::sandbox

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -80,6 +81,16 @@ std::vector<obstacles::ObstacleDef> read_generator(Section sec, const std::vecto
     region.finish();
     if (!(d.region_min.array() < d.region_max.array()).all())
       sec.fail("region", "region.min must be below region.max on both axes");
+    if (d.count == 0) {  // the count a density gives, bounded as a count is
+      const Eigen::Vector2d span = d.region_max - d.region_min;
+      const double n = d.density * span.x() * span.y();
+      if (!(n <= 100000.0)) {
+        std::ostringstream msg;
+        msg << "gives " << std::setprecision(3) << n << " obstacles over the region, more than 100000";
+        sec.fail("density", msg.str());
+      }
+      if (std::lround(n) < 1) sec.fail("density", "gives no obstacle over the region (density x area < 0.5)");
+    }
     const Eigen::Vector2d size = sec.vec2("size", {d.size_min, d.size_max}, Range::positive());
     if (size.x() > size.y()) sec.fail("size", "expected [min, max] with min <= max");
     d.size_min = size.x();

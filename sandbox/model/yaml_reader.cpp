@@ -297,6 +297,8 @@ std::string apply_override(YAML::Node& root, const std::string& assignment) {
   std::stringstream ss(path);
   for (std::string k; std::getline(ss, k, '.');) {
     if (k.empty()) throw InputError("--set " + path + ": empty key in the path");
+    if (k.find_first_of("[]") != std::string::npos)
+      throw InputError("--set " + path + ": list elements are numbered with dots, e.g. course.generators.0.count=5");
     keys.push_back(k);
   }
   if (!path.empty() && path.back() == '.') throw InputError("--set " + path + ": empty key in the path");
@@ -306,6 +308,7 @@ std::string apply_override(YAML::Node& root, const std::string& assignment) {
     if (!n.IsSequence()) return -1;
     if (k.find_first_not_of("0123456789") != std::string::npos)
       throw InputError("--set " + path + ": '" + k + "' indexes a list: give a number");
+    if (k.size() > 9) throw InputError("--set " + path + ": index " + k + " is past the end of the list");
     const long i = std::stol(k);
     if (i >= static_cast<long>(n.size()))
       throw InputError("--set " + path + ": the list has " + std::to_string(n.size()) + " elements");

@@ -1,5 +1,8 @@
 #include "sandbox/recording/telemetry.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -29,41 +32,58 @@ long long TelemetryCsv::rows_every(double interval, double dt) {
 
 TelemetryCsv::TelemetryCsv(const std::string& path, int robots, long long rows_every)
     : path_(path), rows_every_(std::max(1LL, rows_every)) {
-  file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw std::runtime_error(path + ": cannot write telemetry: " + std::strerror(errno));
-  std::string header = "t,x,y,theta,vx,vy,omega,sigma_x,sigma_y,s_x,s_y";
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error(path + ": cannot write telemetry: " + std::strerror(errno));
+  pending_ = "t,x,y,theta,vx,vy,omega,sigma_x,sigma_y,s_x,s_y";
   for (int i = 1; i <= robots; ++i) {
     const std::string r = "r" + std::to_string(i) + "_";
-    for (const char* c : {"ux", "uy", "m", "afx", "afy", "av"}) header += "," + r + c;
+    for (const char* c : {"ux", "uy", "m", "afx", "afy", "av"}) pending_ += "," + r + c;
   }
-  header += '\n';
-  std::fputs(header.c_str(), file_);
-  std::fflush(file_);
+  pending_ += '\n';
+  flush();
+  rows_ = 0;  // the header is not a row
+  if (!error_.empty()) {
+    close();
+    throw std::runtime_error(error_);
+  }
 }
 
 TelemetryCsv::~TelemetryCsv() { close(); }
 
 void TelemetryCsv::close() {
-  if (!file_) return;
-  try {
-    flush();
-  } catch (const std::exception&) {
-    // Called from the destructor too, which must not throw; write() reported earlier failures.
-  }
-  std::fclose(file_);
-  file_ = nullptr;
+  if (fd_ < 0) return;
+  flush();
+  ::close(fd_);
+  fd_ = -1;
 }
 
 void TelemetryCsv::flush() {
-  if (pending_.empty()) return;
-  const bool ok = std::fwrite(pending_.data(), 1, pending_.size(), file_) == pending_.size();
+  if (pending_.empty() || fd_ < 0 || !error_.empty()) {
+    pending_.clear();
+    return;
+  }
+  std::size_t done = 0;
+  while (done < pending_.size()) {
+    const ssize_t n = ::write(fd_, pending_.data() + done, pending_.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : ENOSPC;
+      // No half row behind: cut the file back to the rows written whole.
+      [[maybe_unused]] const int cut = ::ftruncate(fd_, bytes_);  // the write's reason is the one to report
+      error_ = path_ + ": cannot write telemetry: " + std::strerror(err) + "; it keeps the first " +
+               std::to_string(rows_) + " rows";
+      pending_.clear();
+      return;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  bytes_ += static_cast<long long>(pending_.size());
+  rows_ += std::count(pending_.begin(), pending_.end(), '\n');
   pending_.clear();
-  if (!ok || std::fflush(file_) != 0)
-    throw std::runtime_error(path_ + ": cannot write telemetry: " + std::strerror(errno));
 }
 
 void TelemetryCsv::write(const Simulation& sim) {
-  if (!file_) return;  // closed
+  if (fd_ < 0 || !error_.empty()) return;  // closed, or lost
   const World& w = sim.world();
   const Eigen::Vector2d c = w.com_position(), v = w.com_velocity();  // the double pose (world.h)
   const TrackingErrors e = sim.tracking();

@@ -4,9 +4,10 @@
 //   sigma_x, sigma_y, s_x, s_y (eq. 6, task frame); then for each robot i (1-based):
 //   ri_ux, ri_uy (force), ri_m, ri_afx, ri_afy, ri_av (its estimates Theta_i^).
 // Rows are buffered and written whole (never half a row), at least every 64 KiB
-// and on close, so an interrupted or killed run leaves a valid file.
+// and on close, so an interrupted or killed run leaves a valid file. A failed write
+// (a full disk) is cut back to the last whole row and reported by error(); the run
+// goes on and says at its end what was lost.
 
-#include <cstdio>
 #include <string>
 
 #include "sandbox/simulation/step_observer.h"
@@ -16,7 +17,7 @@ namespace carry::sandbox {
 class TelemetryCsv : public StepObserver {
  public:
   /// Opens `path` and writes the header; as an observer it writes a row at the start and
-  /// every `rows_every` steps after. Throws std::runtime_error on failure.
+  /// every `rows_every` steps after. Throws std::runtime_error when the header cannot be written.
   TelemetryCsv(const std::string& path, int robots, long long rows_every = 1);
   ~TelemetryCsv() override;
   TelemetryCsv(const TelemetryCsv&) = delete;
@@ -32,6 +33,9 @@ class TelemetryCsv : public StepObserver {
   /// Closes the file: every row is complete.
   void end(const Simulation&, const RunInfo&) override { close(); }
 
+  /// Why rows were lost ("<path>: cannot write telemetry: <reason>, ..."); empty when none were.
+  const std::string& error() const { return error_; }
+
   /// The steps between rows for an interval of simulated seconds (0: every step).
   static long long rows_every(double interval, double dt);
 
@@ -39,8 +43,10 @@ class TelemetryCsv : public StepObserver {
   void flush();
   void close();
 
-  std::FILE* file_ = nullptr;
+  int fd_ = -1;
   std::string path_;
+  std::string error_;
+  long long bytes_ = 0, rows_ = 0;  // written whole so far
   long long rows_every_ = 1, since_row_ = 0;
 
   std::string row_;

@@ -67,6 +67,7 @@ struct VideoRecorder::Impl {
   std::vector<video::SceneView> kept;         // framed camera: the frames' scenes until the end
   std::function<void(int)> on_frame;
   cv::Mat frame;
+  std::string error;
   int total = 0, taken = 0, written = 0;
   double frame_dt = 1.0, half_step = 0.0;
 };
@@ -101,7 +102,13 @@ void VideoRecorder::end(const Simulation& sim, const RunInfo&) {
     }
     m.kept.clear();
   }
-  m.writer->close();
+  try {
+    m.writer->close();
+  } catch (const video::VideoError& e) {
+    m.error = e.what();
+  }
 }
+
+const std::string& VideoRecorder::error() const { return impl_->error; }
 
 }  // namespace carry::sandbox

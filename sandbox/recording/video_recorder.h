@@ -65,6 +65,8 @@ class VideoRecorder : public StepObserver {
   void on_frame(std::function<void(int)> callback);
   int frames() const;
   int total() const;
+  /// Why the video is not whole (its file named); empty when it is.
+  const std::string& error() const;
 
  private:
   struct Impl;  // the renderer and the writer: OpenCV stays out of this header

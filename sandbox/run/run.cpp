@@ -89,16 +89,31 @@ RunResult run_scenario(const Scenario& unplanned, const RunOptions& options) {
   if (options.stop && options.stop->load(std::memory_order_relaxed)) result.info.interrupted = true;
   if (video) result.video_frames = video->frames();
 
+  // Outputs that failed while the run went on (a full disk): the summary says what was lost.
+  std::vector<std::string> lost;
+  if (csv && !csv->error().empty()) lost.push_back(csv->error());
+  if (video && !video->error().empty()) lost.push_back(video->error());
+
   result.summary = summary.summary(sim, result.info);
   Json summary_json = to_json(result.summary);
   if (result.plan) summary_json["plan"] = plan_json(*result.plan);
+  if (!lost.empty()) summary_json["outputs_lost"] = lost;
   result.summary_json = summary_json.dump(2) + "\n";
   if (!scenario.outputs.summary.empty()) {
     result.summary_path = (fs::path(options.out_dir) / scenario.outputs.summary).string();
-    write_file_atomically(result.summary_path, result.summary_json);
+    try {
+      write_file_atomically(result.summary_path, result.summary_json);
+    } catch (const std::runtime_error& e) {
+      lost.push_back(e.what());
+    }
   }
-  if (figures && !result.info.diverged && !result.info.welds_failed)
+  if (lost.empty() && figures && !result.info.diverged && !result.info.welds_failed)
     result.figure_paths = video::write_figures(figures->data(), options.out_dir);
+  if (!lost.empty()) {
+    std::string what;
+    for (const auto& l : lost) what += (what.empty() ? "" : "; ") + l;
+    throw OutputError(what);
+  }
   return result;
 }
 

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,14 @@
 #include "sandbox/simulation/step_observer.h"
 
 namespace carry::sandbox {
+
+/// An output (telemetry, video, summary) could not be written whole; what() names each
+/// file and why. The run itself finished, and the summary (if it could be written) lists
+/// them under "outputs_lost".
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct RunOptions {
   std::string out_dir = ".";                ///< created if missing

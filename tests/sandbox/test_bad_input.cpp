@@ -136,7 +136,7 @@ TEST_CASE("sandbox: video counts that cannot be made exit 2 before anything runs
 TEST_CASE("sandbox: input files must be one regular YAML document, outputs distinct files", "[sandbox][cli][bad-input]") {
   const std::string dir = temp_dir("bad_files");
   std::ofstream(dir + "/multi.yaml") << "payload: {mass: 1.0}\n---\npayload: {mass: 2.0}\n";
-  for (const std::string path : {dir + "/multi.yaml", std::string("/dev/zero"), dir}) {
+  for (const std::string& path : {dir + "/multi.yaml", std::string("/dev/zero"), dir}) {
     const auto r = run_carry("validate '" + path + "'");
     INFO(path << " said: " << r.output);
     CHECK(r.signal == 0);

@@ -1,0 +1,7 @@
+# expect: course.generators[0].density 7
+name: density_tiny
+course:
+  generators:
+    - type: clutter
+      region: {min: [4.0, -4.0], max: [22.0, 4.0]}
+      density: 1e-9
