@@ -67,34 +67,50 @@ const char* shape_name(Shape s) {
 bool is_closed(Shape s) { return s == Shape::Box || s == Shape::Circle || s == Shape::Polygon; }
 
 std::string geometry_error(const ObstacleDef& o) {
-  constexpr double kMin = 1e-3;  // [m] nothing thinner than a millimetre
+  constexpr double kMin = 1e-3;        // [m] nothing thinner than a millimetre
+  constexpr double kMinVertex = 5e-3;  // [m] Box2D welds polygon vertices closer than 2.5 mm
+  const auto inside = [](const Eigen::Vector2d& p) {
+    return std::isfinite(p.x()) && std::isfinite(p.y()) && std::abs(p.x()) <= kMaxCoordinate &&
+           std::abs(p.y()) <= kMaxCoordinate;
+  };
+  const std::string outside = "coordinates must be finite and within +-1e5 m (Box2D works in float)";
+  if (is_closed(o.shape) && o.shape != Shape::Polygon && !inside(o.center)) return "a centre's " + outside;
+  for (const auto& p : o.points)
+    if (!inside(p)) return "a point's " + outside;
   switch (o.shape) {
     case Shape::Box:
       if (!(o.size.x() > kMin && o.size.y() > kMin)) return "a box needs a size above 1 mm on both sides";
+      if (!(o.size.x() <= kMaxCoordinate && o.size.y() <= kMaxCoordinate)) return "a box may be at most 1e5 m a side";
+      if (!(std::abs(o.angle) <= 1e4)) return "a box's angle must be finite and within +-1e4 rad";
       return "";
     case Shape::Circle:
       if (!(o.radius > kMin)) return "a circle needs a radius above 1 mm";
+      if (!(o.radius <= kMaxCoordinate)) return "a circle's radius may be at most 1e5 m";
       return "";
     case Shape::Polygon: {
       const std::size_t n = o.points.size();
       if (n < 3) return "a polygon needs at least 3 vertices";
       if (n > std::size_t(b2_maxPolygonVertices))
         return "a polygon may have at most " + std::to_string(b2_maxPolygonVertices) + " vertices";
-      double area = 0.0;
       int sign = 0;
       for (std::size_t i = 0; i < n; ++i) {
         const Eigen::Vector2d& a = o.points[i];
         const Eigen::Vector2d& b = o.points[(i + 1) % n];
         const Eigen::Vector2d& c = o.points[(i + 2) % n];
-        if ((b - a).norm() < kMin) return "a polygon has two vertices closer than 1 mm";
-        area += cross(a, b);
+        for (std::size_t j = i + 1; j < n; ++j)  // in float, as Box2D sees them
+          if (b2Distance(to_b2(a), to_b2(o.points[j])) < kMinVertex) return "a polygon has two vertices closer than 5 mm";
         const double turn = cross(b - a, c - b);
         if (std::abs(turn) < 1e-9) return "a polygon has three collinear vertices";
         const int s = turn > 0 ? 1 : -1;
         if (sign != 0 && s != sign) return "a polygon must be convex";
         sign = s;
       }
-      if (std::abs(area) / 2 < kMin * kMin) return "a polygon has no area";
+      // The area as Box2D's centroid computes it: float, relative to the first vertex.
+      const b2Vec2 s0 = to_b2(o.points[0]);
+      float area = 0.0f;
+      for (std::size_t i = 1; i + 1 < n; ++i)
+        area += 0.5f * b2Cross(to_b2(o.points[i]) - s0, to_b2(o.points[i + 1]) - s0);
+      if (!(std::abs(area) >= 1e-6f)) return "a polygon has no area (below 1 mm^2 in float)";
       return "";
     }
     case Shape::Wall:

@@ -43,6 +43,9 @@ bool is_closed(Shape s);
 void bounds(const ObstacleDef& o, Eigen::Vector2d& lo, Eigen::Vector2d& hi);
 
 /// Collision categories: the team collides with obstacles, range rays see only obstacles.
+/// The world's extent for obstacle coordinates [m]: Box2D works in float (ulp 8 mm there).
+constexpr double kMaxCoordinate = 1e5;
+
 constexpr uint16 kTeamCategory = 0x0002;
 constexpr uint16 kObstacleCategory = 0x0004;
 

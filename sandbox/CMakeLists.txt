@@ -77,6 +77,7 @@ carry_library(carry_experiments experiments HEADERS
 add_library(carry_app
   app/commands.cpp
   app/course_edits.cpp
+  app/output_folder.cpp
   app/viewer.cpp
 )
 add_library(carry::app ALIAS carry_app)

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "sandbox/app/output_folder.h"
 #include "sandbox/experiments/aggregate.h"
 #include "sandbox/experiments/slurm.h"
 #include "sandbox/experiments/sweep_runner.h"
@@ -142,6 +143,7 @@ int run_command(const CommandArgs& c, const RunArgs& a, StopFlag& stop) {
   Scenario s = load_scenario(c.scenario_path, c.overrides);
   RunOptions options;
   options.out_dir = out_dir_of(c);
+  refuse_another_run(options.out_dir, s.outputs.summary, c.scenario_path, c.overrides, a.force);
   options.stop = &stop.stop;
   options.figures = a.figures || a.figures_only;
   if (a.figures_only) {

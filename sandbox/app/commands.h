@@ -26,6 +26,7 @@ struct RunArgs {
   double fps = 30.0, speed = 10.0;
   bool follow = false, no_charts = false, figures = false;
   bool figures_only = false;  ///< `carry figures`: no telemetry, summary or video
+  bool force = false;         ///< replace another run's outputs in --out
 };
 
 struct ViewArgs {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "obstacles/generators.h"
+#include "sandbox/model/engine_limits.h"
 #include "sandbox/model/input_error.h"
 
 namespace carry::sandbox {
@@ -15,12 +16,13 @@ namespace carry::sandbox {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+const Range kObstacleSize = {0.0, 1e5, true, false};  // [m] sides, radii, widths
 constexpr double kStartMargin = 0.3;  // [m] generated obstacles keep this far from the start and goal
 
 double angle_of(Section& sec) {
   if (sec.has("angle") && sec.has("angle_deg")) sec.fail("angle_deg", "give angle or angle_deg, not both");
-  if (sec.has("angle_deg")) return sec.number("angle_deg", 0.0, Range::any()) * kPi / 180.0;
-  return sec.number("angle", 0.0, Range::any());
+  if (sec.has("angle_deg")) return sec.number("angle_deg", 0.0, limits::between(-1e4 * 180 / kPi, 1e4 * 180 / kPi)) * kPi / 180.0;
+  return sec.number("angle", 0.0, limits::kAngle);
 }
 
 obstacles::ObstacleDef read_obstacle(Section sec) {
@@ -29,24 +31,24 @@ obstacles::ObstacleDef read_obstacle(Section sec) {
   const std::string type = sec.choice("type", "", {"box", "circle", "polygon", "wall", "polyline"});
   if (type == "box") {
     o.shape = Shape::Box;
-    o.center = sec.vec2("center", o.center, Range::any());
-    o.size = sec.vec2("size", {0, 0}, Range::positive());
+    o.center = sec.vec2("center", o.center, limits::kPosition);
+    o.size = sec.vec2("size", {0, 0}, kObstacleSize);
     if (!sec.has("size")) sec.fail_here("a box needs 'size'");
     o.angle = angle_of(sec);
   } else if (type == "circle") {
     o.shape = Shape::Circle;
-    o.center = sec.vec2("center", o.center, Range::any());
-    o.radius = sec.number("radius", Range::positive());
+    o.center = sec.vec2("center", o.center, limits::kPosition);
+    o.radius = sec.number("radius", kObstacleSize);
   } else if (type == "polygon") {
     o.shape = Shape::Polygon;
-    o.points = sec.vec2_list("vertices", Range::any());
+    o.points = sec.vec2_list("vertices", limits::kPosition);
   } else if (type == "wall") {
     o.shape = Shape::Wall;
     if (!sec.has("from") || !sec.has("to")) sec.fail_here("a wall needs 'from' and 'to'");
-    o.points = {sec.vec2("from", {0, 0}, Range::any()), sec.vec2("to", {0, 0}, Range::any())};
+    o.points = {sec.vec2("from", {0, 0}, limits::kPosition), sec.vec2("to", {0, 0}, limits::kPosition)};
   } else if (type == "polyline") {
     o.shape = Shape::Polyline;
-    o.points = sec.vec2_list("points", Range::any());
+    o.points = sec.vec2_list("points", limits::kPosition);
   }
   if (const std::string e = obstacles::geometry_error(o); !e.empty()) sec.fail_here(e);
   sec.finish();
@@ -57,7 +59,7 @@ std::vector<obstacles::KeepOut> read_keep_out(Section& sec) {
   std::vector<obstacles::KeepOut> out;
   for (Section k : sec.list("keep_out")) {
     obstacles::KeepOut z;
-    z.center = k.vec2("center", z.center, Range::any());
+    z.center = k.vec2("center", z.center, limits::kPosition);
     z.radius = k.number("radius", Range::non_negative());
     k.finish();
     out.push_back(z);
@@ -76,8 +78,8 @@ std::vector<obstacles::ObstacleDef> read_generator(Section sec, const std::vecto
     d.density = sec.number("density", 0.0, Range::positive());
     if (d.count == 0 && d.density == 0.0) sec.fail_here("clutter needs 'count' or 'density'");
     Section region = sec.section("region");
-    d.region_min = region.vec2("min", d.region_min, Range::any());
-    d.region_max = region.vec2("max", d.region_max, Range::any());
+    d.region_min = region.vec2("min", d.region_min, limits::kPosition);
+    d.region_max = region.vec2("max", d.region_max, limits::kPosition);
     region.finish();
     if (!(d.region_min.array() < d.region_max.array()).all())
       sec.fail("region", "region.min must be below region.max on both axes");
@@ -91,7 +93,7 @@ std::vector<obstacles::ObstacleDef> read_generator(Section sec, const std::vecto
       }
       if (std::lround(n) < 1) sec.fail("density", "gives no obstacle over the region (density x area < 0.5)");
     }
-    const Eigen::Vector2d size = sec.vec2("size", {d.size_min, d.size_max}, Range::positive());
+    const Eigen::Vector2d size = sec.vec2("size", {d.size_min, d.size_max}, kObstacleSize);
     if (size.x() > size.y()) sec.fail("size", "expected [min, max] with min <= max");
     d.size_min = size.x();
     d.size_max = size.y();
@@ -116,18 +118,18 @@ std::vector<obstacles::ObstacleDef> read_generator(Section sec, const std::vecto
     }
   } else if (type == "corridor") {
     obstacles::CorridorDef d;
-    d.from = sec.vec2("from", d.from, Range::any());
-    d.to = sec.vec2("to", d.to, Range::any());
-    d.width = sec.number("width", d.width, Range::positive());
+    d.from = sec.vec2("from", d.from, limits::kPosition);
+    d.to = sec.vec2("to", d.to, limits::kPosition);
+    d.width = sec.number("width", d.width, kObstacleSize);
     if ((d.to - d.from).norm() < 1e-3) sec.fail("to", "a corridor needs 'from' and 'to' apart");
     out = obstacles::corridor(d);
   } else if (type == "slalom") {
     obstacles::SlalomDef d;
-    d.from = sec.vec2("from", d.from, Range::any());
-    d.to = sec.vec2("to", d.to, Range::any());
+    d.from = sec.vec2("from", d.from, limits::kPosition);
+    d.to = sec.vec2("to", d.to, limits::kPosition);
     d.posts = sec.integer("posts", d.posts, 1, 1000);
-    d.offset = sec.number("offset", d.offset, Range::any());
-    d.radius = sec.number("radius", d.radius, Range::positive());
+    d.offset = sec.number("offset", d.offset, limits::kPosition);
+    d.radius = sec.number("radius", d.radius, kObstacleSize);
     if ((d.to - d.from).norm() < 1e-3) sec.fail("to", "a slalom needs 'from' and 'to' apart");
     out = obstacles::slalom(d);
   }

@@ -1,6 +1,7 @@
 #include "sandbox/model/yaml_reader.h"
 
 #include <cmath>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -269,12 +270,39 @@ std::string read_input_file(const std::string& path, const std::string& what) {
   return buf.str();
 }
 
+namespace {
+
+// The line (1-based) of a document marker (--- or ... at column 0) that has content
+// after it and before it: a second document; 0 when there is none. yaml-cpp's LoadAll
+// cannot be used to count them: it loops, allocating without bound, on some malformed
+// inputs (a stray ',', its issue 1040), found by fuzzing.
+int second_document_line(const std::string& text) {
+  std::istringstream in(text);
+  bool content = false, marker = false;
+  int line = 0, marker_line = 0;
+  for (std::string l; std::getline(in, l);) {
+    ++line;
+    const bool is_marker = (l.rfind("---", 0) == 0 || l.rfind("...", 0) == 0) &&
+                           (l.size() == 3 || std::isspace(static_cast<unsigned char>(l[3])));
+    if (is_marker) {
+      if (content && !marker) marker = true, marker_line = line;
+      continue;
+    }
+    const auto first = l.find_first_not_of(" \t\r");
+    if (first == std::string::npos || l[first] == '#') continue;
+    if (marker) return marker_line;
+    content = true;
+  }
+  return 0;
+}
+
+}  // namespace
+
 YAML::Node load_yaml(const std::string& text, const std::string& file) {
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1)
-      throw InputError(file + ": holds " + std::to_string(docs.size()) + " YAML documents (separated by ---); give one");
-    return docs.empty() ? YAML::Node() : docs.front();
+    if (const int line = second_document_line(text))
+      throw InputError(file + ":" + std::to_string(line) + ": a second YAML document starts here (after ---); give one");
+    return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     std::ostringstream msg;
     msg << file << ":" << e.mark.line + 1 << ":" << e.mark.column + 1 << ": YAML syntax: " << e.msg;

@@ -149,3 +149,75 @@ TEST_CASE("sandbox: input files must be one regular YAML document, outputs disti
   CHECK(r.exit_code == 2);
   CHECK(r.output.find("is also the run's v.mp4") != std::string::npos);
 }
+
+TEST_CASE("sandbox: values given with --set that the engine or the loader refuses exit 2 naming --set", "[sandbox][cli][bad-input]") {
+  // One per class of value: engine limits, law parameters, list paths, YAML syntax, counts.
+  const std::string course = "'" + source_path("assets/courses/clutter.yaml") + "'";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"course.generators[0].count=5", "--set course.generators[0].count"},
+      {"course.generators.99999999999999999999.count=1", "past the end"},
+      {"course.generators.5.count=1", "the list has 1 elements"},
+      {"controller.kk=1", "--set controller.kk"},
+      {"avoidance.law=nope", "avoidance.law"},
+      {"avoidance.max_turn_deg=0", "avoidance.max_turn_deg"},
+      {"avoidance.clearance=-1", "avoidance.clearance"},
+      {"avoidance.lookahead=nan", "avoidance.lookahead"},
+      {"avoidance.tangential=-0.5", "avoidance.tangential"},
+      {"avoidance.return_gain=inf", "avoidance.return_gain"},
+      {"sensing.rays=0", "sensing.rays"},
+      {"sensing.rays=100000", "sensing.rays"},
+      {"sensing.range=-1", "sensing.range"},
+      {"sensing.noise=nan", "sensing.noise"},
+      {"simulation.seed=-1", "simulation.seed"},
+      {"simulation.velocity_iterations=0", "simulation.velocity_iterations"},
+      {"simulation.attachment=glue", "simulation.attachment"},
+      {"floor.mu_f=-0.1", "floor.mu_f"},
+      {"floor.g=0", "floor.g"},
+      {"task.v_des=0", "task.v_des"},
+      {"task.heading_deg=inf", "task.heading_deg"},
+      {"task.goal.tolerance=0", "task.goal.tolerance"},
+      {"controller.gamma=[1,2]", "controller.gamma"},
+      {"controller.theta0=[0,0,0,.nan]", "controller.theta0"},
+      {"controller.lambda=0", "controller.lambda"},
+      {"robots={count: 0}", "robots.count"},
+      {"robots={count: 1000000000}", "robots.count"},
+      {"payload.inertia=0", "payload.inertia"},
+      {"outputs.telemetry_interval=-1", "outputs.telemetry_interval"},
+      {"=", "--set"},
+      {"controller.k", "--set controller.k"},
+      {"controller..k=1", "empty key"},
+      {"controller.k=[1", "cannot parse"},
+      {"course.generators.0.density=1e300", "density"},
+      {"simulation.duration=9999999", "more than the 1e9"},
+      {"simulation.duration=-1", "simulation.duration"},
+      {"payload.size=[0,1]", "payload.size"},
+      {"robots.radius=0", "robots.radius"},
+      {"robots.mass=inf", "robots.mass"},
+      {"outputs.telemetry=a/b.csv", "outputs.telemetry"},
+  };
+  REQUIRE(cases.size() >= 40);
+  for (const auto& [set, expected] : cases) {
+    const auto r = run_carry("validate " + course + " --set '" + set + "'");
+    INFO("--set " << set << " said: " << r.output);
+    CHECK(r.signal == 0);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find(expected) != std::string::npos);
+  }
+}
+
+TEST_CASE("sandbox: an output folder holding another run is refused unless --force", "[sandbox][cli][bad-input]") {
+  const std::string scenario = "'" + source_path("assets/scenarios/paper_n3.yaml") + "'";
+  const std::string dir = temp_dir("another_run");
+  const std::string run = "run " + scenario + " --out '" + dir + "' --set simulation.duration=1";
+  REQUIRE(run_carry(run).exit_code == 0);
+  CHECK(run_carry(run).exit_code == 0);  // the same run again replaces its own outputs
+  const auto other = run_carry(run + " --set controller.k=0.3");
+  INFO(other.output);
+  CHECK(other.exit_code == 2);
+  CHECK(other.output.find("holds the outputs of another run") != std::string::npos);
+  CHECK(other.output.find("--force") != std::string::npos);
+  CHECK(run_carry(run + " --set controller.k=0.3 --force").exit_code == 0);
+  std::ifstream in(dir + "/summary.json");
+  const auto j = nlohmann::json::parse(in);
+  CHECK(j["overrides"].size() == 2);  // now the forced run's
+}
