@@ -87,6 +87,9 @@ void Window::on_mouse(int event, int x, int y, int flags, void* self) {
 
 void Window::on_slider(int position, void* slider) {
   auto* s = static_cast<Slider*>(slider);
+  // setTrackbarPos fires this too: placing a slider at the file's value must not write
+  // the slider's rounded position back over that value.
+  if (position == s->position) return;
   s->position = position;
   if (s->on_change) s->on_change(position);
 }

@@ -43,7 +43,8 @@ class Window {
   /// The next key, or Kind::None after `ms` milliseconds.
   KeyPress wait_key(int ms);
   std::vector<MouseEvent> take_mouse_events();
-  /// A slider 0..steps in the controls window; `on_change` gets the position.
+  /// A slider 0..steps in the controls window, placed at `position`; `on_change` gets the
+  /// position when the user moves it (never for the placing itself).
   void add_slider(const std::string& name, int steps, int position, std::function<void(int)> on_change);
   /// False once the user closed the window.
   bool open() const;

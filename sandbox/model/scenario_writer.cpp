@@ -2,6 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
+#include <cstdlib>
+#include <regex>
+
 #include "sandbox/model/atomic_file.h"
 #include "sandbox/model/names.h"
 
@@ -21,6 +25,25 @@ YAML::Emitter& points(YAML::Emitter& e, const std::vector<Eigen::Vector2d>& pts)
   e << YAML::Flow << YAML::BeginSeq;
   for (const auto& p : pts) vec(e, p);
   return e << YAML::EndSeq;
+}
+
+// yaml-cpp writes doubles with 17 significant digits (0.20000000000000001); each such
+// number is rewritten as the shortest text that reads back as the same double (0.2).
+std::string shortest_numbers(const std::string& text) {
+  static const std::regex number(R"((^|[\s\[,{:])(-?[0-9]+\.[0-9]{9,}(?:e[-+]?[0-9]+)?)(?=$|[\s\],}]))");
+  std::string out;
+  auto last = text.cbegin();
+  for (std::sregex_iterator it(text.begin(), text.end(), number), end; it != end; ++it) {
+    const auto& m = *it;
+    out.append(last, m[2].first);
+    const double x = std::strtod(m[2].str().c_str(), nullptr);
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, x);
+    out.append(buf, r.ptr);
+    last = m[2].second;
+  }
+  out.append(last, text.cend());
+  return out;
 }
 
 void obstacle(YAML::Emitter& e, const obstacles::ObstacleDef& o) {
@@ -156,7 +179,8 @@ std::string scenario_yaml(const Scenario& s) {
     << s.outputs.summary << YAML::Key << "telemetry_interval" << YAML::Value << s.outputs.telemetry_interval
     << YAML::EndMap;
   e << YAML::EndMap;
-  return std::string("# Saved by carry: every value explicit. Run it with: carry run THIS_FILE\n") + e.c_str() + "\n";
+  return std::string("# Saved by carry: every value explicit. Run it with: carry run THIS_FILE\n") +
+         shortest_numbers(e.c_str()) + "\n";
 }
 
 void save_scenario(const Scenario& s, const std::string& path) { write_file_atomically(path, scenario_yaml(s)); }

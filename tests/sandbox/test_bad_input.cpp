@@ -116,9 +116,10 @@ TEST_CASE("sandbox: welds that come apart stop the run with a clear error", "[sa
   const auto summary = nlohmann::json::parse(carry::test::read_text(dir + "/summary.json"));
   CHECK(summary.at("welds_failed") == true);
   CHECK(summary.at("completed") == false);
-  // Either remedy the message names holds the same team.
-  CHECK(run_carry("run " + good + team + " --out '" + dir + "' --set simulation.attachment=rigid").exit_code == 0);
-  CHECK(run_carry("run " + good + team + " --out '" + dir + "' --set simulation.velocity_iterations=16").exit_code == 0);
+  // Either remedy the message names holds the same team (each run in its own folder).
+  CHECK(run_carry("run " + good + team + " --out '" + dir + "/rigid' --set simulation.attachment=rigid").exit_code == 0);
+  CHECK(run_carry("run " + good + team + " --out '" + dir + "/iterations' --set simulation.velocity_iterations=16")
+            .exit_code == 0);
 }
 
 TEST_CASE("sandbox: video counts that cannot be made exit 2 before anything runs", "[sandbox][cli][bad-input]") {

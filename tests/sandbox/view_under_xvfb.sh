@@ -96,4 +96,10 @@ done < <(grep -E 'type: circle' "$work/saved.yaml")
 [ $found_new = 1 ] || fail "the saved course lacks the obstacle at (7.26, -5.0): $(grep circle "$work/saved.yaml")"
 [ $found_moved = 1 ] || fail "the saved course lacks the dragged obstacle at (10, -3)"
 grep -A1 '^avoidance:' "$work/saved.yaml" | grep -q 'enabled: false' || fail "the repulsive term was not switched off"
-echo "PASS: pause, step, click-add, drag, toggle, save and quit all checked"
+# No slider was touched: the file's gains come back as they were (fig9: k 0.2,
+# Gamma 0.6, v_des 0.1, gain 1.0, influence 1.5), not the sliders' rounded positions.
+for kv in "k: 0.2" "v_des: 0.1" "gain: 1" "influence: 1.5"; do
+  grep -Eq "(^| |\{)$kv(,|\}|$)" "$work/saved.yaml" || fail "the window changed a value nobody touched: expected '$kv' in $(grep -E 'k:|v_des|gain|influence' "$work/saved.yaml")"
+done
+grep -Eq "gamma: \[0.6, 0.6, 0.6, 0.6\]|gamma: 0.6" "$work/saved.yaml" || fail "Gamma changed: $(grep gamma "$work/saved.yaml")"
+echo "PASS: pause, step, click-add, drag, toggle, save and quit all checked; untouched values kept"
