@@ -17,7 +17,7 @@ constexpr double kNone = 1e9;                  // no free heading on a side
 constexpr double kTie = 30.0 * kPi / 180.0;    // turns closer than this: the fixed rule decides
 constexpr double kYield = 0.1;                 // sideways speed, over v_des, that shows the team's way
 constexpr double kLateralTau = 1.0;            // [s] low-pass of the own sideways velocity
-constexpr double kBand = 0.2;                   // [m] on the goal line for the side rule
+constexpr double kBand = 0.2;                  // [m] on the goal line for the side rule
 constexpr double kRelease = 2.0;               // [s] free this long: the side is forgotten
 constexpr double kTurnRate = 20.0 * kPi / 180.0;  // [rad/s] the tracked heading's turn rate
 

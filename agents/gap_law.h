@@ -12,9 +12,11 @@
 //
 // Why the team agrees without communication: every robot places the sensed points in
 // the same frame (the footprint's), so robots that see the same points rank headings
-// alike; the way home is the same for all (equal odometry under translation); ties go
-// to one fixed side; and a chosen heading is kept (hysteresis) until another is
-// clearly better. Robots that see nothing that matters track the way home.
+// alike; the way home is the same for all (equal odometry under translation); turns
+// within 30 degrees of each other go to the goal line's side (to the right on it); a side
+// once chosen is kept until the way home has been free for 2 s; and a robot whose own
+// velocity shows the team going the other way follows it if it sees that way open.
+// Robots that see nothing that matters track the way home.
 
 #include "agents/avoidance_law.h"
 
