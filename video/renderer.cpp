@@ -157,6 +157,20 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
     cv::line(view, P(p0), P(p1), palette::kDesiredLine, 1, cv::LINE_AA);
   }
 
+  // The goal region: a ring, filled once the centre of mass has entered it.
+  if (sc.has_goal) {
+    const int r = std::max(3, static_cast<int>(std::lround(sc.goal_tolerance * camera_.scale())));
+    const cv::Point c = P(sc.goal);
+    const cv::Rect box = cv::Rect(c.x - r, c.y - r, 2 * r + 1, 2 * r + 1) & cv::Rect(0, 0, view.cols, view.rows);
+    if (sc.goal_time >= 0.0 && box.area() > 0) {  // tinted where the circle is, on the pixels under it
+      cv::Mat roi = view(box), layer = roi.clone();
+      cv::circle(layer, c - box.tl(), r, palette::kGoal, cv::FILLED, cv::LINE_AA);
+      cv::addWeighted(layer, 0.25, roi, 0.75, 0.0, roi);
+    }
+    cv::circle(view, c, r, palette::kGoal, 2, cv::LINE_AA);
+    cv::drawMarker(view, c, palette::kGoal, cv::MARKER_CROSS, 10, 2, cv::LINE_AA);
+  }
+
   // Obstacles.
   if (sc.obstacles)
     for (const auto& o : *sc.obstacles) {
@@ -259,6 +273,7 @@ void Renderer::draw_hud(cv::Mat& img, const SceneView& sc) const {
       format("rotation theta %+.2f deg", sc.rotation * 180.0 / kPi),
   };
   if (!sc.avoidance.empty()) lines.push_back("avoidance " + sc.avoidance + ": " + mode_counts(sc.robots));
+  if (sc.goal_time >= 0.0) lines.push_back(format("goal reached at t = %.1f s", sc.goal_time));
   const double fs = 0.5;
   int base = 0;
   int w = 0;

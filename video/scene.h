@@ -47,6 +47,12 @@ struct SceneView {
   double route_deviation = 0.0;        ///< centre of mass from the planned polyline [m]
   bool draw_rays = true;
 
+  // The goal region (task.goal) and when the centre of mass entered it.
+  bool has_goal = false;
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();  ///< [m]
+  double goal_tolerance = 0.0;                     ///< [m]
+  double goal_time = -1.0;                         ///< [s]; < 0 while not reached
+
   // The task: the desired line through line_origin along line_direction (unit).
   Eigen::Vector2d line_origin = Eigen::Vector2d::Zero();
   Eigen::Vector2d line_direction = Eigen::Vector2d::UnitX();

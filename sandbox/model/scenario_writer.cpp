@@ -4,7 +4,8 @@
 
 #include <charconv>
 #include <cstdlib>
-#include <regex>
+#include <cctype>
+#include <string_view>
 
 #include "sandbox/model/atomic_file.h"
 #include "sandbox/model/names.h"
@@ -30,19 +31,38 @@ YAML::Emitter& points(YAML::Emitter& e, const std::vector<Eigen::Vector2d>& pts)
 // yaml-cpp writes doubles with 17 significant digits (0.20000000000000001); each such
 // number is rewritten as the shortest text that reads back as the same double (0.2).
 std::string shortest_numbers(const std::string& text) {
-  static const std::regex number(R"((^|[\s\[,{:])(-?[0-9]+\.[0-9]{9,}(?:e[-+]?[0-9]+)?)(?=$|[\s\],}]))");
+  const auto digits = [&](std::size_t k) {
+    while (k < text.size() && std::isdigit(static_cast<unsigned char>(text[k]))) ++k;
+    return k;
+  };
+  const auto delimiter = [](char c) { return std::isspace(static_cast<unsigned char>(c)) || c == ',' || c == ']' || c == '}'; };
   std::string out;
-  auto last = text.cbegin();
-  for (std::sregex_iterator it(text.begin(), text.end(), number), end; it != end; ++it) {
-    const auto& m = *it;
-    out.append(last, m[2].first);
-    const double x = std::strtod(m[2].str().c_str(), nullptr);
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, x);
-    out.append(buf, r.ptr);
-    last = m[2].second;
+  std::size_t k = 0;
+  while (k < text.size()) {
+    const bool starts = k == 0 || std::isspace(static_cast<unsigned char>(text[k - 1])) ||
+                        std::string_view("[,{:").find(text[k - 1]) != std::string_view::npos;
+    // A token -?D+.D{9,}(e[-+]?D+)? between delimiters: one the emitter wrote in full.
+    std::size_t e = k + (text[k] == '-' ? 1 : 0);
+    const std::size_t int_end = digits(e);
+    if (starts && int_end > e && int_end < text.size() && text[int_end] == '.') {
+      e = digits(int_end + 1);
+      bool ok = e - int_end - 1 >= 9;
+      if (ok && e < text.size() && (text[e] == 'e' || text[e] == 'E')) {
+        std::size_t x = e + 1 + (e + 1 < text.size() && (text[e + 1] == '-' || text[e + 1] == '+') ? 1 : 0);
+        const std::size_t x_end = digits(x);
+        ok = x_end > x;
+        e = x_end;
+      }
+      if (ok && (e == text.size() || delimiter(text[e]))) {
+        char buf[32];
+        const auto r = std::to_chars(buf, buf + sizeof buf, std::strtod(text.c_str() + k, nullptr));
+        out.append(buf, r.ptr);
+        k = e;
+        continue;
+      }
+    }
+    out += text[k++];
   }
-  out.append(last, text.cend());
   return out;
 }
 

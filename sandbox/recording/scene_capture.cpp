@@ -66,6 +66,12 @@ video::SceneView SceneCapture::operator()(const Simulation& sim) const {
     v.active_segment = static_cast<int>(sim.agents().front().segment());
     v.route_deviation = distance_to_polyline(v.route, w.com_position());
   }
+  if (sc.task.goal.enabled) {
+    v.has_goal = true;
+    v.goal = sc.task.goal.position;
+    v.goal_tolerance = sc.task.goal.tolerance;
+    v.goal_time = sim.goal_time();
+  }
   v.line_origin = sim.initial_com();
   v.line_direction = sim.heading();
   v.v_des = sc.task.v_des;

@@ -91,8 +91,17 @@ void VideoRecorder::step(const Simulation& sim) {
   impl_->take(sim);
 }
 
-void VideoRecorder::end(const Simulation& sim, const RunInfo&) {
+void VideoRecorder::end(const Simulation& sim, const RunInfo& info) {
   Impl& m = *impl_;
+  // A run that ended between frames (at the goal): its last state is the last frame.
+  if (!info.interrupted && m.taken > 0 && m.taken < m.total &&
+      sim.world().time() > (m.taken - 1) * m.frame_dt + m.half_step) {
+    ++m.taken;
+    if (m.renderer)
+      m.draw(m.capture(sim));
+    else
+      m.kept.push_back(m.capture(sim));
+  }
   if (!m.renderer) {
     m.renderer = std::make_unique<video::Renderer>(m.render, m.extent.lo(), m.extent.hi(), sim.world().time(),
                                                    m.robots);

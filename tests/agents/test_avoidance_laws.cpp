@@ -134,7 +134,7 @@ TEST_CASE("agents: robots holding the payload at different points steer the same
   const Eigen::Vector2d centre(0.0, 0.0);
   const std::vector<Eigen::Vector2d> obstacle = {{3.0, 0.0}, {2.9, 0.15}, {2.9, -0.15}};
   const double offset = GENERATE(0.0, 0.15, -0.15);  // on the line, within the band
-  for (const Eigen::Vector2d robot : {Eigen::Vector2d(1.0, 0.5), Eigen::Vector2d(1.0, -0.5), Eigen::Vector2d(0.0, 0.5)}) {
+  for (const Eigen::Vector2d& robot : {Eigen::Vector2d(1.0, 0.5), Eigen::Vector2d(1.0, -0.5), Eigen::Vector2d(0.0, 0.5)}) {
     INFO("robot at " << robot.transpose() << ", line offset " << offset);
     GapLaw law(gains("gap"));
     const Grasp grasp = grasp_at(robot - centre);
