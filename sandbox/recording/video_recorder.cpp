@@ -105,12 +105,16 @@ void VideoRecorder::end(const Simulation& sim, const RunInfo& info) {
   if (!m.renderer) {
     m.renderer = std::make_unique<video::Renderer>(m.render, m.extent.lo(), m.extent.hi(), sim.world().time(),
                                                    m.robots);
+    // Stopped while simulating: the video holds the run up to the signal, as the CSV
+    // does. Stopped while drawing: drawing ends there, the file stays playable.
+    const bool stopped_before = m.stop && m.stop->load(std::memory_order_relaxed);
     for (const auto& scene : m.kept) {
-      if (m.stop && m.stop->load(std::memory_order_relaxed)) break;
+      if (!stopped_before && m.stop && m.stop->load(std::memory_order_relaxed) && m.written > 0) break;
       m.draw(scene);
     }
     m.kept.clear();
   }
+  if (m.written == 0) m.draw(m.capture(sim));  // an MP4 without a frame plays nowhere
   try {
     m.writer->close();
   } catch (const video::VideoError& e) {

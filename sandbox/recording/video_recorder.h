@@ -51,8 +51,10 @@ class RunExtent : public StepObserver {
 class VideoRecorder : public StepObserver {
  public:
   /// Opens the MP4 at once (video::VideoError when it cannot), so that a run whose
-  /// video cannot be written stops before it has written anything else. Frames drawn
-  /// at the end stop being drawn once *stop is set (a signal); the file stays playable.
+  /// video cannot be written stops before it has written anything else. A signal
+  /// (*stop set) during the run: the frames up to it are still drawn, as the CSV keeps
+  /// its rows; during the drawing at the end: drawing stops there. Either way the file
+  /// holds at least one frame and plays.
   VideoRecorder(const Scenario& scenario, const VideoOptions& options, const std::atomic<bool>* stop = nullptr);
   ~VideoRecorder() override;
 
