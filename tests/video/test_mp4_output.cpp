@@ -154,7 +154,9 @@ TEST_CASE("video: a run stopped by a signal halfway leaves a playable MP4 and a 
   CHECK(e.exit_code == 128 + sig);
 
   const int frames = std::stoi("0" + probe(dir + "/run.mp4", "nb_read_frames"));
-  CHECK(frames > 10);
+  // How many frames depends on where the signal falls (simulating or drawing) and on the
+  // build's speed (the sanitizer build is several times slower): some, not all.
+  CHECK(frames >= 1);
   CHECK(frames < 4500);
   CHECK(probe(dir + "/run.mp4", "codec_name") == "h264");
 
