@@ -30,6 +30,9 @@ class FirasLaw : public AvoidanceLaw {
   AvoidanceGains gains_;
 };
 
+/// eta (1/rho - 1/rho_0) / rho^2 of one point at `distance` within rho_0 (rho >= 1 mm) [N].
+double firas_magnitude(double distance, const AvoidanceGains& g);
+
 /// u_rep [N] from the readings; zero when avoidance is off or nothing is within rho_0.
 Eigen::Vector2d repulsive_force(const std::vector<RangeReading>& readings, const AvoidanceGains& g);
 

@@ -8,10 +8,6 @@
 
 namespace carry::agents {
 
-namespace {
-constexpr double kMinDistance = 1e-3;  // [m] as FIRAS: a robot touching sees 1 mm
-}
-
 VortexLaw::VortexLaw(const AvoidanceGains& g) : gains_(g) {
   check_firas_gains(g);
   detail::require(std::isfinite(g.tangential) && g.tangential >= 0.0, "avoidance law vortex",
@@ -34,8 +30,7 @@ AvoidanceCommand VortexLaw::act(const AvoidanceInput& in) {
   Eigen::Vector2d tangent = Eigen::Vector2d::Zero();
   for (const auto& r : readings) {
     if (!r.hit || r.distance > gains_.influence) continue;
-    const double rho = std::max(r.distance, kMinDistance);
-    const double magnitude = gains_.gain * (1.0 / rho - 1.0 / gains_.influence) / (rho * rho);
+    const double magnitude = firas_magnitude(r.distance, gains_);
     const double ahead = std::max(0.0, r.direction.dot(d));
     tangent += magnitude * ahead * Eigen::Vector2d(-r.direction.y(), r.direction.x());
   }
