@@ -7,6 +7,7 @@ add_library(carry_agents
   vortex_law.cpp
   gap_law.cpp
   composite_law.cpp
+  speed_profile.cpp
   control_law_registry.cpp
   transport_agent.cpp
 )
@@ -14,4 +15,4 @@ add_library(carry::agents ALIAS carry_agents)
 target_link_libraries(carry_agents PUBLIC Eigen3::Eigen)
 carry_library(carry_agents agents HEADERS
   avoidance_law.h composite_law.h control_law.h controller_config.h first_order_filter.h gap_law.h
-  measurement.h power_regressor.h repulsive_term.h transport_agent.h vortex_law.h)
+  measurement.h power_regressor.h repulsive_term.h speed_profile.h transport_agent.h vortex_law.h)

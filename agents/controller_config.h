@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "agents/speed_profile.h"
+
 namespace carry::agents {
 
 /// Which adaptation law drives the estimates Theta_i of the composite law (composite_law.h).
@@ -71,7 +73,8 @@ enum class CornerIntegral {
 };
 
 struct TransportTask {
-  double v_des = 0.1;                                   ///< target speed [m/s], > 0
+  double v_des = 0.1;                                   ///< target speed [m/s], > 0 (a profile's mean)
+  SpeedProfile profile;  ///< v_des(t) from the robot's own clock; constant v_des by default
   Eigen::Vector2d heading = Eigen::Vector2d::UnitX();   ///< unit target direction d (world frame)
   /// Goal lines to follow in order instead of the one heading; the robot stops
   /// (v_des -> 0) at the end of the last. Empty: the straight-heading task.

@@ -13,6 +13,7 @@ inline void require(bool ok, const char* what, double value) { detail::require(o
 
 void check_task(const TransportTask& task) {
   require(std::isfinite(task.v_des) && task.v_des > 0.0, "v_des must be finite and > 0", task.v_des);
+  check_speed_profile(task.profile, task.v_des);
   const double n = task.heading.norm();
   require(std::isfinite(n) && std::abs(n - 1.0) < 1e-9, "heading must be a unit vector, norm", n);
   for (const auto& line : task.route) {
@@ -28,8 +29,9 @@ TransportAgent::TransportAgent(const AgentConfig& config, const Grasp& grasp)
     : config_(config),
       grasp_(grasp),
       law_(make_control_law(config.gains)),
-      target_velocity_(config.task.v_des *
-                       (config.task.route.empty() ? config.task.heading : config.task.route.front().heading)) {
+      direction_(config.task.route.empty() ? config.task.heading : config.task.route.front().heading),
+      speed_(config.task.profile.at(config.task.v_des, 0.0)),
+      target_velocity_(speed_ * direction_) {
   check_task(config.task);
   set_avoidance();
 }
@@ -39,6 +41,8 @@ TransportAgent::TransportAgent(const TransportAgent& o)
       grasp_(o.grasp_),
       law_(o.law_->clone()),
       avoidance_(o.avoidance_ ? o.avoidance_->clone() : nullptr),
+      direction_(o.direction_),
+      speed_(o.speed_),
       target_velocity_(o.target_velocity_),
       segment_(o.segment_),
       segment_start_(o.segment_start_),
@@ -71,10 +75,10 @@ void TransportAgent::set_config(const AgentConfig& config) {
   config_ = config;
   set_avoidance();
   const auto& route = config_.task.route;
-  const Eigen::Vector2d d = route.empty() ? config_.task.heading
-                            : segment_ < route.size() ? route[segment_].heading
-                                                      : Eigen::Vector2d::Zero();
-  target_velocity_ = config_.task.v_des * d;
+  direction_ = route.empty() ? config_.task.heading
+               : segment_ < route.size() ? route[segment_].heading
+                                         : Eigen::Vector2d::Zero();
+  target_velocity_ = speed_ * direction_;
 }
 
 double TransportAgent::line_offset() const {
@@ -113,8 +117,8 @@ void TransportAgent::follow_route() {
     ++segment_;
   }
   if (segment_ == before) return;
-  target_velocity_ = segment_ < route.size() ? Eigen::Vector2d(config_.task.v_des * route[segment_].heading)
-                                             : Eigen::Vector2d::Zero();
+  direction_ = segment_ < route.size() ? route[segment_].heading : Eigen::Vector2d::Zero();
+  target_velocity_ = speed_ * direction_;
   Eigen::Matrix2d turn = Eigen::Matrix2d::Identity();
   if (segment_ < route.size()) {  // the rotation taking the old heading onto the new one
     const Eigen::Vector2d& a = route[before].heading;
@@ -130,6 +134,8 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
   require(std::isfinite(v.x()) && std::isfinite(v.y()), "measured velocity must be finite, x", v.x());
   require(std::isfinite(m.last_force.x()) && std::isfinite(m.last_force.y()),
           "last force must be finite, x", m.last_force.x());
+  speed_ = config_.task.profile.at(config_.task.v_des, m.t);  // v_des(t) from own clock
+  target_velocity_ = speed_ * direction_;
   if (started_) {
     require(std::isfinite(m.dt) && m.dt > 0.0, "dt must be finite and > 0", m.dt);
     odometry_ += 0.5 * m.dt * (v_prev_ + v);

@@ -84,7 +84,9 @@ class TransportAgent {
   Grasp grasp_;  // kept by set_config: it is the robot's, not the team's
   std::unique_ptr<ControlLaw> law_;
   std::unique_ptr<AvoidanceLaw> avoidance_;  // null when avoidance is off
-  Eigen::Vector2d target_velocity_;  // v_des d of the current goal line
+  Eigen::Vector2d direction_;        // d of the current goal line (zero past the last)
+  double speed_ = 0.0;               // v_des(t) at the last tick [m/s]
+  Eigen::Vector2d target_velocity_;  // v_des(t) d of the current goal line
   std::size_t segment_ = 0;
   Eigen::Vector2d segment_start_ = Eigen::Vector2d::Zero();  // where the current line starts, in odometry
   Eigen::Vector2d odometry_ = Eigen::Vector2d::Zero();

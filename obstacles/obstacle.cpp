@@ -126,6 +126,33 @@ std::string geometry_error(const ObstacleDef& o) {
   return "unknown shape";
 }
 
+bool contains(const ObstacleDef& o, const Eigen::Vector2d& p) {
+  switch (o.shape) {
+    case Shape::Box: {
+      const Eigen::Vector2d ex(std::cos(o.angle), std::sin(o.angle)), ey(-ex.y(), ex.x());
+      const Eigen::Vector2d r = p - o.center;
+      return std::abs(r.dot(ex)) <= 0.5 * o.size.x() && std::abs(r.dot(ey)) <= 0.5 * o.size.y();
+    }
+    case Shape::Circle: return (p - o.center).squaredNorm() <= o.radius * o.radius;
+    case Shape::Polygon: {  // convex, either winding: p is on the same side of every edge
+      int sign = 0;
+      const std::size_t n = o.points.size();
+      for (std::size_t k = 0; k < n; ++k) {
+        const Eigen::Vector2d e = o.points[(k + 1) % n] - o.points[k], r = p - o.points[k];
+        const double c = e.x() * r.y() - e.y() * r.x();
+        if (c == 0.0) continue;
+        const int s = c > 0 ? 1 : -1;
+        if (sign != 0 && s != sign) return false;
+        sign = s;
+      }
+      return true;
+    }
+    case Shape::Wall:
+    case Shape::Polyline: return false;
+  }
+  return false;
+}
+
 std::vector<Eigen::Vector2d> outline(const ObstacleDef& o, int segments) {
   std::vector<Eigen::Vector2d> pts;
   switch (o.shape) {

@@ -39,6 +39,9 @@ std::vector<Eigen::Vector2d> outline(const ObstacleDef& o, int segments = 32);
 /// Whether the outline is closed (box, circle, polygon) or open (wall, polyline).
 bool is_closed(Shape s);
 
+/// Whether p lies inside (or on) a closed shape (box, circle, convex polygon); false for walls.
+bool contains(const ObstacleDef& o, const Eigen::Vector2d& p);
+
 /// Axis-aligned bounds [lo, hi] of the obstacle.
 void bounds(const ObstacleDef& o, Eigen::Vector2d& lo, Eigen::Vector2d& hi);
 

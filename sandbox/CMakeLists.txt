@@ -10,6 +10,7 @@ add_library(carry_model
   model/course_loader.cpp
   model/perimeter.cpp
   model/polyline.cpp
+  model/robot_hardware.cpp
   model/scenario.cpp
   model/scenario_loader.cpp
   model/scenario_writer.cpp
@@ -20,12 +21,14 @@ target_include_directories(carry_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
 target_link_libraries(carry_model PUBLIC carry::agents carry::obstacles carry::planning Eigen3::Eigen
                                   PRIVATE yaml-cpp)
 carry_library(carry_model model HEADERS
-  model/atomic_file.h model/bodies.h model/input_error.h model/polyline.h model/scenario.h model/scenario_loader.h
+  model/atomic_file.h model/bodies.h model/input_error.h model/polyline.h model/robot_hardware.h model/scenario.h model/scenario_loader.h
   model/scenario_writer.h ${CMAKE_CURRENT_BINARY_DIR}/generated/sandbox/model/version.h)
 
 add_library(carry_simulation
   simulation/breakdown.cpp
   simulation/floor_friction.cpp
+  simulation/floor_patches.cpp
+  simulation/robot_io.cpp
   simulation/simulation.cpp
   simulation/world.cpp
   simulation/world_def.cpp
@@ -34,7 +37,7 @@ add_library(carry_simulation
 add_library(carry::simulation ALIAS carry_simulation)
 target_link_libraries(carry_simulation PUBLIC carry::model carry::agents carry::obstacles box2d::box2d Eigen3::Eigen)
 carry_library(carry_simulation simulation HEADERS
-  simulation/breakdown.h simulation/floor_friction.h simulation/simulation.h simulation/step_observer.h
+  simulation/breakdown.h simulation/floor_friction.h simulation/floor_patches.h simulation/robot_io.h simulation/simulation.h simulation/step_observer.h
   simulation/world.h simulation/world_def.h)
 
 add_library(carry_recording

@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "obstacles/obstacle.h"
+
 namespace carry::sandbox {
 
 struct PayloadDef {
@@ -25,12 +27,23 @@ enum class Placement { Explicit, Even, Random };
 constexpr int kPaperTeamSize = 6;
 
 struct RobotsDef {
-  double mass = 0.05;    ///< m_r, each robot [kg], > 0
+  double mass = 0.05;    ///< m_r, each robot [kg], > 0 (unless masses says otherwise)
   double radius = 0.03;  ///< drawn and collision radius [m], > 0
   Placement placement = Placement::Even;
   /// Attachment points in the payload frame, on its perimeter [m]; resolved
   /// from the placement rule when not explicit. Never empty after loading.
   std::vector<Eigen::Vector2d> attach;
+  /// Per-robot masses of a heterogeneous team (robots.overrides); empty: all `mass`.
+  std::vector<double> masses;
+
+  double mass_of(std::size_t i) const { return masses.empty() ? mass : masses[i]; }
+};
+
+/// A region of the floor with its own coefficients (box, circle or convex polygon).
+struct FrictionPatch {
+  obstacles::ObstacleDef region;
+  double mu_f = 0.1;  ///< [-], >= 0
+  double mu_v = 0.3;  ///< [N s/m], >= 0
 };
 
 struct FloorDef {
@@ -40,6 +53,11 @@ struct FloorDef {
   /// Lever arm of a Coulomb moment mu_f m g arm [m]. 0 is the paper's mode
   /// (no Coulomb moment, Section II); > 0 adds a moment with stiction.
   double coulomb_moment_arm = 0.0;
+  /// Patches; where they overlap, the later one counts. With patches the weight is carried
+  /// by support points (simulation/world.h): the payload's mass split evenly over a
+  /// support_grid of its footprint, each robot's at its attachment point.
+  std::vector<FrictionPatch> patches;
+  Eigen::Vector2i support_grid{8, 4};  ///< cells along the payload's x and y, each >= 1
 };
 
 /// How the robots are fixed to the payload.

@@ -25,10 +25,12 @@ double angle_of(Section& sec) {
   return sec.number("angle", 0.0, limits::kAngle);
 }
 
-obstacles::ObstacleDef read_obstacle(Section sec) {
+}  // namespace
+
+obstacles::ObstacleDef read_shape(Section& sec, const std::vector<std::string>& types) {
   using obstacles::Shape;
   obstacles::ObstacleDef o;
-  const std::string type = sec.choice("type", "", {"box", "circle", "polygon", "wall", "polyline"});
+  const std::string type = sec.choice("type", "", types);
   if (type == "box") {
     o.shape = Shape::Box;
     o.center = sec.vec2("center", o.center, limits::kPosition);
@@ -51,6 +53,13 @@ obstacles::ObstacleDef read_obstacle(Section sec) {
     o.points = sec.vec2_list("points", limits::kPosition);
   }
   if (const std::string e = obstacles::geometry_error(o); !e.empty()) sec.fail_here(e);
+  return o;
+}
+
+namespace {
+
+obstacles::ObstacleDef read_obstacle(Section sec) {
+  obstacles::ObstacleDef o = read_shape(sec, {"box", "circle", "polygon", "wall", "polyline"});
   sec.finish();
   return o;
 }

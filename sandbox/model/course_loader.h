@@ -13,4 +13,8 @@ namespace carry::sandbox {
 /// and no obstacle may overlap the team's start.
 CourseDef read_course(Section& top, const Scenario& s);
 
+/// The `type:` and geometry keys of one shape (an obstacle, a friction patch), checked;
+/// `types` are the shape names allowed. The caller finishes the section.
+obstacles::ObstacleDef read_shape(Section& sec, const std::vector<std::string>& types);
+
 }  // namespace carry::sandbox

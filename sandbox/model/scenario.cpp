@@ -15,19 +15,22 @@ RobotsDef default_robots() {
 }
 
 double system_mass(const PayloadDef& p, const RobotsDef& r) {
-  return p.mass + r.mass * static_cast<double>(r.attach.size());
+  double m = p.mass;
+  for (std::size_t i = 0; i < r.attach.size(); ++i) m += r.mass_of(i);
+  return m;
 }
 
 Eigen::Vector2d system_com_local(const PayloadDef& p, const RobotsDef& r) {
   Eigen::Vector2d c = Eigen::Vector2d::Zero();  // the payload's own centre is the origin
-  for (const auto& a : r.attach) c += r.mass * a;
+  for (std::size_t i = 0; i < r.attach.size(); ++i) c += r.mass_of(i) * r.attach[i];
   return c / system_mass(p, r);
 }
 
-agents::AgentConfig agent_config(const Scenario& s) {
+agents::AgentConfig agent_config(const Scenario& s, int robot) {
   agents::AgentConfig c;
-  c.gains = s.controller.gains;
+  c.gains = robot < 0 ? s.controller.gains : robot_hardware(s.team, s.controller.gains, robot).gains;
   c.task.v_des = s.task.v_des;
+  c.task.profile = s.task.profile;
   c.task.heading = Eigen::Vector2d(std::cos(s.task.heading), std::sin(s.task.heading));
   c.avoidance = s.avoidance;
   for (std::size_t i = 0; i + 1 < s.task.route.size(); ++i) {

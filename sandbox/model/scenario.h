@@ -10,6 +10,7 @@
 
 #include "agents/controller_config.h"
 #include "sandbox/model/bodies.h"
+#include "sandbox/model/robot_hardware.h"
 #include "obstacles/obstacle.h"
 #include "obstacles/range_sensor.h"
 #include "planning/planning_problem.h"
@@ -30,7 +31,8 @@ struct GoalDef {
 };
 
 struct TaskDef {
-  double v_des = 0.1;             ///< target speed [m/s], > 0
+  double v_des = 0.1;             ///< target speed [m/s], > 0; a sine profile's mean
+  agents::SpeedProfile profile;   ///< v_des(t) (task.speed_profile); constant by default
   double heading = 0.5235987756;  ///< target direction gamma, CCW from world x [rad]
   GoalDef goal;
   /// The planned polyline of the centre of mass, start to goal, once planned
@@ -79,9 +81,11 @@ RobotsDef default_robots();
 struct Scenario {
   std::string source;                  ///< the file it came from
   std::string name;                    ///< its `name:`, else the file's stem
+  std::string description;             ///< its `description:` (kept when saved)
   std::vector<std::string> overrides;  ///< the --set key=value applied, in order
   PayloadDef payload;
   RobotsDef robots = default_robots();
+  TeamDef team;  ///< sensors, force caps, failures, per-robot gains (robots: block)
   FloorDef floor;
   ControllerDef controller;
   TaskDef task;
@@ -98,7 +102,12 @@ inline double system_mass(const Scenario& s) { return system_mass(s.payload, s.r
 /// The system's centre of mass in the payload frame [m].
 inline Eigen::Vector2d system_com_local(const Scenario& s) { return system_com_local(s.payload, s.robots); }
 
-/// The agent configuration that every robot of the scenario receives.
-agents::AgentConfig agent_config(const Scenario& s);
+/// The agent configuration of robot `robot` (its own gains in a heterogeneous team);
+/// robot < 0: the team's, from the controller block.
+agents::AgentConfig agent_config(const Scenario& s, int robot = -1);
+/// v_des(t) of the task [m/s].
+inline double desired_speed(const Scenario& s, double t) { return s.task.profile.at(s.task.v_des, t); }
+/// The speed that sets scales and bands when v_des varies [m/s].
+inline double nominal_speed(const Scenario& s) { return s.task.profile.nominal(s.task.v_des); }
 
 }  // namespace carry::sandbox

@@ -3,6 +3,7 @@
 #include "agents/avoidance_law.h"
 #include "agents/control_law.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include "sandbox/model/names.h"
 #include "sandbox/model/perimeter.h"
 #include "sandbox/model/yaml_reader.h"
+#include "obstacles/random.h"
 
 namespace carry::sandbox {
 
@@ -36,7 +38,16 @@ void read_payload(Section sec, PayloadDef& p) {
   sec.finish();
 }
 
-void read_robots(Section sec, const Eigen::Vector2d& payload_size, std::uint64_t seed,
+void read_gains(Section& sec, agents::ControllerGains& g) {
+  g.law = sec.choice("kind", g.law, agents::control_law_names());  // the registered laws
+  g.k = sec.number("k", g.k, Range::positive());
+  g.k_i = sec.number("k_i", g.k_i, Range::non_negative());
+  g.gamma = sec.vec4("gamma", g.gamma, Range::positive());
+  g.lambda = sec.number("lambda", g.lambda, Range::positive());
+  g.theta0 = sec.vec4("theta0", g.theta0, Range::any());
+}
+
+void read_robots(Section& sec, const Eigen::Vector2d& payload_size, std::uint64_t seed,
                  RobotsDef& r) {
   r.mass = sec.number("mass", r.mass, limits::kMass);
   r.radius = sec.number("radius", r.radius, limits::kRadius);
@@ -82,7 +93,113 @@ void read_robots(Section sec, const Eigen::Vector2d& payload_size, std::uint64_t
       r.attach = random_placement(payload_size, count, seed);
     }
   }
+}
+
+VelocitySensorDef read_velocity_sensor(Section sec, VelocitySensorDef d) {
+  d.noise = sec.number("noise", d.noise, limits::between(0.0, 100.0));
+  d.bias = sec.vec2("bias", d.bias, limits::between(-100.0, 100.0));
+  d.quantization = sec.number("quantization", d.quantization, limits::between(0.0, 100.0));
+  d.delay = sec.integer("delay", d.delay, 0, 10000);
   sec.finish();
+  return d;
+}
+
+std::vector<int> read_robot_list(Section& sec, const std::string& key, int n) {
+  std::vector<int> out;
+  const YAML::Node list = sec.node(key);
+  if (!list.IsSequence() || list.size() == 0) sec.fail(key, "expected a list of robot numbers (1 to N, as in the telemetry)");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string where = sec.key_path(key) + "[" + std::to_string(i) + "]";
+    long long k = -1;
+    try {
+      k = list[i].as<long long>();
+    } catch (const YAML::Exception&) {
+      sec.fail_at(list[i], where, "expected a robot number, a whole number");
+    }
+    if (k < 1 || k > n) sec.fail_at(list[i], where, "no robot " + std::to_string(k) + " (the team's are 1 to " + std::to_string(n) + ")");
+    if (std::find(out.begin(), out.end(), static_cast<int>(k - 1)) != out.end())
+      sec.fail_at(list[i], where, "robot " + std::to_string(k) + " is listed twice");
+    out.push_back(static_cast<int>(k - 1));  // 0-based from here on
+  }
+  return out;
+}
+
+// The robots block's keys beyond the bodies; after the controller, whose gains it overrides.
+void read_team(Section& sec, const Scenario& s, RobotsDef& r, TeamDef& team) {
+  const int n = static_cast<int>(r.attach.size());
+  team.velocity_sensor = read_velocity_sensor(sec.section("velocity_sensor"), team.velocity_sensor);
+  team.max_force = sec.number("max_force", team.max_force, limits::between(0.0, 1e6));
+  std::vector<int> failed;
+  std::vector<std::pair<Section, int>> counted;  // drawn after the explicit ones
+  for (Section f : sec.list("failures")) {
+    FailureDef def;
+    def.time = f.number("time", limits::between(0.0, 1e7));
+    const std::string mode = f.choice("mode", "stop", {"stop", "constant", "detach"});
+    def.mode = mode == "stop" ? FailureMode::Stop : mode == "constant" ? FailureMode::Constant : FailureMode::Detach;
+    if (def.mode == FailureMode::Constant) {
+      if (!f.has("force")) f.fail_here("mode: constant needs 'force' [N]");
+      def.force = f.vec2("force", def.force, limits::between(-1e6, 1e6));
+    } else {
+      f.vec2("force", def.force, Range::any());  // known, so the message below says why
+      if (f.has("force")) f.fail("force", "only applies to mode: constant");
+    }
+    if (def.mode == FailureMode::Detach && s.simulation.attachment != Attachment::Weld)
+      f.fail("mode", "detach needs simulation.attachment: weld (rigid robots are the payload's own fixtures)");
+    if (f.has("robots") == f.has("count")) f.fail_here("give 'robots' (a list of indices) or 'count' (drawn from the seed), one of them");
+    if (f.has("robots")) {
+      def.robots = read_robot_list(f, "robots", n);
+      for (int k : def.robots) {
+        if (std::find(failed.begin(), failed.end(), k) != failed.end())
+          f.fail("robots", "robot " + std::to_string(k + 1) + " already fails in another entry");
+        failed.push_back(k);
+      }
+    } else {
+      counted.emplace_back(f, f.integer("count", 0, 0, n));
+    }
+    f.finish();
+    team.failures.push_back(def);
+  }
+  // count: robots drawn without replacement from those not named, from the seed's own stream.
+  obstacles::Rng rng(obstacles::substream(s.simulation.seed, 3000));
+  std::vector<int> pool;
+  for (int k = 0; k < n; ++k)
+    if (std::find(failed.begin(), failed.end(), k) == failed.end()) pool.push_back(k);
+  std::size_t entry = 0;
+  for (auto& def : team.failures) {
+    if (!def.robots.empty()) continue;
+    const int want = counted[entry].second;
+    if (want > static_cast<int>(pool.size()))
+      counted[entry].first.fail("count", std::to_string(want) + " robots, but only " + std::to_string(pool.size()) + " have not failed already");
+    for (int c = 0; c < want; ++c) {
+      const std::size_t pick = static_cast<std::size_t>(obstacles::uniform01(rng) * static_cast<double>(pool.size()));
+      def.robots.push_back(pool[std::min(pick, pool.size() - 1)]);
+      pool.erase(pool.begin() + static_cast<std::ptrdiff_t>(std::min(pick, pool.size() - 1)));
+    }
+    std::sort(def.robots.begin(), def.robots.end());
+    ++entry;
+  }
+  for (Section o : sec.list("overrides")) {
+    RobotOverrideDef def;
+    def.robot = o.integer("robot", 1, 1, n) - 1;  // numbered 1 to N in the file, as in the telemetry
+    if (!o.has("robot")) o.fail_here("an override needs 'robot' (its number, 1 to N)");
+    for (const auto& other : team.overrides)
+      if (other.robot == def.robot) o.fail("robot", "robot " + std::to_string(def.robot + 1) + " already has an override");
+    if (o.has("mass")) {
+      if (r.masses.empty()) r.masses.assign(n, r.mass);
+      r.masses[def.robot] = o.number("mass", limits::kMass);
+    }
+    if (o.has("max_force")) def.max_force = o.number("max_force", limits::between(0.0, 1e6));
+    if (o.has("velocity_sensor")) def.velocity_sensor = read_velocity_sensor(o.section("velocity_sensor"), team.velocity_sensor);
+    if (o.has("controller")) {
+      Section c = o.section("controller");
+      agents::ControllerGains g = s.controller.gains;
+      read_gains(c, g);
+      c.finish();
+      def.gains = g;
+    }
+    o.finish();
+    team.overrides.push_back(def);
+  }
 }
 
 void read_floor(Section sec, FloorDef& f) {
@@ -90,17 +207,24 @@ void read_floor(Section sec, FloorDef& f) {
   f.mu_v = sec.number("mu_v", f.mu_v, Range::non_negative());
   f.g = sec.number("g", f.g, Range::positive());
   f.coulomb_moment_arm = sec.number("coulomb_moment_arm", f.coulomb_moment_arm, Range::non_negative());
+  for (Section p : sec.list("patches")) {
+    FrictionPatch patch;
+    patch.region = read_shape(p, {"box", "circle", "polygon"});
+    patch.mu_f = p.number("mu_f", f.mu_f, Range::non_negative());
+    patch.mu_v = p.number("mu_v", f.mu_v, Range::non_negative());
+    p.finish();
+    f.patches.push_back(patch);
+  }
+  if (sec.has("support_grid")) {
+    const Eigen::Vector2d grid = sec.vec2("support_grid", {0, 0}, limits::between(1, 100));
+    if (grid != grid.array().round().matrix()) sec.fail("support_grid", "must be two whole numbers, cells along x and y");
+    f.support_grid = grid.cast<int>();
+  }
   sec.finish();
 }
 
 void read_controller(Section sec, double dt, ControllerDef& c) {
-  auto& g = c.gains;
-  g.law = sec.choice("kind", g.law, agents::control_law_names());  // the registered laws
-  g.k = sec.number("k", g.k, Range::positive());
-  g.k_i = sec.number("k_i", g.k_i, Range::non_negative());
-  g.gamma = sec.vec4("gamma", g.gamma, Range::positive());
-  g.lambda = sec.number("lambda", g.lambda, Range::positive());
-  g.theta0 = sec.vec4("theta0", g.theta0, Range::any());
+  read_gains(sec, c.gains);
   c.control_dt = sec.number("control_dt", c.control_dt, limits::between(0.0, 1e4));
   if (c.control_dt > 0.0) {
     const double ratio = c.control_dt / dt;
@@ -120,6 +244,35 @@ void read_task(Section sec, TaskDef& t) {
     sec.fail("heading_deg", "give heading or heading_deg, not both");
   t.heading = sec.number("heading", t.heading, Range::any());
   if (sec.has("heading_deg")) t.heading = sec.number("heading_deg", 0.0, Range::any()) * kPi / 180.0;
+  if (sec.has("speed_profile")) {
+    Section p = sec.section("speed_profile");
+    using Kind = agents::SpeedProfile::Kind;
+    const std::string kind = p.choice("kind", "", {"constant", "sine", "piecewise"});
+    auto& prof = t.profile;
+    if (kind == "sine") {
+      prof.kind = Kind::Sine;
+      prof.amplitude = p.number("amplitude", limits::between(0.0, 1.0));
+      prof.period = p.number("period", Range::positive());
+      prof.phase = p.number("phase", 0.0, Range::any());
+    } else if (kind == "piecewise") {
+      prof.kind = Kind::Piecewise;
+      if (sec.has("v_des")) sec.fail("v_des", "a piecewise speed_profile gives the speeds; drop v_des");
+      prof.points = p.vec2_list("points", Range::non_negative());
+      if (prof.points.empty()) p.fail("points", "needs at least one [t, v] point");
+      double peak = 0.0;
+      for (std::size_t i = 0; i < prof.points.size(); ++i) {
+        if (i > 0 && prof.points[i].x() <= prof.points[i - 1].x())
+          p.fail_at(p.node("points")[i], p.key_path("points") + "[" + std::to_string(i) + "]",
+                    "times must increase from point to point");
+        peak = std::max(peak, prof.points[i].y());
+      }
+      if (peak <= 0.0) p.fail("points", "needs a speed > 0 somewhere");
+      t.v_des = peak;  // what scales and the HUD read as the nominal speed
+    }
+    p.finish();
+  } else {
+    sec.section("speed_profile");
+  }
   if (sec.has("goal")) {
     Section g = sec.section("goal");
     t.goal.enabled = true;
@@ -218,9 +371,12 @@ Scenario build(const YAML::Node& root, std::shared_ptr<const Origin> origin) {
   // Order matters: the seed places random robots, dt bounds other periods.
   read_simulation(top.section("simulation"), s.simulation);
   read_payload(top.section("payload"), s.payload);
-  read_robots(top.section("robots"), s.payload.size, s.simulation.seed, s.robots);
+  Section robots = top.section("robots");
+  read_robots(robots, s.payload.size, s.simulation.seed, s.robots);
   read_floor(top.section("floor"), s.floor);
   read_controller(top.section("controller"), s.simulation.dt, s.controller);
+  read_team(robots, s, s.robots, s.team);
+  robots.finish();
   read_task(top.section("task"), s.task);
   s.course = read_course(top, s);
   read_planner(top.section("planner"), s.task, s.planner);
@@ -236,7 +392,7 @@ Scenario build(const YAML::Node& root, std::shared_ptr<const Origin> origin) {
   }
   read_outputs(top.section("outputs"), s.simulation.dt, s.outputs);
   s.name = top.text("name", "");
-  top.text("description", "");
+  s.description = top.text("description", "");
   top.finish();
   return s;
 }

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 #include <cctype>
@@ -66,7 +67,15 @@ std::string shortest_numbers(const std::string& text) {
   return out;
 }
 
+void shape(YAML::Emitter& e, const obstacles::ObstacleDef& o);
+
 void obstacle(YAML::Emitter& e, const obstacles::ObstacleDef& o) {
+  shape(e, o);
+  e << YAML::EndMap;
+}
+
+// The shape's keys in an open flow map (obstacles close it, patches add theirs).
+void shape(YAML::Emitter& e, const obstacles::ObstacleDef& o) {
   using obstacles::Shape;
   e << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value << obstacles::shape_name(o.shape);
   switch (o.shape) {
@@ -97,6 +106,82 @@ void obstacle(YAML::Emitter& e, const obstacles::ObstacleDef& o) {
       points(e, o.points);
       break;
   }
+}
+
+void velocity_sensor(YAML::Emitter& e, const VelocitySensorDef& d) {
+  e << YAML::Key << "velocity_sensor" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  e << YAML::Key << "noise" << YAML::Value << d.noise << YAML::Key << "bias" << YAML::Value;
+  vec(e, d.bias);
+  e << YAML::Key << "quantization" << YAML::Value << d.quantization << YAML::Key << "delay" << YAML::Value << d.delay
+    << YAML::EndMap;
+}
+
+void gains(YAML::Emitter& e, const agents::ControllerGains& g) {
+  e << YAML::Key << "kind" << YAML::Value << g.law;
+  e << YAML::Key << "k" << YAML::Value << g.k << YAML::Key << "k_i" << YAML::Value << g.k_i;
+  e << YAML::Key << "gamma" << YAML::Value;
+  vec4(e, g.gamma);
+  e << YAML::Key << "lambda" << YAML::Value << g.lambda << YAML::Key << "theta0" << YAML::Value;
+  vec4(e, g.theta0);
+}
+
+// The robots block's keys beyond the bodies, where they differ from the paper's team.
+void team(YAML::Emitter& e, const Scenario& s) {
+  const TeamDef& t = s.team;
+  if (!t.velocity_sensor.ideal()) velocity_sensor(e, t.velocity_sensor);
+  if (t.max_force > 0.0) e << YAML::Key << "max_force" << YAML::Value << t.max_force;
+  if (!t.failures.empty()) {
+    e << YAML::Key << "failures" << YAML::Value << YAML::BeginSeq;
+    for (const auto& f : t.failures) {
+      const char* mode = f.mode == FailureMode::Stop ? "stop" : f.mode == FailureMode::Constant ? "constant" : "detach";
+      std::vector<int> numbers;  // 1 to N in files
+      for (int k : f.robots) numbers.push_back(k + 1);
+      e << YAML::Flow << YAML::BeginMap << YAML::Key << "robots" << YAML::Value << YAML::Flow << numbers;
+      e << YAML::Key << "time" << YAML::Value << f.time << YAML::Key << "mode" << YAML::Value << mode;
+      if (f.mode == FailureMode::Constant) {
+        e << YAML::Key << "force" << YAML::Value;
+        vec(e, f.force);
+      }
+      e << YAML::EndMap;
+    }
+    e << YAML::EndSeq;
+  }
+  std::vector<int> with_mass;
+  for (std::size_t i = 0; i < s.robots.masses.size(); ++i)
+    if (s.robots.masses[i] != s.robots.mass) with_mass.push_back(static_cast<int>(i));
+  if (t.overrides.empty() && with_mass.empty()) return;
+  e << YAML::Key << "overrides" << YAML::Value << YAML::BeginSeq;
+  for (int i = 0; i < static_cast<int>(s.robots.attach.size()); ++i) {
+    const RobotOverrideDef* o = nullptr;
+    for (const auto& x : t.overrides)
+      if (x.robot == i) o = &x;
+    const bool mass = std::find(with_mass.begin(), with_mass.end(), i) != with_mass.end();
+    if (!o && !mass) continue;
+    e << YAML::BeginMap << YAML::Key << "robot" << YAML::Value << i + 1;
+    if (mass) e << YAML::Key << "mass" << YAML::Value << s.robots.masses[i];
+    if (o && o->max_force) e << YAML::Key << "max_force" << YAML::Value << *o->max_force;
+    if (o && o->velocity_sensor) velocity_sensor(e, *o->velocity_sensor);
+    if (o && o->gains) {
+      e << YAML::Key << "controller" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      gains(e, *o->gains);
+      e << YAML::EndMap;
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+}
+
+void speed_profile(YAML::Emitter& e, const agents::SpeedProfile& p) {
+  using Kind = agents::SpeedProfile::Kind;
+  if (p.kind == Kind::Constant) return;
+  e << YAML::Key << "speed_profile" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  if (p.kind == Kind::Sine) {
+    e << YAML::Key << "kind" << YAML::Value << "sine" << YAML::Key << "amplitude" << YAML::Value << p.amplitude;
+    e << YAML::Key << "period" << YAML::Value << p.period << YAML::Key << "phase" << YAML::Value << p.phase;
+  } else {
+    e << YAML::Key << "kind" << YAML::Value << "piecewise" << YAML::Key << "points" << YAML::Value;
+    points(e, p.points);
+  }
   e << YAML::EndMap;
 }
 
@@ -107,6 +192,7 @@ std::string scenario_yaml(const Scenario& s) {
   e.SetDoublePrecision(17);
   e << YAML::BeginMap;
   e << YAML::Key << "name" << YAML::Value << s.name;
+  if (!s.description.empty()) e << YAML::Key << "description" << YAML::Value << YAML::Literal << s.description;
   e << YAML::Key << "payload" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "size" << YAML::Value;
   vec(e, s.payload.size);
@@ -121,25 +207,33 @@ std::string scenario_yaml(const Scenario& s) {
   e << YAML::Key << "mass" << YAML::Value << s.robots.mass << YAML::Key << "radius" << YAML::Value << s.robots.radius;
   e << YAML::Key << "attach" << YAML::Value;
   points(e, s.robots.attach);
+  team(e, s);
   e << YAML::EndMap;
 
   e << YAML::Key << "floor" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "mu_f" << YAML::Value << s.floor.mu_f << YAML::Key << "mu_v" << YAML::Value << s.floor.mu_v;
   e << YAML::Key << "g" << YAML::Value << s.floor.g << YAML::Key << "coulomb_moment_arm" << YAML::Value
-    << s.floor.coulomb_moment_arm << YAML::EndMap;
+    << s.floor.coulomb_moment_arm;
+  if (!s.floor.patches.empty()) {
+    e << YAML::Key << "support_grid" << YAML::Value << YAML::Flow << YAML::BeginSeq << s.floor.support_grid.x()
+      << s.floor.support_grid.y() << YAML::EndSeq;
+    e << YAML::Key << "patches" << YAML::Value << YAML::BeginSeq;
+    for (const auto& p : s.floor.patches) {
+      shape(e, p.region);
+      e << YAML::Key << "mu_f" << YAML::Value << p.mu_f << YAML::Key << "mu_v" << YAML::Value << p.mu_v << YAML::EndMap;
+    }
+    e << YAML::EndSeq;
+  }
+  e << YAML::EndMap;
 
-  const auto& g = s.controller.gains;
   e << YAML::Key << "controller" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "kind" << YAML::Value << g.law;
-  e << YAML::Key << "k" << YAML::Value << g.k << YAML::Key << "k_i" << YAML::Value << g.k_i;
-  e << YAML::Key << "gamma" << YAML::Value;
-  vec4(e, g.gamma);
-  e << YAML::Key << "lambda" << YAML::Value << g.lambda << YAML::Key << "theta0" << YAML::Value;
-  vec4(e, g.theta0);
+  gains(e, s.controller.gains);
   e << YAML::Key << "control_dt" << YAML::Value << s.controller.control_dt << YAML::EndMap;
 
   e << YAML::Key << "task" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "v_des" << YAML::Value << s.task.v_des << YAML::Key << "heading" << YAML::Value << s.task.heading;
+  if (s.task.profile.kind != agents::SpeedProfile::Kind::Piecewise) e << YAML::Key << "v_des" << YAML::Value << s.task.v_des;
+  e << YAML::Key << "heading" << YAML::Value << s.task.heading;
+  speed_profile(e, s.task.profile);
   if (s.task.goal.enabled) {
     e << YAML::Key << "goal" << YAML::Value << YAML::BeginMap << YAML::Key << "position" << YAML::Value;
     vec(e, s.task.goal.position);

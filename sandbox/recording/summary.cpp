@@ -11,6 +11,8 @@ namespace carry::sandbox {
 
 namespace {
 constexpr double kSettleBand = 0.05;  // the 5 % band of v_des
+constexpr double kStallFraction = 0.1;  // under this fraction of v_des(t) counts as not moving
+constexpr double kStallTime = 10.0;     // [s] not moving this long at the end is a stall
 }
 
 void SummaryRecorder::end(const Simulation& sim, const RunInfo&) {
@@ -29,8 +31,10 @@ void SummaryRecorder::step(const Simulation& sim) {
   if (!sim.scenario().task.route.empty())
     max_route_deviation_ = std::max(max_route_deviation_, distance_to_polyline(sim.scenario().task.route, c));
   if (w.obstacle_count() > 0) min_clearance_ = std::min(min_clearance_, w.clearance(std::min(2.0, min_clearance_)));
-  const double vd = sim.scenario().task.v_des;
-  outside_now_ = std::abs(w.com_velocity().norm() - vd) > kSettleBand * vd;
+  const double vd = desired_speed(sim.scenario(), w.time());
+  const double speed = w.com_velocity().norm();
+  if (vd <= 0.0 || speed >= kStallFraction * vd) last_moving_ = w.time();
+  outside_now_ = std::abs(speed - vd) > kSettleBand * std::max(vd, 1e-12);
   if (outside_now_) {
     last_outside_ = w.time();
     ever_outside_ = true;
@@ -46,7 +50,7 @@ Summary SummaryRecorder::summary(const Simulation& sim, const RunInfo& info) con
   const World& w = sim.world();
   const Scenario& sc = sim.scenario();
   const TrackingErrors e = sim.tracking();
-  const double vd = sc.task.v_des;
+  const double vd = desired_speed(sc, w.time());
   const Eigen::Vector2d v = w.com_velocity();
   Summary s;
   s.version = kVersion;
@@ -69,7 +73,17 @@ Summary SummaryRecorder::summary(const Simulation& sim, const RunInfo& info) con
   s.max_rotation = max_rotation_;
   s.final_speed = v.norm();
   s.final_speed_error = std::abs(v.norm() - vd);
-  s.final_speed_error_fraction = s.final_speed_error / vd;
+  s.final_speed_error_fraction = s.final_speed_error / nominal_speed(sc);
+  s.final_v_des = vd;
+  // A stall: not moving over the last kStallTime (all of a shorter run).
+  const double still = w.time() - std::max(last_moving_, 0.0);
+  if (sim.steps() > 0 && still >= std::min(kStallTime, w.time()) - 1e-9 && last_moving_ < w.time()) {
+    s.stalled = true;
+    s.stalled_since = std::max(last_moving_, 0.0);
+  }
+  s.failed_robots = sim.failed_robots();
+  const double robot_ticks = static_cast<double>(sim.control_ticks()) * w.robot_count();
+  s.saturated_fraction = robot_ticks > 0 ? static_cast<double>(sim.saturated_ticks()) / robot_ticks : 0.0;
   s.final_velocity_error = (v - vd * sim.heading()).norm();
   s.final_angular_velocity = w.payload_angular_velocity();
   if (const double settle = settle_time(sim); settle >= 0) s.time_within_5pct = settle;

@@ -30,7 +30,14 @@ struct Summary {
   double final_speed_error_fraction = 0.0;           ///< the same over v_des
   double final_velocity_error = 0.0;                 ///< |v - v_des d| [m/s]
   double final_angular_velocity = 0.0;               ///< [rad/s]
-  std::optional<double> time_within_5pct;            ///< from when |v| stays within 5 % of v_des [s]
+  std::optional<double> time_within_5pct;            ///< from when |v| stays within 5 % of v_des(t) [s]
+  double final_v_des = 0.0;                          ///< v_des(t) at the end [m/s]
+  /// Stalled: the speed stayed under 10 % of v_des(t) over the run's last 10 s (or all of a
+  /// shorter run); since when [s].
+  bool stalled = false;
+  std::optional<double> stalled_since;
+  int failed_robots = 0;                             ///< failures that happened (robots.failures)
+  double saturated_fraction = 0.0;                   ///< control ticks with |u_i| capped, over all robots' ticks
   struct Estimates {
     Eigen::Vector2d coulomb_sum = Eigen::Vector2d::Zero();  ///< sum_i a_if^ [N]
     double coulomb_sum_along_heading = 0.0, coulomb_true = 0.0;  ///< [N]; mu_f m g
@@ -71,7 +78,7 @@ class SummaryRecorder : public StepObserver {
   Summary summary(const Simulation& sim, const RunInfo& info) const;
 
   double max_attachment_error() const { return max_attachment_error_; }
-  /// The earliest time from which |‖v‖ - v_des| stayed within 5 % of v_des; < 0 if never.
+  /// The earliest time from which |‖v‖ - v_des(t)| stayed within 5 % of v_des(t); < 0 if never.
   double settle_time(const Simulation& sim) const;
 
  private:
@@ -85,6 +92,7 @@ class SummaryRecorder : public StepObserver {
   double last_outside_ = 0.0;          // last time the speed was outside the 5 % band [s]
   bool ever_outside_ = false;
   bool outside_now_ = true;
+  double last_moving_ = -1.0;          // last time the speed was >= 10 % of v_des(t) [s]
 };
 
 }  // namespace carry::sandbox

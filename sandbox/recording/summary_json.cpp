@@ -39,6 +39,11 @@ Json to_json(const Summary& s) {
   j["final_velocity_error"] = s.final_velocity_error;
   j["final_angular_velocity"] = s.final_angular_velocity;
   j["time_within_5pct"] = optional(s.time_within_5pct);
+  j["final_v_des"] = s.final_v_des;
+  j["stalled"] = s.stalled;
+  j["stalled_since"] = optional(s.stalled_since);
+  j["failed_robots"] = s.failed_robots;
+  j["saturated_fraction"] = s.saturated_fraction;
   const auto& e = s.estimates;
   Json est;
   est["coulomb_sum"] = pair(e.coulomb_sum);

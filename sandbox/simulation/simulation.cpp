@@ -14,8 +14,12 @@ Simulation::Simulation(const Scenario& scenario) : scenario_(scenario), world_(w
     grasp.offset = world_.robot_position(i) - world_.payload_position();
     grasp.half_extents = 0.5 * scenario.payload.size + Eigen::Vector2d::Constant(scenario.robots.radius);
     grasp.angle = world_.payload_angle();
-    agents_.emplace_back(config, grasp);
+    agents_.emplace_back(agent_config(scenario, i), grasp);
+    const RobotHardwareDef hw = robot_hardware(scenario.team, scenario.controller.gains, i);
+    velocity_sensors_.emplace_back(hw.velocity_sensor, obstacles::substream(scenario.simulation.seed, 2000 + i));
+    actuators_.emplace_back(hw.max_force);
   }
+  for (const auto& f : scenario.team.failures) next_failure_ = std::min(next_failure_, f.time);
   rays_.resize(world_.robot_count());
   measurements_.resize(world_.robot_count());
   set_sensing(scenario.sensing);
@@ -41,6 +45,35 @@ Simulation::Simulation(const Scenario& scenario) : scenario_(scenario), world_(w
   }
 }
 
+void Simulation::apply_failures() {
+  const double t = world_.time();
+  next_failure_ = INFINITY;
+  for (const auto& f : scenario_.team.failures) {
+    if (f.time > t) {
+      next_failure_ = std::min(next_failure_, f.time);
+      continue;
+    }
+    for (int i : f.robots) {
+      if (actuators_[i].failed() || !world_.attached(i)) continue;
+      actuators_[i].fail(f.mode, f.force);
+      if (f.mode == FailureMode::Detach) world_.detach_robot(i);
+      else world_.set_robot_force(i, actuators_[i].apply(Eigen::Vector2d::Zero()));  // from this step on
+    }
+  }
+}
+
+int Simulation::failed_robots() const {
+  int n = 0;
+  for (const auto& a : actuators_) n += a.failed() ? 1 : 0;
+  return n;
+}
+
+long long Simulation::saturated_ticks() const {
+  long long n = 0;
+  for (const auto& a : actuators_) n += a.saturated_ticks();
+  return n;
+}
+
 void Simulation::set_agent_config(const agents::AgentConfig& config) {
   for (auto& a : agents_) a.set_config(config);
 }
@@ -57,6 +90,7 @@ void Simulation::set_sensing(const SensingDef& sensing) {
 void Simulation::control_tick() {
   const double t = world_.time();
   for (int i = 0; i < world_.robot_count(); ++i) {
+    if (!world_.attached(i)) continue;          // let go: no longer part of the team
     agents::Measurement& m = measurements_[i];  // robot i's own readings, nothing else
     if (!sensors_.empty()) {
       sensors_[i].sense(world_.box2d(), world_.robot_position(i), rays_[i]);
@@ -64,17 +98,19 @@ void Simulation::control_tick() {
       for (std::size_t j = 0; j < rays_[i].size(); ++j)
         m.ranges[j] = {rays_[i][j].direction, rays_[i][j].distance, rays_[i][j].hit};
     }
-    m.velocity = world_.robot_velocity(i);
-    m.last_force = world_.robot_force(i);
+    m.velocity = velocity_sensors_[i].read(world_.robot_velocity(i));
+    m.last_force = world_.robot_force(i);  // what its motors applied (capped, or failed)
     m.t = t;
     m.dt = control_period_;  // exact, so the agents' filters keep their coefficients
-    world_.set_robot_force(i, agents_[i].act(m));
+    world_.set_robot_force(i, actuators_[i].apply(agents_[i].act(m)));
   }
 }
 
 void Simulation::step() {
+  if (world_.time() >= next_failure_) apply_failures();
   if (until_tick_ == 0) {  // a countdown: a 64-bit modulo each step costs more than it seems
     control_tick();
+    ++ticks_;
     until_tick_ = control_every_;
   }
   --until_tick_;
@@ -88,10 +124,11 @@ void Simulation::step() {
 TrackingErrors Simulation::tracking() const {
   const Eigen::Vector2d dx = world_.com_position() - com0_;
   const Eigen::Vector2d v = world_.com_velocity();
-  const double vd = scenario().task.v_des;
+  const Scenario& sc = scenario();
+  const double t = world_.time();
   TrackingErrors e;
-  e.sigma = {dx.dot(heading_) - vd * world_.time(), dx.dot(normal_)};
-  e.s = {v.dot(heading_) - vd, v.dot(normal_)};
+  e.sigma = {dx.dot(heading_) - sc.task.profile.distance(sc.task.v_des, t), dx.dot(normal_)};
+  e.s = {v.dot(heading_) - desired_speed(sc, t), v.dot(normal_)};
   return e;
 }
 
@@ -103,9 +140,11 @@ TrackingErrors Simulation::path_tracking() const {
   const Eigen::Vector2d d = lines[k].heading, n(-d.y(), d.x());
   const Eigen::Vector2d dx = world_.com_position() - line_start_[k];
   const Eigen::Vector2d v = world_.com_velocity();
-  const double vd = seg < lines.size() ? scenario().task.v_des : 0.0;
+  const Scenario& sc = scenario();
+  const double t = world_.time();
+  const double vd = seg < lines.size() ? desired_speed(sc, t) : 0.0;
   TrackingErrors e;
-  e.sigma = {line_arc_[k] + dx.dot(d) - std::min(scenario().task.v_des * world_.time(), route_length_), dx.dot(n)};
+  e.sigma = {line_arc_[k] + dx.dot(d) - std::min(sc.task.profile.distance(sc.task.v_des, t), route_length_), dx.dot(n)};
   e.s = {v.dot(d) - vd, v.dot(n)};
   return e;
 }

@@ -4,17 +4,19 @@
 // its own Measurement; forces are held between control ticks (zero-order hold).
 
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 #include "agents/transport_agent.h"
 #include "obstacles/range_sensor.h"
 #include "sandbox/model/scenario.h"
+#include "sandbox/simulation/robot_io.h"
 #include "sandbox/simulation/world.h"
 
 namespace carry::sandbox {
 
 /// Errors of the system's centre of mass in the task frame (x along the target
-/// heading d, y to its left), eq. (6): s = [x_o'.d - v_des, x_o'.n], sigma = int s;
+/// heading d, y to its left), eq. (6): s = [x_o'.d - v_des(t), x_o'.n], sigma = int s;
 /// sigma_y is the drift from the desired line. x_o is World::com_position(), kept
 /// in double.
 struct TrackingErrors {
@@ -35,6 +37,13 @@ class Simulation {
   /// Robot i's latest range rays (empty without sensing), for drawing.
   const std::vector<obstacles::RangeRay>& rays(int i) const { return rays_[i]; }
   long long steps() const { return steps_; }
+  /// Robots whose failure (robots.failures) has happened.
+  int failed_robots() const;
+  bool robot_failed(int i) const { return actuators_[i].failed(); }
+  /// Robot-ticks at which a force was capped at robots.max_force, over all robots.
+  long long saturated_ticks() const;
+  /// Control ticks so far.
+  long long control_ticks() const { return ticks_; }
   long long total_steps() const { return total_steps_; }
 
   const World& world() const { return world_; }
@@ -62,6 +71,7 @@ class Simulation {
 
  private:
   void control_tick();
+  void apply_failures();  // those due by now; sets next_failure_
 
   Scenario scenario_;  // the obstacles and floor of the window's edits live in world_'s definition
   World world_;
@@ -69,6 +79,9 @@ class Simulation {
   std::vector<obstacles::RangeSensor> sensors_;           // one per robot, when sensing
   std::vector<std::vector<obstacles::RangeRay>> rays_;    // each robot's latest rays
   std::vector<agents::Measurement> measurements_;         // reused each tick
+  std::vector<VelocitySensor> velocity_sensors_;          // one per robot
+  std::vector<Actuator> actuators_;                       // one per robot
+  double next_failure_ = INFINITY;                        // [s]
   std::vector<Eigen::Vector2d> line_start_;  // each goal line's corner, in the world
   std::vector<double> line_arc_;             // the plan's arc length at each corner [m]
   double route_length_ = 0.0;                // [m]
@@ -78,6 +91,7 @@ class Simulation {
   long long steps_ = 0, total_steps_ = 0;
   int control_every_ = 1;
   int until_tick_ = 0;  // steps until the next control tick
+  long long ticks_ = 0;
   double control_period_ = 0.0;  // [s]
 };
 

@@ -24,18 +24,13 @@ World::World(const WorldDef& def)
   world_->SetContactListener(&contacts_);
   forces_.assign(n, Eigen::Vector2d::Zero());
 
-  // System mass, centre of mass (payload frame) and inertia J about it, eq. (2).
-  const double robot_inertia = 0.5 * r.mass * r.radius * r.radius;  // a disc; Box2D needs > 0
-  robot_mass_ = r.mass;
-  robot_inertia_ = robot_inertia;
-  mass_ = system_mass(def_.payload, def_.robots);
-  com_local_ = system_com_local(def_.payload, def_.robots);
-  inertia_ = p.inertia + p.mass * com_local_.squaredNorm();
-  for (const auto& a : r.attach) {
-    inertia_ += robot_inertia + r.mass * (a - com_local_).squaredNorm();
-    arm_local_.push_back(a - com_local_);
+  for (int i = 0; i < n; ++i) {
+    robot_masses_.push_back(r.mass_of(i));
+    robot_inertias_.push_back(0.5 * r.mass_of(i) * r.radius * r.radius);  // a disc; Box2D needs > 0
   }
-
+  attached_.assign(n, true);
+  last_position_.assign(n, Eigen::Vector2d::Zero());
+  update_system();
   set_floor(def_.floor.mu_f, def_.floor.mu_v);  // eq. (1): the Coulomb limits, the viscous rate
 
   // The pose in double; the bodies are placed from it below.
@@ -49,7 +44,7 @@ World::World(const WorldDef& def)
   team_fixtures_.push_back(detail::add_team_fixture(payload_, box));
 
   if (def_.attachment == Attachment::Weld)
-    build_weld(robot_inertia);
+    build_weld();
   else
     build_rigid(to_b2(com_local_));
   place_payload();
@@ -68,26 +63,51 @@ World::World(const WorldDef& def)
   build_obstacles();
 }
 
+// System mass, centre of mass (payload frame) and inertia J about it, eq. (2), over the
+// robots still attached.
+void World::update_system() {
+  const auto& p = def_.payload;
+  const auto& r = def_.robots;
+  mass_ = p.mass;
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i < r.attach.size(); ++i)
+    if (attached_[i]) mass_ += robot_masses_[i], c += robot_masses_[i] * r.attach[i];
+  com_local_ = c / mass_;
+  inertia_ = p.inertia + p.mass * com_local_.squaredNorm();
+  arm_local_.clear();
+  for (std::size_t i = 0; i < r.attach.size(); ++i) {
+    arm_local_.push_back(r.attach[i] - com_local_);
+    if (attached_[i]) inertia_ += robot_inertias_[i] + robot_masses_[i] * arm_local_.back().squaredNorm();
+  }
+}
+
 void World::set_floor(double mu_f, double mu_v) {
   def_.floor.mu_f = mu_f;
   def_.floor.mu_v = mu_v;
+  if (!def_.floor.patches.empty()) {
+    std::vector<double> carried(robot_masses_);
+    for (std::size_t i = 0; i < carried.size(); ++i)
+      if (!attached_[i]) carried[i] = 0.0;
+    support_ = SupportPoints(def_.floor, def_.payload, def_.robots.attach, carried);
+  }
   coulomb_limit_ = mu_f * mass_ * def_.floor.g;
   moment_limit_ = coulomb_limit_ * def_.floor.coulomb_moment_arm;
   const double rate = mu_v / mass_;  // c: mu_v / m per body gives the totals of eq. (1), see header
   viscous_gain_ = rate / (1.0 + dt_ * rate);
 }
 
-void World::build_weld(double robot_inertia) {
+void World::build_weld() {
   const auto& p = def_.payload;
   const auto& r = def_.robots;
   detail::set_mass(payload_, p.mass, b2Vec2(0.0f, 0.0f), p.inertia);
 
   b2CircleShape disc;
   disc.m_radius = static_cast<float>(r.radius);
-  for (const auto& a : r.attach) {
+  for (std::size_t i = 0; i < r.attach.size(); ++i) {
+    const Eigen::Vector2d& a = r.attach[i];
     b2Body* body = detail::add_dynamic_body(*world_, payload_->GetWorldPoint(to_b2(a)), payload_->GetAngle());
     team_fixtures_.push_back(detail::add_team_fixture(body, disc));
-    detail::set_mass(body, r.mass, b2Vec2(0.0f, 0.0f), robot_inertia);
+    detail::set_mass(body, robot_masses_[i], b2Vec2(0.0f, 0.0f), robot_inertias_[i]);
 
     // Stiffness 0: a rigid weld, up to the solver's flex. The anchors are given in the
     // bodies' frames, not found from their float world positions (Initialize would).
@@ -117,7 +137,27 @@ void World::build_rigid(const b2Vec2& c) {
 
 void World::set_robot_force(int i, const Eigen::Vector2d& force) { forces_.at(i) = force; }
 
+void World::detach_robot(int i) {
+  if (robots_.empty()) throw std::logic_error("World: robots of a rigid team cannot detach");
+  if (!attached_.at(i)) return;
+  const Eigen::Vector2d payload = payload_position();  // stays where it is; the com moves
+  last_position_[i] = robot_position(i);
+  b2Body* body = robots_[i];
+  team_fixtures_.erase(std::remove_if(team_fixtures_.begin(), team_fixtures_.end(),
+                                      [body](const b2Fixture* f) { return f->GetBody() == body; }),
+                       team_fixtures_.end());
+  world_->DestroyBody(robots_[i]);  // and its weld
+  robots_[i] = nullptr;
+  attached_[i] = false;
+  forces_[i].setZero();
+  update_system();
+  set_floor(def_.floor.mu_f, def_.floor.mu_v);
+  com_ = payload + rotation_ * com_local_;
+  update_com_velocity();
+}
+
 Eigen::Vector2d World::robot_velocity(int i) const {
+  if (!attached_[i]) return Eigen::Vector2d::Zero();
   if (robots_.empty()) {  // rigid: the payload body's centre is the system's centre of mass
     const Eigen::Vector2d r = arm(i);
     return from_b2(payload_->GetLinearVelocity()) +
@@ -127,6 +167,7 @@ Eigen::Vector2d World::robot_velocity(int i) const {
 }
 
 Eigen::Vector2d World::robot_position(int i) const {
+  if (!attached_[i]) return last_position_[i];
   if (robots_.empty()) return attachment_position(i);
   return from_b2(robots_[i]->GetPosition());
 }
@@ -140,7 +181,8 @@ void World::update_com_velocity() {
     return;
   }
   Eigen::Vector2d v = def_.payload.mass * from_b2(payload_->GetLinearVelocity());
-  for (const b2Body* b : robots_) v += def_.robots.mass * from_b2(b->GetLinearVelocity());
+  for (std::size_t i = 0; i < robots_.size(); ++i)
+    if (robots_[i]) v += robot_masses_[i] * from_b2(robots_[i]->GetLinearVelocity());
   com_velocity_ = v / mass_;
 }
 
@@ -159,7 +201,8 @@ void World::adopt_box2d_pose() {
     com_ = from_b2(payload_->GetWorldCenter());
   } else {
     Eigen::Vector2d c = def_.payload.mass * from_b2(payload_->GetWorldCenter());
-    for (const b2Body* b : robots_) c += def_.robots.mass * from_b2(b->GetWorldCenter());
+    for (std::size_t i = 0; i < robots_.size(); ++i)
+      if (robots_[i]) c += robot_masses_[i] * from_b2(robots_[i]->GetWorldCenter());
     com_ = c / mass_;
   }
   set_rotation();
@@ -169,7 +212,7 @@ double World::weld_flex() const {
   double worst2 = 0.0;  // squared: one square root per call, not one per robot
   const auto& attach = def_.robots.attach;
   for (std::size_t i = 0; i < robots_.size(); ++i)
-    worst2 = std::max(worst2, (from_b2(robots_[i]->GetPosition()) -
+    if (robots_[i]) worst2 = std::max(worst2, (from_b2(robots_[i]->GetPosition()) -
                                from_b2(payload_->GetWorldPoint(to_b2(attach[i])))).squaredNorm());
   return std::sqrt(worst2);
 }
@@ -191,25 +234,33 @@ void World::step() {
   double moment = 0.0;
   const bool moments = robots_.empty() || moment_limit_ > 0.0;  // the welds carry them otherwise
   for (int i = 0; i < robot_count(); ++i) {
+    if (!attached_[i]) continue;
     const Eigen::Vector2d& f = forces_[i];
     total += f;
     if (moments) moment += cross(arm(i), f);
     if (!robots_.empty()) {
       b2Body* b = robots_[i];
-      b->ApplyForceToCenter(to_b2(f + viscous(b, robot_mass_, f)), true);
-      b->ApplyTorque(static_cast<float>(viscous_moment(robot_inertia_, b->GetAngularVelocity(), 0.0)), true);
+      b->ApplyForceToCenter(to_b2(f + viscous(b, robot_masses_[i], f)), true);
+      b->ApplyTorque(static_cast<float>(viscous_moment(robot_inertias_[i], b->GetAngularVelocity(), 0.0)), true);
     }
   }
-  // eq. (1): Coulomb force at the system's centre of mass, so it exerts no moment.
-  coulomb_ = sandbox::coulomb_force(mass_, coulomb_limit_, com_velocity_, total, dt_);
+  // eq. (1): Coulomb force at the system's centre of mass, so it exerts no moment; on
+  // patches, with the support points' limit at their friction centroid (floor_patches.h).
+  PatchFriction patch;
+  patch.coulomb_limit = coulomb_limit_;
+  if (!def_.floor.patches.empty())
+    patch = support_.evaluate(com_, rotation_, com_local_, com_velocity_, payload_angular_velocity());
+  coulomb_ = sandbox::coulomb_force(mass_, patch.coulomb_limit, com_velocity_, total + patch.viscous_force, dt_);
+  const Eigen::Vector2d floor_force = coulomb_ + patch.viscous_force;
+  const double floor_moment = cross(patch.coulomb_arm, coulomb_) + patch.viscous_moment;  // about the com
   Eigen::Vector2d force;  // on the payload body, at its centre
   double torque = 0.0;    // on the payload body, about its centre
   if (robots_.empty()) {  // rigid: the body's centre is the system's centre of mass
-    force = total + coulomb_;
-    torque = moment;
+    force = total + floor_force;
+    torque = moment + floor_moment;
   } else {  // weld: the payload's centre sits at -R c from the system's centre of mass
-    force = coulomb_;
-    torque = cross(rotation_ * com_local_, coulomb_);
+    force = floor_force;
+    torque = cross(rotation_ * com_local_, floor_force) + floor_moment;
   }
   if (moment_limit_ > 0.0)
     torque += coulomb_moment(inertia_, moment_limit_, payload_angular_velocity(), moment, dt_);

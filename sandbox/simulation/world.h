@@ -26,6 +26,7 @@
 #include <memory>
 #include <vector>
 
+#include "sandbox/simulation/floor_patches.h"
 #include "sandbox/simulation/world_def.h"
 
 namespace carry::sandbox {
@@ -41,10 +42,16 @@ class World {
   double time() const { return time_; }
   double dt() const { return dt_; }
 
+  /// Robot i lets go of the payload (weld mode only): its body leaves the world, the
+  /// system's mass, centre of mass and inertia are those of the rest from now on.
+  void detach_robot(int i);
+  bool attached(int i) const { return attached_[i]; }
   /// Sets the force robot i applies at its body from the next step on [N].
   void set_robot_force(int i, const Eigen::Vector2d& force);
   const Eigen::Vector2d& robot_force(int i) const { return forces_[i]; }
+  /// Zero for a detached robot.
   Eigen::Vector2d robot_velocity(int i) const;
+  /// Where a detached robot let go.
   Eigen::Vector2d robot_position(int i) const;
   /// Where robot i was designed to sit: its attachment point on the payload, in the world.
   Eigen::Vector2d attachment_position(int i) const { return com_ + arm(i); }
@@ -93,7 +100,8 @@ class World {
   double clearance(double horizon = 2.0) const;
 
  private:
-  void build_weld(double robot_inertia);
+  void build_weld();
+  void update_system();  // mass, com, inertia and arms of the attached bodies
   // The viscous force and moment of eq. (1) on a body of that mass or inertia over the
   // next step, given the other force or torque on it (see .cpp).
   Eigen::Vector2d viscous(const b2Body* b, double mass, const Eigen::Vector2d& force) const;
@@ -134,7 +142,10 @@ class World {
   double mass_ = 0.0, inertia_ = 0.0;
   double coulomb_limit_ = 0.0, moment_limit_ = 0.0;
   double viscous_gain_ = 0.0;  // c / (1 + h c), c = mu_v / m [1/s]
-  double robot_mass_ = 0.0, robot_inertia_ = 0.0;
+  std::vector<double> robot_masses_, robot_inertias_;
+  std::vector<bool> attached_;
+  std::vector<Eigen::Vector2d> last_position_;  // of detached robots
+  SupportPoints support_;  // with friction patches
   Eigen::Vector2d coulomb_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d com_ = Eigen::Vector2d::Zero(), com_velocity_ = Eigen::Vector2d::Zero();
   double angle_ = 0.0;
