@@ -45,6 +45,7 @@ carry_tests(sandbox LIBRARIES carry::sandbox carry_test_support SOURCES
   sandbox/test_paper_behaviour.cpp
   sandbox/test_path_tracking.cpp
   sandbox/test_perimeter.cpp
+  sandbox/test_realistic_robots.cpp
   sandbox/test_scenario_loader.cpp
   sandbox/test_steady_state.cpp
   sandbox/test_world.cpp)

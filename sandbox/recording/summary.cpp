@@ -96,7 +96,7 @@ Summary SummaryRecorder::summary(const Simulation& sim, const RunInfo& info) con
   }
   s.estimates.coulomb_sum_along_heading = s.estimates.coulomb_sum.dot(sim.heading());
   const FloorDef& floor = w.definition().floor;
-  s.estimates.coulomb_true = floor.mu_f * w.total_mass() * floor.g;
+  s.estimates.coulomb_true = w.coulomb_limit();  // mu_f m g; on patches, where the team is now
   s.estimates.viscous_true = floor.mu_v;
   s.path_length = path_length_;
 

@@ -91,6 +91,7 @@ void World::set_floor(double mu_f, double mu_v) {
     support_ = SupportPoints(def_.floor, def_.payload, def_.robots.attach, carried);
   }
   coulomb_limit_ = mu_f * mass_ * def_.floor.g;
+  last_limit_ = coulomb_limit_;
   moment_limit_ = coulomb_limit_ * def_.floor.coulomb_moment_arm;
   const double rate = mu_v / mass_;  // c: mu_v / m per body gives the totals of eq. (1), see header
   viscous_gain_ = rate / (1.0 + dt_ * rate);
@@ -251,6 +252,7 @@ void World::step() {
   if (!def_.floor.patches.empty())
     patch = support_.evaluate(com_, rotation_, com_local_, com_velocity_, payload_angular_velocity());
   coulomb_ = sandbox::coulomb_force(mass_, patch.coulomb_limit, com_velocity_, total + patch.viscous_force, dt_);
+  last_limit_ = patch.coulomb_limit;
   const Eigen::Vector2d floor_force = coulomb_ + patch.viscous_force;
   const double floor_moment = cross(patch.coulomb_arm, coulomb_) + patch.viscous_moment;  // about the com
   Eigen::Vector2d force;  // on the payload body, at its centre

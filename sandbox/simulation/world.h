@@ -74,6 +74,8 @@ class World {
   /// welds' flex over one step, before the bodies are placed from the pose again (0 in
   /// rigid mode). Where the team touches an obstacle, the flex accumulated since contact.
   double max_attachment_error() const { return flex_; }
+  /// The Coulomb limit of the last step [N]: mu_f m g, or the support points' sum on patches.
+  double coulomb_limit() const { return last_limit_; }
   /// The Coulomb force applied over the last step [N].
   const Eigen::Vector2d& coulomb_force() const { return coulomb_; }
   /// What it was built from, with the edits made since (obstacles, floor).
@@ -140,7 +142,7 @@ class World {
   std::vector<Eigen::Vector2d> arm_local_;  // each robot from the centre of mass, payload frame
   Eigen::Matrix2d rotation_ = Eigen::Matrix2d::Identity();  // R(angle_)
   double mass_ = 0.0, inertia_ = 0.0;
-  double coulomb_limit_ = 0.0, moment_limit_ = 0.0;
+  double coulomb_limit_ = 0.0, moment_limit_ = 0.0, last_limit_ = 0.0;
   double viscous_gain_ = 0.0;  // c / (1 + h c), c = mu_v / m [1/s]
   std::vector<double> robot_masses_, robot_inertias_;
   std::vector<bool> attached_;

@@ -13,6 +13,14 @@
 // step would otherwise produce. It steps as Box2D does (semi-implicit Euler, damping
 // as division by 1 + h c), so that the two agree step for step up to rounding, and it
 // drives the same agents/ controllers through the same Measurement.
+//
+// Beyond the paper, written out here again rather than shared with sandbox/: robots of
+// different masses; failures that stop a robot or fix its force (not detach); a cap on
+// |u_i|; v_des(t), with sigma_x against its running sum; and friction patches, with the
+// weight on support points (the payload's mass over the cells of the floor's
+// support_grid, each robot's at its attachment point) and the Coulomb force at their
+// mu-weighted centroid, the rule of docs/model.md. No velocity noise (its draws are
+// World's own).
 
 #include <Eigen/Core>
 #include <vector>
@@ -24,7 +32,8 @@ namespace carry::test {
 
 class ReducedModel {
  public:
-  /// Obstacle-free scenarios in the paper's mode (no Coulomb moment arm).
+  /// Obstacle-free scenarios in the paper's mode (no Coulomb moment arm), without
+  /// detaching robots or velocity-sensor errors.
   explicit ReducedModel(const sandbox::Scenario& scenario);
 
   /// A control tick when one is due, then one physics step of dt.
@@ -42,6 +51,12 @@ class ReducedModel {
  private:
   Eigen::Vector2d robot_velocity(int i) const;
   Eigen::Vector2d arm(int i) const;  // r_i in the world frame
+  void patch_friction(double& limit, Eigen::Vector2d& centroid, Eigen::Vector2d& viscous, double& moment) const;
+
+  sandbox::Scenario scenario_;
+  std::vector<Eigen::Vector2d> support_;  // support points, payload frame minus c
+  std::vector<double> support_mass_;
+  double distance_ = 0.0;  // sum of v_des(t) h: the task's distance by now [m]
 
   std::vector<agents::TransportAgent> agents_;
   std::vector<Eigen::Vector2d> local_arms_;  // a_i - c
