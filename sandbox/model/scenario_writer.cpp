@@ -192,7 +192,11 @@ std::string scenario_yaml(const Scenario& s) {
   e.SetDoublePrecision(17);
   e << YAML::BeginMap;
   e << YAML::Key << "name" << YAML::Value << s.name;
-  if (!s.description.empty()) e << YAML::Key << "description" << YAML::Value << YAML::Literal << s.description;
+  if (!s.description.empty()) {
+    e << YAML::Key << "description" << YAML::Value;
+    if (s.description.find('\n') != std::string::npos) e << YAML::Literal;
+    e << s.description;
+  }
   e << YAML::Key << "payload" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "size" << YAML::Value;
   vec(e, s.payload.size);

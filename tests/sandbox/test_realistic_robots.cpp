@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "sandbox/model/scenario_loader.h"
+#include "sandbox/model/scenario_writer.h"
 #include "sandbox/recording/summary.h"
 #include "sandbox/reduced_model.h"
 #include "sandbox/simulation/floor_patches.h"
@@ -332,4 +333,48 @@ TEST_CASE("sandbox: a patch that covers everything with the floor's coefficients
   const Trace a = run(plain), b = run(covered);
   CHECK(std::abs(a.rotation_deg - b.rotation_deg) < 1e-6);
   CHECK((a.velocity - b.velocity).norm() < 1e-9);
+}
+
+TEST_CASE("sandbox: a saved scenario keeps its sensors, caps, failures, overrides, patches, profile and description",
+          "[sandbox][robustness][scenario]") {
+  const Scenario a = shipped("friction_patch", {
+      "robots.velocity_sensor={noise: 0.005, bias: [0.001, 0], quantization: 0.0005, delay: 2}",
+      "robots.max_force=0.5",
+      "robots.failures=[{robots: [2], time: 50, mode: constant, force: [0.1, 0]}, {count: 2, time: 80, mode: detach}]",
+      "robots.overrides=[{robot: 4, mass: 0.08, max_force: 0.3, controller: {k: 0.3}, velocity_sensor: {noise: 0.01}}]",
+      "task.speed_profile={kind: sine, amplitude: 0.25, period: 30, phase: 1}"});
+  const std::string path = carry::test::temp_dir("saved_team") + "/saved.yaml";
+  save_scenario(a, path);
+  const Scenario b = load_scenario(path);
+  INFO(carry::test::read_text(path));
+  CHECK(b.description == a.description);
+  CHECK_FALSE(b.description.empty());
+  CHECK(b.team.velocity_sensor.noise == a.team.velocity_sensor.noise);
+  CHECK(b.team.velocity_sensor.bias == a.team.velocity_sensor.bias);
+  CHECK(b.team.velocity_sensor.quantization == a.team.velocity_sensor.quantization);
+  CHECK(b.team.velocity_sensor.delay == a.team.velocity_sensor.delay);
+  CHECK(b.team.max_force == a.team.max_force);
+  REQUIRE(b.team.failures.size() == 2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    CHECK(b.team.failures[k].robots == a.team.failures[k].robots);
+    CHECK(b.team.failures[k].mode == a.team.failures[k].mode);
+    CHECK(b.team.failures[k].time == a.team.failures[k].time);
+    CHECK(b.team.failures[k].force == a.team.failures[k].force);
+  }
+  CHECK(b.robots.masses == a.robots.masses);
+  for (int i = 0; i < 6; ++i) {
+    const auto ha = robot_hardware(a.team, a.controller.gains, i), hb = robot_hardware(b.team, b.controller.gains, i);
+    CHECK(hb.gains.k == ha.gains.k);
+    CHECK(hb.max_force == ha.max_force);
+    CHECK(hb.velocity_sensor.noise == ha.velocity_sensor.noise);
+  }
+  REQUIRE(b.floor.patches.size() == 1);
+  CHECK(b.floor.patches[0].region.center == a.floor.patches[0].region.center);
+  CHECK(b.floor.patches[0].region.angle == a.floor.patches[0].region.angle);
+  CHECK(b.floor.patches[0].mu_f == a.floor.patches[0].mu_f);
+  CHECK(b.floor.support_grid == a.floor.support_grid);
+  CHECK(b.task.profile.kind == a.task.profile.kind);
+  CHECK(b.task.profile.amplitude == a.task.profile.amplitude);
+  CHECK(b.task.profile.period == a.task.profile.period);
+  CHECK(b.task.profile.phase == a.task.profile.phase);
 }
