@@ -69,6 +69,15 @@ cv::Mat snapshots(const FigureData& d) {
               cv::LINE_AA);
   cv::putText(img, "y [m]", {12, view.y - 8}, kFont, 0.55, palette::kText, 1, cv::LINE_AA);
 
+  if (!d.patches.empty()) {  // friction patches, tinted under the rest
+    cv::Mat layer = img.clone();
+    for (const auto& patch : d.patches) {
+      std::vector<cv::Point> pts;
+      for (const auto& p : patch) pts.push_back(ipt(cam.to_pixel(p)));
+      cv::fillPoly(layer, std::vector<std::vector<cv::Point>>{pts}, palette::kPatch, cv::LINE_AA);
+    }
+    cv::addWeighted(layer, 0.45, img, 0.55, 0.0, img);
+  }
   for (std::size_t i = 0; i < d.obstacles.size(); ++i) {
     std::vector<cv::Point> pts;
     for (const auto& p : d.obstacles[i]) pts.push_back(ipt(cam.to_pixel(p)));
@@ -112,7 +121,7 @@ cv::Mat snapshots(const FigureData& d) {
     const int top = std::min({box[0].y, box[1].y, box[2].y, box[3].y});
     cv::putText(img, label, {c.x - 25, top - 8}, kFont, 0.5, palette::kText, 1, cv::LINE_AA);
   }
-  cv::putText(img, "green: desired line (violet: planned goal lines); blue: path of the centre of mass; grey: obstacles", {view.x, img.rows - 8},
+  cv::putText(img, "green: desired line (violet: planned goal lines); blue: path of the centre of mass; grey: obstacles; khaki: friction patches", {view.x, img.rows - 8},
               kFont, 0.5, palette::kText, 1, cv::LINE_AA);
   return img;
 }

@@ -38,6 +38,7 @@ struct FigureData {
   std::vector<std::vector<Eigen::Vector2d>> obstacles;  ///< outlines, world [m]
   std::vector<bool> obstacle_closed;                    ///< per obstacle: polygon or line
   std::vector<Eigen::Vector2d> route;                   ///< planned goal lines, if any
+  std::vector<std::vector<Eigen::Vector2d>> patches;    ///< friction patches' outlines, world [m]
 };
 
 /// A map with a planned path, for plan.png.

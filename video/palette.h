@@ -21,6 +21,8 @@ inline const cv::Scalar kRoute(200, 120, 160);        // planned goal lines (vio
 inline const cv::Scalar kRouteActive(160, 40, 120);
 inline const cv::Scalar kObstacle(120, 120, 120);
 inline const cv::Scalar kObstacleEdge(60, 60, 60);
+inline const cv::Scalar kPatch(110, 190, 200);           // friction patches of the floor (khaki)
+inline const cv::Scalar kFailed(30, 30, 30);            // the cross on a failed robot
 inline const cv::Scalar kGoal(60, 160, 40);             // the goal region (green)
 inline const cv::Scalar kAvoiding(0, 140, 230);        // a robot steering or repelled (orange)
 inline const cv::Scalar kBlocked(30, 30, 200);          // a robot that sees no free way (red)

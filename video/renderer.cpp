@@ -157,6 +157,24 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
     cv::line(view, P(p0), P(p1), palette::kDesiredLine, 1, cv::LINE_AA);
   }
 
+  // Friction patches, tinted under everything (stickier than the floor darker), named by mu_f.
+  if (sc.patches && !sc.patches->empty()) {
+    cv::Mat layer = view.clone();
+    for (const auto& p : *sc.patches) {
+      std::vector<cv::Point> pts;
+      for (const auto& q : p.outline) pts.push_back(P(q));
+      cv::fillPoly(layer, std::vector<std::vector<cv::Point>>{pts}, palette::kPatch, cv::LINE_AA);
+    }
+    cv::addWeighted(layer, 0.45, view, 0.55, 0.0, view);
+    for (const auto& p : *sc.patches) {
+      std::vector<cv::Point> pts;
+      Eigen::Vector2d mid = Eigen::Vector2d::Zero();
+      for (const auto& q : p.outline) pts.push_back(P(q)), mid += q / static_cast<double>(p.outline.size());
+      cv::polylines(view, pts, true, palette::kPatch, 1, cv::LINE_AA);
+      cv::putText(view, format("mu_f %.3g", p.mu_f), P(mid), kFont, 0.4, palette::kText, 1, cv::LINE_AA);
+    }
+  }
+
   // The goal region: a ring, filled once the centre of mass has entered it.
   if (sc.has_goal) {
     const int r = std::max(3, static_cast<int>(std::lround(sc.goal_tolerance * camera_.scale())));
@@ -226,18 +244,26 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
     const auto& rb = sc.robots[i];
     const cv::Point c = P(rb.position);
     const cv::Scalar col = palette::robot(i);
+    if (rb.failure == "detached") {  // where it let go: an empty grey ring
+      cv::circle(view, c, r, palette::kGrid, 2, cv::LINE_AA);
+      continue;
+    }
     const Eigen::Vector2d f = rb.force * force_px;  // pixels, world orientation
     if (f.norm() >= 2.0)
       cv::arrowedLine(view, c, c + cv::Point(int(std::lround(f.x())), int(std::lround(-f.y()))), col, 2,
                       cv::LINE_AA, 0, std::min(0.4, 8.0 / f.norm()));
     cv::circle(view, c, r, col, cv::FILLED, cv::LINE_AA);
     cv::circle(view, c, r, cv::Scalar(30, 30, 30), 1, cv::LINE_AA);
+    if (!rb.failure.empty()) {  // failed while welded: a cross and what it does now
+      cv::drawMarker(view, c, palette::kFailed, cv::MARKER_TILTED_CROSS, 2 * r + 4, 2, cv::LINE_AA);
+      cv::putText(view, rb.failure, c + cv::Point(r + 4, r + 12), kFont, 0.4, palette::kFailed, 1, cv::LINE_AA);
+    }
     draw_avoidance_mode(view, rb, c, r, sc);
   }
 
   // Velocity of the centre of mass.
   const cv::Point c = P(sc.com);
-  const Eigen::Vector2d vel = sc.com_velocity * (kVelocityArrowPx / std::max(1e-9, sc.v_des));
+  const Eigen::Vector2d vel = sc.com_velocity * (kVelocityArrowPx / std::max(1e-9, sc.v_nominal));
   if (vel.norm() >= 2.0)
     cv::arrowedLine(view, c, c + cv::Point(int(std::lround(vel.x())), int(std::lround(-vel.y()))),
                     palette::kVelocity, 2, cv::LINE_AA, 0, std::min(0.4, 10.0 / vel.norm()));
@@ -253,7 +279,7 @@ void Renderer::draw_avoidance_mode(cv::Mat& view, const RobotView& rb, const cv:
   cv::putText(view, rb.avoidance_mode, c + cv::Point(r + 5, -r - 5), kFont, 0.4, col, 1, cv::LINE_AA);
   const Eigen::Vector2d task = sc.v_des * sc.line_direction;
   if (rb.tracked_velocity.isZero() || (rb.tracked_velocity - task).norm() < 1e-3 * sc.v_des) return;
-  const Eigen::Vector2d a = rb.tracked_velocity * (kVelocityArrowPx / std::max(1e-9, sc.v_des));
+  const Eigen::Vector2d a = rb.tracked_velocity * (kVelocityArrowPx / std::max(1e-9, sc.v_nominal));
   cv::arrowedLine(view, c, c + cv::Point(int(std::lround(a.x())), int(std::lround(-a.y()))), col, 1, cv::LINE_AA,
                   0, 0.25);
 }
@@ -264,7 +290,7 @@ void Renderer::draw_hud(cv::Mat& img, const SceneView& sc) const {
       format("t = %.1f s", sc.t),
       controller_title(sc.controller) + ", N = " + std::to_string(sc.robots.size()),
       format("speed %.4f m/s", speed) + format(" (v_des %.3f)", sc.v_des) +
-          format(", error %+.2f %%", 100.0 * (speed - sc.v_des) / sc.v_des),
+          format(", error %+.2f %%", 100.0 * (speed - sc.v_des) / std::max(1e-12, sc.v_nominal)),
       sc.route.size() >= 2
           ? format("off the planned path %.1f mm", 1000.0 * sc.route_deviation) +
                 " (goal line " + std::to_string(std::min<int>(sc.active_segment + 1, int(sc.route.size()) - 1)) + "/" +
@@ -273,6 +299,9 @@ void Renderer::draw_hud(cv::Mat& img, const SceneView& sc) const {
       format("rotation theta %+.2f deg", sc.rotation * 180.0 / kPi),
   };
   if (!sc.avoidance.empty()) lines.push_back("avoidance " + sc.avoidance + ": " + mode_counts(sc.robots));
+  int failed = 0;
+  for (const auto& r : sc.robots) failed += r.failure.empty() ? 0 : 1;
+  if (failed > 0) lines.push_back("failed robots: " + std::to_string(failed) + " of " + std::to_string(sc.robots.size()));
   if (sc.goal_time >= 0.0) lines.push_back(format("goal reached at t = %.1f s", sc.goal_time));
   const double fs = 0.5;
   int base = 0;
@@ -295,7 +324,7 @@ void Renderer::draw_hud(cv::Mat& img, const SceneView& sc) const {
   cv::putText(img, format("robot force %.2g N", options_.typical_force), {x + int(kForceArrowPx) + 8, y + 5},
               kFont, 0.42, palette::kText, 1, cv::LINE_AA);
   cv::arrowedLine(img, {x, y + 20}, {x + int(kVelocityArrowPx), y + 20}, palette::kVelocity, 2, cv::LINE_AA, 0, 0.2);
-  cv::putText(img, format("velocity %.2g m/s", sc.v_des), {x + int(kVelocityArrowPx) + 8, y + 25}, kFont,
+  cv::putText(img, format("velocity %.2g m/s", sc.v_nominal), {x + int(kVelocityArrowPx) + 8, y + 25}, kFont,
               0.42, palette::kText, 1, cv::LINE_AA);
 }
 

@@ -15,6 +15,12 @@ struct ObstacleView {
   bool closed = true;
 };
 
+/// A friction patch of the floor, drawn under everything else.
+struct PatchView {
+  std::vector<Eigen::Vector2d> outline;  ///< closed, world [m]
+  double mu_f = 0.0, mu_v = 0.0;
+};
+
 /// One range ray that hit an obstacle.
 struct RayHitView {
   Eigen::Vector2d to = Eigen::Vector2d::Zero();  ///< the sensed point, world [m]
@@ -29,6 +35,8 @@ struct RobotView {
   /// The avoidance law's mode ("free", "left", "blocked", ...); empty without avoidance.
   std::string avoidance_mode;
   Eigen::Vector2d tracked_velocity = Eigen::Vector2d::Zero();  ///< what its control law tracks [m/s]
+  /// After a failure (robots.failures): "stopped", "constant" or "detached"; empty while working.
+  std::string failure;
 };
 
 struct SceneView {
@@ -42,6 +50,7 @@ struct SceneView {
   double omega = 0.0;                                      ///< [rad/s]
   std::vector<RobotView> robots;
   std::shared_ptr<const std::vector<ObstacleView>> obstacles;  ///< shared: static between frames
+  std::shared_ptr<const std::vector<PatchView>> patches;       ///< friction patches; null or empty without
   std::vector<Eigen::Vector2d> route;  ///< planned goal lines as a polyline; empty without a plan
   int active_segment = -1;             ///< the goal line robot 1 follows now
   double route_deviation = 0.0;        ///< centre of mass from the planned polyline [m]
@@ -56,7 +65,8 @@ struct SceneView {
   // The task: the desired line through line_origin along line_direction (unit).
   Eigen::Vector2d line_origin = Eigen::Vector2d::Zero();
   Eigen::Vector2d line_direction = Eigen::Vector2d::UnitX();
-  double v_des = 0.1;
+  double v_des = 0.1;      ///< v_des(t) now [m/s]
+  double v_nominal = 0.1;  ///< the speed arrows are scaled by (constant while v_des(t) varies) [m/s]
   std::string controller;  ///< e.g. "composite"
   std::string avoidance;   ///< the avoidance law, e.g. "gap"; empty when off
 

@@ -20,6 +20,7 @@ FigureRecorder::FigureRecorder(const Scenario& sc, int samples, int snapshots) {
     data_.obstacle_closed.push_back(obstacles::is_closed(o.shape));
   }
   data_.route = sc.task.route;
+  for (const auto& p : sc.floor.patches) data_.patches.push_back(obstacles::outline(p.region));
   data_.title = sc.name + " (" + sc.controller.gains.law +
                 ", N = " + std::to_string(sc.robots.attach.size()) + ")";
 }

@@ -18,8 +18,7 @@ Eigen::Vector2d motion_direction(const Simulation& sim) {
 
 std::vector<Eigen::Vector2d> coulomb_errors(const Simulation& sim) {
   const World& w = sim.world();
-  const FloorDef& floor = w.definition().floor;  // with the window's edits
-  const double share = floor.mu_f * w.total_mass() * floor.g / w.robot_count();
+  const double share = w.coulomb_limit() / w.robot_count();  // mu_f m g, or the patches' limit
   const Eigen::Vector2d truth = share * motion_direction(sim);
   std::vector<Eigen::Vector2d> e;
   e.reserve(w.robot_count());
@@ -32,6 +31,9 @@ SceneCapture::SceneCapture(const Scenario& scenario) {
   for (const auto& o : scenario.course.obstacles)
     views->push_back({obstacles::outline(o), obstacles::is_closed(o.shape)});
   obstacles_ = views;
+  auto patches = std::make_shared<std::vector<video::PatchView>>();
+  for (const auto& p : scenario.floor.patches) patches->push_back({obstacles::outline(p.region), p.mu_f, p.mu_v});
+  patches_ = patches;
 }
 
 video::SceneView SceneCapture::operator()(const Simulation& sim) const {
@@ -55,12 +57,19 @@ video::SceneView SceneCapture::operator()(const Simulation& sim) const {
     if (sc.sensing.enabled) v.robots[i].sensor_range = sc.sensing.sensor.range;
     for (const auto& r : sim.rays(i))
       if (r.hit) v.robots[i].ray_hits.push_back({v.robots[i].position + r.distance * r.direction});
+    if (!w.attached(i)) {
+      v.robots[i].failure = "detached";
+    } else if (sim.robot_failed(i)) {
+      const auto hw = robot_hardware(sc.team, sc.controller.gains, i);
+      v.robots[i].failure = hw.failure && hw.failure->mode == FailureMode::Constant ? "constant" : "stopped";
+    }
     if (sc.avoidance.enabled) {
       v.robots[i].avoidance_mode = sim.agents()[i].avoidance_mode_name();
       v.robots[i].tracked_velocity = sim.agents()[i].tracked_velocity();
     }
   }
   v.obstacles = obstacles_;
+  v.patches = patches_;
   v.route = sc.task.route;
   if (!v.route.empty()) {
     v.active_segment = static_cast<int>(sim.agents().front().segment());
@@ -74,7 +83,8 @@ video::SceneView SceneCapture::operator()(const Simulation& sim) const {
   }
   v.line_origin = sim.initial_com();
   v.line_direction = sim.heading();
-  v.v_des = sc.task.v_des;
+  v.v_des = desired_speed(sc, w.time());
+  v.v_nominal = nominal_speed(sc);
   v.controller = sc.controller.gains.law;
   if (sc.avoidance.enabled) v.avoidance = sc.avoidance.law;
   const TrackingErrors e = sim.path_tracking();  // eq. (6), per goal line with a plan
@@ -85,7 +95,7 @@ video::SceneView SceneCapture::operator()(const Simulation& sim) const {
 }
 
 double typical_robot_force(const Scenario& sc) {
-  const double resistance = sc.floor.mu_f * system_mass(sc) * sc.floor.g + sc.floor.mu_v * sc.task.v_des;
+  const double resistance = sc.floor.mu_f * system_mass(sc) * sc.floor.g + sc.floor.mu_v * nominal_speed(sc);
   return std::max(resistance / sc.robots.attach.size(), 1e-3);
 }
 

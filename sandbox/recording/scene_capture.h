@@ -19,6 +19,7 @@ class SceneCapture {
 
  private:
   std::shared_ptr<const std::vector<video::ObstacleView>> obstacles_;
+  std::shared_ptr<const std::vector<video::PatchView>> patches_;
 };
 
 /// Per robot a_if^ - a_if with a_if = mu_f m g e_v / N (equal shares, world frame).
