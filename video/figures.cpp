@@ -164,8 +164,8 @@ cv::Mat timeseries(const FigureData& d) {
 }
 
 cv::Mat estimates(const FigureData& d) {
-  cv::Mat img(1000, 1500, CV_8UC3, palette::kBackground);
-  heading(img, d.title + " - Coulomb estimate errors (cf. the paper's Figs. 5, 8)");
+  cv::Mat img(1250, 1500, CV_8UC3, palette::kBackground);
+  heading(img, d.title + " - Coulomb estimate errors (cf. Figs. 5, 8), viscous estimate");
   const auto t = column(d, [](const FigureSample& s) { return s.t; });
   const std::size_t n = d.samples.empty() ? 0 : d.samples.front().coulomb_error.size();
   PlotSpec spec;
@@ -173,7 +173,7 @@ cv::Mat estimates(const FigureData& d) {
   spec.x_max = t.empty() ? 1.0 : t.back();
   spec.font_scale = 0.55;
   spec.x_label = "t [s]";
-  const int h = (img.rows - 90) / 3;
+  const int h = (img.rows - 95) / 4;
   auto cell = [&](int i) { return cv::Rect(20, 55 + i * (h + 5), img.cols - 40, h); };
   for (int axis = 0; axis < 2; ++axis) {
     std::vector<Series> per_robot;
@@ -189,6 +189,10 @@ cv::Mat estimates(const FigureData& d) {
   draw_plot(img, cell(2), spec,
             {{"x", palette::kSeriesX, t, column(d, [](const FigureSample& s) { return s.coulomb_total_error.x(); }), 2},
              {"y", palette::kSeriesY, t, column(d, [](const FigureSample& s) { return s.coulomb_total_error.y(); }), 2}});
+  spec.title = "viscous: team sum a_iv^ and the floor's mu_v [N s/m]";
+  draw_plot(img, cell(3), spec,
+            {{"sum a_iv^", palette::kSeriesX, t, column(d, [](const FigureSample& s) { return s.viscous_sum; }), 2},
+             {"mu_v", palette::kText, t, column(d, [](const FigureSample& s) { return s.viscous_true; }), 1}});
   cv::putText(img, "Per robot, a_if = mu_f m g e_v / N (the paper's shares eps_if are not observable; equal shares assumed). "
                    "The total needs no such assumption.",
               {20, img.rows - 10}, kFont, 0.5, palette::kText, 1, cv::LINE_AA);

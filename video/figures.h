@@ -1,7 +1,7 @@
 #pragma once
 // PNG figures equivalent to the paper's: snapshots of payload and robots over
 // time (Figs. 3, 6), the time series of sigma, s, theta, omega (Figs. 4, 7), and
-// the errors of the robots' Coulomb estimates (Figs. 5, 8).
+// the errors of the robots' Coulomb estimates (Figs. 5, 8) with the team's viscous estimate.
 
 #include <Eigen/Core>
 #include <string>
@@ -18,6 +18,8 @@ struct FigureSample {
   std::vector<Eigen::Vector2d> coulomb_error;
   /// sum_i a_if^ - mu_f m g e_v [N]: needs no assumption on the shares.
   Eigen::Vector2d coulomb_total_error = Eigen::Vector2d::Zero();
+  /// sum_i a_iv^ and the floor's mu_v [N s/m]: the viscous estimate against its truth.
+  double viscous_sum = 0.0, viscous_true = 0.0;
 };
 
 struct FigureSnapshot {

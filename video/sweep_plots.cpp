@@ -68,24 +68,34 @@ void frame(cairo_t* cr, const std::string& title, const std::string& xl, const s
 }  // namespace
 
 std::vector<std::string> write_band_plot(const BandPlot& p, const std::string& stem) {
+  // Colour-blind-safe line colours (Okabe-Ito), one per series.
+  static const double kColours[][3] = {{0.0, 0.45, 0.70}, {0.84, 0.37, 0.0}, {0.0, 0.62, 0.45}, {0.80, 0.47, 0.65},
+                                       {0.34, 0.71, 0.91}, {0.90, 0.62, 0.0}, {0.35, 0.35, 0.35}};
   return render(stem, [&](cairo_t* cr) {
     frame(cr, p.title, p.x_label, p.y_label);
-    const bool numeric = !p.points.empty() && std::all_of(p.points.begin(), p.points.end(), [](const BandPoint& b) { return b.numeric; });
-    double x0 = 0, x1 = std::max<double>(1, p.points.size() - 1), y0 = INFINITY, y1 = -INFINITY;
+    if (p.series.empty()) return;
+    const auto& axis = p.series.front().points;
+    bool numeric = !axis.empty();
+    for (const auto& s : p.series)
+      for (const auto& b : s.points) numeric = numeric && b.numeric;
+    double x0 = 0, x1 = std::max<double>(1, axis.size() - 1), y0 = INFINITY, y1 = -INFINITY;
     if (numeric) {
       x0 = INFINITY, x1 = -INFINITY;
-      for (const auto& b : p.points) x0 = std::min(x0, b.x), x1 = std::max(x1, b.x);
+      for (const auto& b : axis) x0 = std::min(x0, b.x), x1 = std::max(x1, b.x);
       if (x1 == x0) x0 -= 1, x1 += 1;
     }
-    for (const auto& b : p.points)
-      for (double v : {b.mean, b.lo, b.hi})
-        if (std::isfinite(v)) y0 = std::min(y0, v), y1 = std::max(y1, v);
+    for (const auto& s : p.series)
+      for (const auto& b : s.points)
+        for (double v : {b.mean, b.lo, b.hi})
+          if (std::isfinite(v)) y0 = std::min(y0, v), y1 = std::max(y1, v);
     if (!std::isfinite(y0)) y0 = 0, y1 = 1;
     if (y1 - y0 < 1e-12 * std::max(1.0, std::abs(y0))) y0 -= 0.5 * std::max(1e-9, std::abs(y0)), y1 += 0.5 * std::max(1e-9, std::abs(y1));
     const double pad = 0.05 * (y1 - y0);
     y0 -= pad, y1 += pad;
     const double w = kW - kLeft - kRight, h = kH - kTop - kBottom;
-    auto X = [&](std::size_t i) { return kLeft + w * ((numeric ? p.points[i].x : double(i)) - x0) / (x1 - x0); };
+    auto X = [&](const std::vector<BandPoint>& pts, std::size_t i) {
+      return kLeft + w * ((numeric ? pts[i].x : double(i)) - x0) / (x1 - x0);
+    };
     auto Y = [&](double v) { return kTop + h * (1.0 - (v - y0) / (y1 - y0)); };
     cairo_set_line_width(cr, 1.0);
     cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
@@ -95,34 +105,45 @@ std::vector<std::string> write_band_plot(const BandPlot& p, const std::string& s
       const double v = y0 + k * (y1 - y0) / 4;
       text(cr, fmt(v), kLeft - 6, Y(v) + 4, 11, 1.0);
     }
-    for (std::size_t i = 0; i < p.points.size(); ++i) text(cr, p.points[i].label, X(i), kTop + h + 18, 11, 0.5);
-    // The band, then the mean.
-    cairo_set_source_rgba(cr, 0.12, 0.47, 0.71, 0.25);
-    bool started = false;
-    for (std::size_t i = 0; i < p.points.size(); ++i) {
-      if (!std::isfinite(p.points[i].hi)) continue;
-      if (started)
-        cairo_line_to(cr, X(i), Y(p.points[i].hi));
-      else
-        cairo_move_to(cr, X(i), Y(p.points[i].hi));
-      started = true;
-    }
-    for (std::size_t i = p.points.size(); i-- > 0;)
-      if (std::isfinite(p.points[i].lo)) cairo_line_to(cr, X(i), Y(p.points[i].lo));
-    cairo_close_path(cr);
-    cairo_fill(cr);
-    cairo_set_source_rgb(cr, 0.12, 0.47, 0.71);
-    cairo_set_line_width(cr, 2.0);
-    for (std::size_t i = 0; i < p.points.size(); ++i) {
-      if (i == 0)
-        cairo_move_to(cr, X(i), Y(p.points[i].mean));
-      else
-        cairo_line_to(cr, X(i), Y(p.points[i].mean));
-    }
-    cairo_stroke(cr);
-    for (std::size_t i = 0; i < p.points.size(); ++i) {
-      cairo_arc(cr, X(i), Y(p.points[i].mean), 3.5, 0, 2 * M_PI);
+    for (std::size_t i = 0; i < axis.size(); ++i) text(cr, axis[i].label, X(axis, i), kTop + h + 18, 11, 0.5);
+    for (std::size_t k = 0; k < p.series.size(); ++k) {
+      const auto& pts = p.series[k].points;
+      const double* c = kColours[k % 7];
+      // The band, then the mean.
+      cairo_set_source_rgba(cr, c[0], c[1], c[2], p.series.size() > 1 ? 0.15 : 0.25);
+      bool started = false;
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        if (!std::isfinite(pts[i].hi)) continue;
+        if (started)
+          cairo_line_to(cr, X(pts, i), Y(pts[i].hi));
+        else
+          cairo_move_to(cr, X(pts, i), Y(pts[i].hi));
+        started = true;
+      }
+      for (std::size_t i = pts.size(); i-- > 0;)
+        if (std::isfinite(pts[i].lo)) cairo_line_to(cr, X(pts, i), Y(pts[i].lo));
+      cairo_close_path(cr);
       cairo_fill(cr);
+      cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+      cairo_set_line_width(cr, 2.0);
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        if (i == 0)
+          cairo_move_to(cr, X(pts, i), Y(pts[i].mean));
+        else
+          cairo_line_to(cr, X(pts, i), Y(pts[i].mean));
+      }
+      cairo_stroke(cr);
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        cairo_arc(cr, X(pts, i), Y(pts[i].mean), 3.5, 0, 2 * M_PI);
+        cairo_fill(cr);
+      }
+      if (!p.series[k].name.empty()) {  // legend, top right inside the box
+        const double ly = kTop + 16 + 16 * k;
+        cairo_rectangle(cr, kLeft + w - 170, ly - 8, 18, 4);
+        cairo_fill(cr);
+        cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+        text(cr, p.series[k].name, kLeft + w - 146, ly - 2, 11, 0.0);
+      }
     }
   });
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The plots of a sweep, drawn with cairo into PNG and SVG from plain data: a metric
-// against an axis with its 95 % band, and a success-rate heat map over two axes.
+// against an axis with its 95 % band (one line per value of a second axis), and a
+// success-rate heat map over two axes.
 
 #include <string>
 #include <vector>
@@ -17,9 +18,15 @@ struct BandPoint {
   int count = 0;
 };
 
+/// One line with its band; `name` goes into the legend (empty: no legend).
+struct BandSeries {
+  std::string name;
+  std::vector<BandPoint> points;  ///< in axis order; every series of a plot has the same labels
+};
+
 struct BandPlot {
   std::string title, x_label, y_label;
-  std::vector<BandPoint> points;  ///< in axis order
+  std::vector<BandSeries> series;
 };
 
 struct HeatMap {

@@ -225,8 +225,9 @@ AggregateReport aggregate_sweep(const std::string& dir) {
   write_file_atomically(report.aggregate_path, ag.str());
   if (cells.empty()) return report;
 
-  // Plots: each metric against the sweep's one axis, with its 95 % band; the success
-  // rate against it (Wilson band); with two axes, the success rate as a heat map.
+  // Plots: each metric against the sweep's one axis, with its 95 % band, and the success
+  // rate against it (Wilson band); with two axes, each metric against each axis (a line
+  // per value of the other) and the success rate as a heat map.
   const fs::path plots = fs::path(dir) / "plots";
   fs::create_directories(plots);
   auto stem = [&](const std::string& name) {
@@ -236,34 +237,61 @@ AggregateReport aggregate_sweep(const std::string& dir) {
     return (plots / s).string();
   };
   const std::string title = fs::path(sweep.at("sweep_file").get<std::string>()).stem().string();
+  auto point = [&](std::size_t c, std::size_t axis, double mean, double lo, double hi, int n) {
+    video::BandPoint b;
+    b.label = cells[c][axis];
+    char* end = nullptr;
+    b.x = std::strtod(b.label.c_str(), &end);
+    b.numeric = end && *end == '\0' && !b.label.empty();
+    b.mean = mean;
+    b.lo = std::isfinite(lo) ? lo : mean;
+    b.hi = std::isfinite(hi) ? hi : mean;
+    b.count = n;
+    return b;
+  };
   if (cell_axes.size() == 1) {
     const std::string& axis = axes[cell_axes[0]];
-    auto point = [&](std::size_t c, double mean, double lo, double hi, int n) {
-      video::BandPoint b;
-      b.label = cells[c][0];
-      char* end = nullptr;
-      b.x = std::strtod(b.label.c_str(), &end);
-      b.numeric = end && *end == '\0' && !b.label.empty();
-      b.mean = mean;
-      b.lo = std::isfinite(lo) ? lo : mean;
-      b.hi = std::isfinite(hi) ? hi : mean;
-      b.count = n;
-      return b;
-    };
     for (const auto& m : metrics) {
-      video::BandPlot plot{title + ": " + m + " against " + axis + " (mean, 95 % interval)", axis, m, {}};
+      video::BandPlot plot{title + ": " + m + " against " + axis + " (mean, 95 % interval)", axis, m, {{}}};
       bool any = false;
       for (std::size_t c = 0; c < cells.size(); ++c) {
         const Stats& st = band[m][c];
         any = any || st.n > 0;
-        plot.points.push_back(point(c, st.mean, st.ci_lo, st.ci_hi, st.n));
+        plot.series[0].points.push_back(point(c, 0, st.mean, st.ci_lo, st.ci_hi, st.n));
       }
       if (any) for (auto& f : video::write_band_plot(plot, stem(m + "_vs_" + axis))) report.plots.push_back(f);
     }
-    video::BandPlot success{title + ": success rate against " + axis + " (Wilson 95 %)", axis, "success rate", {}};
-    for (std::size_t c = 0; c < cells.size(); ++c) success.points.push_back(point(c, rate[c].rate, rate[c].lo, rate[c].hi, rate[c].runs));
+    video::BandPlot success{title + ": success rate against " + axis + " (Wilson 95 %)", axis, "success rate", {{}}};
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      success.series[0].points.push_back(point(c, 0, rate[c].rate, rate[c].lo, rate[c].hi, rate[c].runs));
     for (auto& f : video::write_band_plot(success, stem("success_vs_" + axis))) report.plots.push_back(f);
   } else if (cell_axes.size() == 2) {
+    // Each metric against each axis, one line per value of the other.
+    for (int along = 0; along < 2; ++along) {
+      const int other = 1 - along;
+      const std::string& axis = axes[cell_axes[along]];
+      const std::string& by = axes[cell_axes[other]];
+      std::vector<std::string> values;  // of the other axis, in cell order
+      for (const auto& key : cells)
+        if (std::find(values.begin(), values.end(), key[other]) == values.end()) values.push_back(key[other]);
+      for (const auto& m : metrics) {
+        video::BandPlot plot{title + ": " + m + " against " + axis + " (mean, 95 % interval)", axis, m, {}};
+        bool any = false;
+        for (const auto& v : values) {
+          video::BandSeries series{by.substr(by.find_last_of('.') + 1) + " = " + v, {}};  // "noise = 0.02"
+          for (std::size_t c = 0; c < cells.size(); ++c) {
+            if (cells[c][other] != v) continue;
+            const Stats& st = band[m][c];
+            any = any || st.n > 0;
+            series.points.push_back(point(c, along, st.mean, st.ci_lo, st.ci_hi, st.n));
+          }
+          plot.series.push_back(std::move(series));
+        }
+        if (any) for (auto& f : video::write_band_plot(plot, stem(m + "_vs_" + axis))) report.plots.push_back(f);
+      }
+    }
+  }
+  if (cell_axes.size() == 2) {
     video::HeatMap map;
     map.title = title + ": success rate (runs)";
     map.x_label = axes[cell_axes[0]];

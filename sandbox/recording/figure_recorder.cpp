@@ -39,6 +39,8 @@ void FigureRecorder::observe(const Simulation& sim) {
     s.omega = w.payload_angular_velocity();
     s.coulomb_error = coulomb_errors(sim);
     for (const auto& x : s.coulomb_error) s.coulomb_total_error += x;
+    for (const auto& a : sim.agents()) s.viscous_sum += a.estimates()(3);
+    s.viscous_true = w.definition().floor.mu_v;
     data_.samples.push_back(std::move(s));
     data_.trail.push_back(w.com_position());
   }

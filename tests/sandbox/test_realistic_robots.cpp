@@ -378,3 +378,19 @@ TEST_CASE("sandbox: a saved scenario keeps its sensors, caps, failures, override
   CHECK(b.task.profile.period == a.task.profile.period);
   CHECK(b.task.profile.phase == a.task.profile.phase);
 }
+
+TEST_CASE("sandbox: a velocity bias b drifts the team by -b t, as tracking v_des d - b says", "[sandbox][robustness]") {
+  // Every robot regulates its reading x_i' + b to v_des d, so at steady state the team
+  // moves at v_des d - b: across the line at -b.n, along it b.d slower (by hand).
+  const Scenario sc = shipped("paper_n6", {"robots.velocity_sensor.bias=[0.001, 0.0005]"});
+  Simulation sim(sc);
+  double t1 = 0.0, y1 = 0.0, x1 = 0.0;
+  carry::test::run_loop(sim, [&](const Simulation& s) {
+    if (t1 == 0.0 && s.world().time() >= 100.0) t1 = s.world().time(), y1 = s.tracking().sigma.y(), x1 = s.tracking().sigma.x();
+  });
+  const Eigen::Vector2d b(0.001, 0.0005), d = sim.heading(), n(-d.y(), d.x());
+  const double dt = sim.world().time() - t1;
+  CHECK((sim.tracking().sigma.y() - y1) / dt == Approx(-b.dot(n)).epsilon(0.01));
+  // Along the line the adaptation is still settling (the viscous estimate drifts slowly): 5 %.
+  CHECK((sim.tracking().sigma.x() - x1) / dt == Approx(-b.dot(d)).epsilon(0.05));
+}
