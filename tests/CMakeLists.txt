@@ -68,6 +68,11 @@ add_test(NAME "sandbox: carry view under Xvfb: pause, step, add, drag, toggle, s
 set_tests_properties("sandbox: carry view under Xvfb: pause, step, add, drag, toggle, save, quit"
                      PROPERTIES LABELS integration TIMEOUT 120)
 
+add_test(NAME "sandbox: carry view under Xvfb keeps the file's values and reports what carry run does"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/view_truth_under_xvfb.sh $<TARGET_FILE:carry> ${PROJECT_SOURCE_DIR})
+set_tests_properties("sandbox: carry view under Xvfb keeps the file's values and reports what carry run does"
+                     PROPERTIES LABELS integration TIMEOUT 180)
+
 # Decentralization: agents/ may include Eigen and its own headers only.
 add_test(NAME "agents: includes no Box2D, OpenCV, OMPL or sandbox header"
          COMMAND ${CMAKE_COMMAND} -DAGENTS_DIR=${PROJECT_SOURCE_DIR}/agents

@@ -61,6 +61,10 @@ void draw_plot(cv::Mat& img, const cv::Rect& area, const PlotSpec& spec,
   lo = std::min(lo, 0.0);
   hi = std::max(hi, 0.0);
   if (spec.symmetric_y) hi = std::max(std::abs(lo), std::abs(hi)), lo = -hi;
+  if (hi - lo < spec.min_span) {
+    const double mid = 0.5 * (lo + hi);
+    lo = std::min(lo, mid - 0.5 * spec.min_span), hi = std::max(hi, mid + 0.5 * spec.min_span);
+  }
   if (hi - lo < 1e-12) lo -= 1e-3, hi += 1e-3;
   const double pad = 0.06 * (hi - lo);
   lo -= pad;

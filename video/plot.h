@@ -23,6 +23,7 @@ struct PlotSpec {
   double x_min = 0.0, x_max = 1.0;
   double font_scale = 0.4;
   bool symmetric_y = false;  ///< y range symmetric about 0
+  double min_span = 0.0;     ///< the y range spans at least this, about the data's middle
 };
 
 void draw_plot(cv::Mat& image, const cv::Rect& area, const PlotSpec& spec,

@@ -19,6 +19,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 constexpr double kForceArrowPx = 35.0;     // typical_force drawn this long
 constexpr double kVelocityArrowPx = 60.0;  // v_des drawn this long
+constexpr double kMaxArrowPx = 4 * kForceArrowPx;  // longer force arrows are cut, with a bar
 
 cv::Point ipt(const cv::Point2d& p) { return {int(std::lround(p.x)), int(std::lround(p.y))}; }
 
@@ -108,6 +109,7 @@ void Renderer::draw(const SceneView& scene, cv::Mat& frame) {
   frame.setTo(palette::kBackground);
   draw_floor(frame);
   draw_world(frame, scene);
+  draw_scale_bar(frame);  // above the obstacles
   draw_hud(frame, scene);
   if (options_.charts) {
     const cv::Rect v = camera_.viewport();
@@ -116,6 +118,22 @@ void Renderer::draw(const SceneView& scene, cv::Mat& frame) {
     cv::line(frame, {area.x, 0}, {area.x, area.height}, cv::Scalar(200, 200, 200), 1);
     draw_charts(frame, area);
   }
+}
+
+void Renderer::draw_scale_bar(cv::Mat& img) const {
+  const cv::Rect v = camera_.viewport();
+  const double step = nice_step(v.width / camera_.scale(), std::max(2, v.width / 90));  // the grid's
+  // Bottom left: one grid step, on a white backing so that obstacles do not hide it.
+  const int len = static_cast<int>(std::lround(step * camera_.scale()));
+  const cv::Point a(v.x + 16, v.y + v.height - 20 - options_.bottom_reserved), b(a.x + len, a.y);
+  const cv::Rect backing = cv::Rect(a.x - 6, a.y - 26, std::max(len, 110) + 12, 34) & v;
+  cv::Mat roi = img(backing);
+  roi = 0.3 * roi + 0.7 * cv::Scalar(255, 255, 255);
+  cv::line(img, a, b, palette::kText, 2);
+  cv::line(img, {a.x, a.y - 5}, {a.x, a.y + 5}, palette::kText, 2);
+  cv::line(img, {b.x, b.y - 5}, {b.x, b.y + 5}, palette::kText, 2);
+  const std::string label = step >= 1.0 ? format("%.0f m", step) : format("%.0f cm", step * 100);
+  cv::putText(img, label + "  (grid)", {a.x, a.y - 9}, kFont, 0.45, palette::kText, 1, cv::LINE_AA);
 }
 
 void Renderer::draw_floor(cv::Mat& img) const {
@@ -131,14 +149,6 @@ void Renderer::draw_floor(cv::Mat& img) const {
     const int py = ipt(camera_.to_pixel({0, y})).y;
     cv::line(img, {v.x, py}, {v.x + v.width, py}, palette::kGrid, 1);
   }
-  // Scale bar, bottom left: one grid step.
-  const int len = static_cast<int>(std::lround(step * camera_.scale()));
-  const cv::Point a(v.x + 16, v.y + v.height - 20 - options_.bottom_reserved), b(a.x + len, a.y);
-  cv::line(img, a, b, palette::kText, 2);
-  cv::line(img, {a.x, a.y - 5}, {a.x, a.y + 5}, palette::kText, 2);
-  cv::line(img, {b.x, b.y - 5}, {b.x, b.y + 5}, palette::kText, 2);
-  const std::string label = step >= 1.0 ? format("%.0f m", step) : format("%.0f cm", step * 100);
-  cv::putText(img, label + "  (grid)", {a.x, a.y - 9}, kFont, 0.45, palette::kText, 1, cv::LINE_AA);
 }
 
 void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
@@ -175,20 +185,6 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
     }
   }
 
-  // The goal region: a ring, filled once the centre of mass has entered it.
-  if (sc.has_goal) {
-    const int r = std::max(3, static_cast<int>(std::lround(sc.goal_tolerance * camera_.scale())));
-    const cv::Point c = P(sc.goal);
-    const cv::Rect box = cv::Rect(c.x - r, c.y - r, 2 * r + 1, 2 * r + 1) & cv::Rect(0, 0, view.cols, view.rows);
-    if (sc.goal_time >= 0.0 && box.area() > 0) {  // tinted where the circle is, on the pixels under it
-      cv::Mat roi = view(box), layer = roi.clone();
-      cv::circle(layer, c - box.tl(), r, palette::kGoal, cv::FILLED, cv::LINE_AA);
-      cv::addWeighted(layer, 0.25, roi, 0.75, 0.0, roi);
-    }
-    cv::circle(view, c, r, palette::kGoal, 2, cv::LINE_AA);
-    cv::drawMarker(view, c, palette::kGoal, cv::MARKER_CROSS, 10, 2, cv::LINE_AA);
-  }
-
   // Obstacles.
   if (sc.obstacles)
     for (const auto& o : *sc.obstacles) {
@@ -202,6 +198,20 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
         cv::polylines(view, pts, false, palette::kObstacleEdge, 3, cv::LINE_AA);
       }
     }
+
+  // The goal region: a ring, filled once the centre of mass has entered it.
+  if (sc.has_goal) {
+    const int r = std::max(3, static_cast<int>(std::lround(sc.goal_tolerance * camera_.scale())));
+    const cv::Point c = P(sc.goal);
+    const cv::Rect box = cv::Rect(c.x - r, c.y - r, 2 * r + 1, 2 * r + 1) & cv::Rect(0, 0, view.cols, view.rows);
+    if (sc.goal_time >= 0.0 && box.area() > 0) {  // tinted where the circle is, on the pixels under it
+      cv::Mat roi = view(box), layer = roi.clone();
+      cv::circle(layer, c - box.tl(), r, palette::kGoal, cv::FILLED, cv::LINE_AA);
+      cv::addWeighted(layer, 0.25, roi, 0.75, 0.0, roi);
+    }
+    cv::circle(view, c, r, palette::kGoal, 2, cv::LINE_AA);
+    cv::drawMarker(view, c, palette::kGoal, cv::MARKER_CROSS, 10, 2, cv::LINE_AA);
+  }
 
   // Planned goal lines; the one robot 1 follows now drawn bold.
   if (sc.route.size() >= 2) {
@@ -248,10 +258,9 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
       cv::circle(view, c, r, palette::kGrid, 2, cv::LINE_AA);
       continue;
     }
-    const Eigen::Vector2d f = rb.force * force_px;  // pixels, world orientation
-    if (f.norm() >= 2.0)
-      cv::arrowedLine(view, c, c + cv::Point(int(std::lround(f.x())), int(std::lround(-f.y()))), col, 2,
-                      cv::LINE_AA, 0, std::min(0.4, 8.0 / f.norm()));
+    draw_force(view, c, rb.force * force_px, col, 2);
+    if (!rb.repulsion.isZero())  // the avoidance law's part, thin and in the avoidance colour
+      draw_force(view, c, rb.repulsion * force_px, palette::kAvoiding, 1);
     cv::circle(view, c, r, col, cv::FILLED, cv::LINE_AA);
     cv::circle(view, c, r, cv::Scalar(30, 30, 30), 1, cv::LINE_AA);
     if (!rb.failure.empty()) {  // failed while welded: a cross and what it does now
@@ -268,6 +277,22 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
     cv::arrowedLine(view, c, c + cv::Point(int(std::lround(vel.x())), int(std::lround(-vel.y()))),
                     palette::kVelocity, 2, cv::LINE_AA, 0, std::min(0.4, 10.0 / vel.norm()));
   cv::circle(view, c, 3, palette::kVelocity, cv::FILLED, cv::LINE_AA);
+}
+
+// An arrow of `f` pixels (world orientation) from c; longer than kMaxArrowPx it is cut
+// there and ends in a bar, so a wound-up force stays on the frame and is seen as cut.
+void Renderer::draw_force(cv::Mat& view, const cv::Point& c, const Eigen::Vector2d& f, const cv::Scalar& col,
+                          int thickness) const {
+  const double n = f.norm();
+  if (n < 2.0) return;
+  const Eigen::Vector2d d = n > kMaxArrowPx ? Eigen::Vector2d(f * (kMaxArrowPx / n)) : f;
+  const cv::Point tip = c + cv::Point(int(std::lround(d.x())), int(std::lround(-d.y())));
+  cv::arrowedLine(view, c, tip, col, thickness, cv::LINE_AA, 0, std::min(0.4, 8.0 / d.norm()));
+  if (n > kMaxArrowPx) {
+    const Eigen::Vector2d p = Eigen::Vector2d(-d.y(), d.x()).normalized() * 6.0;
+    const cv::Point q(int(std::lround(p.x())), int(std::lround(-p.y())));
+    cv::line(view, tip - q, tip + q, col, thickness + 1, cv::LINE_AA);
+  }
 }
 
 void Renderer::draw_avoidance_mode(cv::Mat& view, const RobotView& rb, const cv::Point& c, int r,
@@ -303,18 +328,21 @@ void Renderer::draw_hud(cv::Mat& img, const SceneView& sc) const {
   for (const auto& r : sc.robots) failed += r.failure.empty() ? 0 : 1;
   if (failed > 0) lines.push_back("failed robots: " + std::to_string(failed) + " of " + std::to_string(sc.robots.size()));
   if (sc.goal_time >= 0.0) lines.push_back(format("goal reached at t = %.1f s", sc.goal_time));
-  const double fs = 0.5;
+  // Sized with the frame: 720 px high is the reference (0.6 to 2.5 times it).
+  const double k = std::clamp(img.rows / 720.0, 0.6, 2.5);
+  const double fs = 0.5 * k;
+  const int thick = k > 1.4 ? 2 : 1;
   int base = 0;
   int w = 0;
-  for (const auto& l : lines) w = std::max(w, cv::getTextSize(l, kFont, fs, 1, &base).width);
-  const int lh = 20;
-  const cv::Rect box(8, 8, w + 16, lh * static_cast<int>(lines.size()) + 10);
+  for (const auto& l : lines) w = std::max(w, cv::getTextSize(l, kFont, fs, thick, &base).width);
+  const int lh = static_cast<int>(std::lround(20 * k)), pad = static_cast<int>(std::lround(8 * k));
+  const cv::Rect box(pad, pad, w + 2 * pad, lh * static_cast<int>(lines.size()) + pad + 2);
   cv::Mat roi = img(box & cv::Rect(0, 0, img.cols, img.rows));
   roi = 0.25 * roi + 0.75 * cv::Scalar(255, 255, 255);
   cv::rectangle(img, box, cv::Scalar(190, 190, 190), 1);
   for (std::size_t i = 0; i < lines.size(); ++i)
-    cv::putText(img, lines[i], {box.x + 8, box.y + 20 + lh * static_cast<int>(i)}, kFont, fs,
-                palette::kText, 1, cv::LINE_AA);
+    cv::putText(img, lines[i], {box.x + pad, box.y + lh + lh * static_cast<int>(i)}, kFont, fs,
+                palette::kText, thick, cv::LINE_AA);
 
   // Arrow legend, bottom right of the world view.
   const cv::Rect v = camera_.viewport();
@@ -334,7 +362,10 @@ void Renderer::draw_charts(cv::Mat& img, const cv::Rect& area) const {
   auto cell = [&](int k) { return cv::Rect(area.x + 4, area.y + k * h + 2, area.width - 8, h - 4); };
   PlotSpec spec;
   spec.x_min = 0.0;
-  spec.x_max = duration_;
+  // The time axis grows with the run (to the next round value past now), up to its duration.
+  const double now = t_.empty() ? 0.0 : t_.back();
+  const double tick = nice_step(std::max(now, 1.0), 5);
+  spec.x_max = std::min(duration_, std::max(tick, std::ceil((now + 1e-9) / tick) * tick));
   spec.font_scale = 0.4;
 
   spec.title = goal_line_frame_ ? "sigma, goal line frame [m]" : "sigma [m]";
@@ -345,15 +376,19 @@ void Renderer::draw_charts(cv::Mat& img, const cv::Rect& area) const {
   draw_plot(img, cell(1), spec,
             {{goal_line_frame_ ? "along" : "x", palette::kSeriesX, t_, vx_},
              {goal_line_frame_ ? "across" : "y", palette::kSeriesY, t_, vy_}});
+  // Minimum spans, so that float noise (1e-8 deg) draws flat instead of as motion.
   spec.title = "theta [deg]";
+  spec.min_span = 0.2;
   draw_plot(img, cell(2), spec, {{"", palette::kText, t_, theta_deg_}});
   spec.title = "omega [rad/s]";
+  spec.min_span = 2e-3;
   draw_plot(img, cell(3), spec, {{"", palette::kText, t_, omega_}});
-  spec.title = "Coulomb est. error [N]";
+  spec.min_span = 0.01;
+  spec.title = "Coulomb est. error, norms |a_if^ - a_if| [N]";
   spec.x_label = "t [s]";
   std::vector<Series> errors;
   for (int i = 0; i < robots_; ++i) errors.push_back({"", palette::robot(i), t_, robot_error_[i]});
-  errors.push_back({"team total", palette::kText, t_, total_error_, 2});
+  errors.push_back({"|team total|", palette::kText, t_, total_error_, 2});
   draw_plot(img, cell(4), spec, errors);
 }
 

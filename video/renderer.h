@@ -45,8 +45,11 @@ class Renderer {
  private:
   void record(const SceneView& scene);
   void draw_floor(cv::Mat& img) const;
+  void draw_scale_bar(cv::Mat& img) const;
   void draw_world(cv::Mat& img, const SceneView& scene) const;
   void draw_hud(cv::Mat& img, const SceneView& scene) const;
+  void draw_force(cv::Mat& view, const cv::Point& at, const Eigen::Vector2d& pixels, const cv::Scalar& colour,
+                  int thickness) const;
   void draw_avoidance_mode(cv::Mat& view, const RobotView& robot, const cv::Point& at, int radius,
                            const SceneView& scene) const;
   void draw_charts(cv::Mat& img, const cv::Rect& area) const;

@@ -29,6 +29,7 @@ struct RayHitView {
 struct RobotView {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< [m]
   Eigen::Vector2d force = Eigen::Vector2d::Zero();     ///< applied force u_i [N]
+  Eigen::Vector2d repulsion = Eigen::Vector2d::Zero(); ///< the avoidance law's part of it [N]
   Eigen::Vector2d coulomb_error = Eigen::Vector2d::Zero();  ///< a_if^ - a_if, equal shares [N]
   std::vector<RayHitView> ray_hits;  ///< its rays that see an obstacle
   double sensor_range = 0.0;         ///< [m]; 0 without a sensor

@@ -8,6 +8,10 @@
 
 namespace carry::video {
 
+namespace {
+constexpr int kControlsWidth = 300;  // [px] the controls window's text panel
+}
+
 std::string Window::display_problem() {
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display) return "no display: DISPLAY is not set (run under X11, or xvfb-run)";
@@ -97,15 +101,23 @@ void Window::on_slider(int position, void* slider) {
 void Window::add_slider(const std::string& name, int steps, int position, std::function<void(int)> on_change) {
   if (sliders_.empty()) {
     cv::namedWindow(controls_, cv::WINDOW_AUTOSIZE | cv::WINDOW_GUI_NORMAL);
-    cv::moveWindow(controls_, width_ + 8, 0);  // beside the main window, not over it
-    cv::Mat title(36, 320, CV_8UC3, cv::Scalar(245, 245, 245));
-    cv::putText(title, "sliders: drag to change live", {8, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(40, 40, 40), 1,
-                cv::LINE_AA);
-    cv::imshow(controls_, title);
+    // Beside the main window: a 1280 px view and these 300 px fit a 1600 px screen.
+    cv::moveWindow(controls_, width_ + 4, 0);
+    set_controls_text({"sliders: drag to change live"});
   }
   sliders_.push_back(std::make_unique<Slider>(Slider{std::move(on_change), position}));
   cv::createTrackbar(name, controls_, nullptr, steps, &Window::on_slider, sliders_.back().get());
   cv::setTrackbarPos(name, controls_, position);
+}
+
+void Window::set_controls_text(const std::vector<std::string>& lines) {
+  if (lines == controls_text_) return;
+  controls_text_ = lines;
+  cv::Mat img(12 + 18 * static_cast<int>(lines.size()), kControlsWidth, CV_8UC3, cv::Scalar(245, 245, 245));
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    cv::putText(img, lines[i], {6, 20 + 18 * static_cast<int>(i)}, cv::FONT_HERSHEY_SIMPLEX, 0.42,
+                cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
+  cv::imshow(controls_, img);
 }
 
 bool Window::open() const {

@@ -46,6 +46,9 @@ class Window {
   /// A slider 0..steps in the controls window, placed at `position`; `on_change` gets the
   /// position when the user moves it (never for the placing itself).
   void add_slider(const std::string& name, int steps, int position, std::function<void(int)> on_change);
+  /// Text shown in the controls window above the sliders (the values in units); redrawn
+  /// only when it changes.
+  void set_controls_text(const std::vector<std::string>& lines);
   /// False once the user closed the window.
   bool open() const;
 
@@ -61,6 +64,7 @@ class Window {
   int width_ = 0;
   std::vector<MouseEvent> events_;
   std::vector<std::unique_ptr<Slider>> sliders_;
+  std::vector<std::string> controls_text_;
 };
 
 }  // namespace carry::video

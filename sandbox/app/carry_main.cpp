@@ -99,6 +99,11 @@ int main(int argc, char** argv) {
   view->add_option("--quit-after", view_options.quit_after, "Close after this many wall seconds (for benchmarks)")
       ->check(CLI::NonNegativeNumber);
   view->add_flag("--report-fps", view_options.report_fps, "Print the frames per second drawn on exit");
+  view->add_flag("--paused", view_options.start_paused, "Open paused at t = 0 (space runs)");
+  view->add_option("--pause-at", view_options.pause_at, "Pause when the simulated time reaches this [s]")
+      ->check(CLI::NonNegativeNumber);
+  view->add_flag("--report-state", view_options.report_state,
+                 "Print the run's time, speed, speed error and the status line on exit (what the HUD showed)");
 
   auto* sweep = app.add_subcommand(
       "sweep", "Run an experiment file: every point on every core (or one shard), results.csv and aggregate.csv in --out");

@@ -31,6 +31,7 @@ constexpr double kStepSeconds = 0.1;  // what one single step advances [s]
 constexpr double kNewObstacle = 0.5;  // size of an obstacle added by a click [m]
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 constexpr int kStatusHeight = 24;     // the status line under the world view [px]
+constexpr double kRecordFps = 30.0;   // frames per second of a recording
 
 
 
@@ -42,6 +43,8 @@ class Viewer {
     restart();
     fit_camera();
     add_sliders();
+    paused_ = o.start_paused;
+    user_panned_ = o.has_center || o.scale > 0;  // a camera given on the command line stays put
   }
 
   int run() {
@@ -57,10 +60,18 @@ class Viewer {
       const double wall = std::min(0.1, std::chrono::duration<double>(now - last).count());
       last = now;
       if (!paused_ && frames > 0) advance(wall * time_scale_);  // the first frame shows t = 0
-      if (sim_->finished()) paused_ = true;
+      if (o_.pause_at > 0.0 && !paused_ && sim_->world().time() >= o_.pause_at - 1e-9 && !paused_at_) {
+        paused_ = paused_at_ = true;
+        status("paused at t = " + number(sim_->world().time()) + " s (--pause-at)");
+      }
+      if (sim_->finished() && !paused_) {
+        paused_ = true;
+        status(sim_->goal_time() >= 0.0 ? "goal reached at t = " + number(sim_->goal_time()) + " s: r runs again"
+                                        : "run ended at t = " + number(sim_->world().time()) + " s: r runs again");
+      }
       draw();
       window_.show(frame_);
-      if (recorder_) recorder_->write(frame_);
+      record();
       ++frames;
       if (o_.quit_after > 0 && std::chrono::duration<double>(now - start).count() > o_.quit_after) break;
     }
@@ -69,6 +80,13 @@ class Viewer {
       std::cout << "drew " << frames << " frames in " << secs << " s: " << frames / secs << " frames per second\n";
     }
     stop_recording();
+    if (o_.report_state) {
+      const double vd = desired_speed(sim_->scenario(), sim_->world().time());
+      const double speed = sim_->world().com_velocity().norm();
+      std::cout << "t = " << sim_->world().time() << " s, speed " << speed << " m/s, v_des " << vd
+                << " m/s, speed error " << 100.0 * (speed - vd) / nominal_speed(sim_->scenario())
+                << " %, status: " << status_ << "\n";
+    }
     return 0;
   }
 
@@ -95,7 +113,9 @@ class Viewer {
 
   void advance(double seconds) {
     if (broken_) return;  // nothing sensible to step until a reset
-    const long long steps = std::llround(seconds / scenario_.simulation.dt);
+    long long steps = std::llround(seconds / scenario_.simulation.dt);
+    if (o_.pause_at > 0.0 && !paused_at_)  // stop on the step of --pause-at, not past it
+      steps = std::min(steps, std::max(0LL, std::llround((o_.pause_at - sim_->world().time()) / scenario_.simulation.dt)));
     const World& w = sim_->world();
     // The loop checks every step, as for carry run, so that the last frame drawn is finite.
     for (long long k = 0; k < steps; ++k)
@@ -103,7 +123,8 @@ class Viewer {
     broken_ = loop_->info().diverged || loop_->info().welds_failed;
     if (broken_) {
       paused_ = true;
-      status("broke down at t = " + number(w.time()) + " s (gains? torn welds?): r resets");
+      status(std::string(loop_->info().diverged ? "diverged" : "welds torn") + " at t = " + number(w.time()) +
+             " s, as carry run would report it: r resets");
     }
   }
 
@@ -133,7 +154,7 @@ class Viewer {
   }
 
   // Live changes keep the run going.
-  void apply_agents() { sim_->set_agent_config(agent_config(scenario_)); }
+  void apply_agents() { sim_->set_parameters(scenario_); }
   void apply_obstacles() {
     sim_->world_mut().set_obstacles(scenario_.course.obstacles);
     capture_ = std::make_unique<SceneCapture>(scenario_);
@@ -146,7 +167,7 @@ class Viewer {
     if (k == 'q' || key.kind == Kind::Escape) return false;
     if (k == ' ') paused_ = !paused_, status(paused_ ? "paused" : "running");
     else if (k == '.' || k == 'n') paused_ = true, advance(kStepSeconds), status("stepped 0.1 s");
-    else if (k == 'r') restart(), status("reset");
+    else if (k == 'r') restart(), paused_ = false, next_record_t_ = 0.0, status("reset");
     else if (k == '+' || k == '=') time_scale_ = std::min(1000.0, time_scale_ * 2), status("speed x" + number(time_scale_));
     else if (k == '-') time_scale_ = std::max(0.125, time_scale_ / 2), status("speed x" + number(time_scale_));
     else if (k == 'f') follow_ = !follow_, renderer_->set_follow(follow_), status(follow_ ? "camera follows" : "camera fixed");
@@ -240,7 +261,6 @@ class Viewer {
     if (scenario_.avoidance.enabled && !scenario_.sensing.enabled) {
       scenario_.sensing.enabled = true;
       scenario_.sensing.sensor.range = std::max(scenario_.sensing.sensor.range, scenario_.avoidance.influence);
-      sim_->set_sensing(scenario_.sensing);
     }
     apply_agents();
     status(scenario_.avoidance.enabled ? "repulsive term on" : "repulsive term off");
@@ -262,12 +282,25 @@ class Viewer {
     const std::string prefix = o_.record_prefix.empty() ? scenario_.name + "_view" : o_.record_prefix;
     const std::string path = prefix + "_" + std::to_string(++recordings_) + ".mp4";
     try {
-      recorder_ = std::make_unique<video::Mp4Writer>(path, cv::Size(o_.width, o_.height), 30.0);
-      status("recording " + path);
+      recorder_ = std::make_unique<video::Mp4Writer>(path, cv::Size(o_.width, o_.height), kRecordFps);
+      next_record_t_ = sim_->world().time();
+      status("recording " + path + " at x" + number(time_scale_) + " (simulated time)");
     } catch (const std::exception& e) {
       status(std::string("cannot record: ") + e.what());
     }
   }
+  // Frames at 30 per second of video, each 1/30 of speed-many simulated seconds apart, as
+  // carry run --video does: a recording plays at the speed it was watched (a frame drawn
+  // late is written as often as its time needs). Paused stretches add no frames.
+  void record() {
+    if (!recorder_) return;
+    const double t = sim_->world().time();
+    while (t + 1e-9 >= next_record_t_) {
+      recorder_->write(frame_);
+      next_record_t_ += time_scale_ / kRecordFps;
+    }
+  }
+
   void stop_recording() {
     if (!recorder_) return;
     status("saved " + recorder_->path() + " (" + std::to_string(recorder_->frames()) + " frames)");
@@ -275,11 +308,25 @@ class Viewer {
   }
 
   // --- sliders ---------------------------------------------------------------
-  // A slider over [lo, hi] in 100 steps, labelled with its range; the status line shows the value.
+  // A slider over [lo, hi] in 100 steps. A file's value outside the range widens it (a
+  // value is never clamped); the controls window lists every value in its units.
   void slider(const std::string& name, double lo, double hi, double value, std::function<void(double)> set) {
+    if (std::isfinite(value) && value > hi) hi = value;
+    if (std::isfinite(value) && value < lo) lo = value;
     const int pos = static_cast<int>(std::lround(100.0 * (value - lo) / (hi - lo)));
     window_.add_slider(name + " " + number(lo) + ".." + number(hi), 100, std::clamp(pos, 0, 100),
                        [=](int p) { set(lo + (hi - lo) * p / 100.0); });
+  }
+
+  // What the controls window shows: each live value as the run uses it, in units.
+  std::vector<std::string> control_values() const {
+    const Scenario& s = sim_->scenario();
+    const auto& g = s.controller.gains;
+    return {"values (the run's):",
+            "k = " + number(g.k) + " N s/m,  k_I = " + number(g.k_i) + " N/m",
+            "Gamma = " + number(g.gamma(1)) + " I,  v_des = " + number(s.task.v_des) + " m/s",
+            "mu_f = " + number(s.floor.mu_f) + ",  mu_v = " + number(s.floor.mu_v) + " N s/m",
+            "rep. gain " + number(s.avoidance.gain) + " N m^2, range " + number(s.avoidance.influence) + " m"};
   }
 
   void add_sliders() {
@@ -288,15 +335,12 @@ class Viewer {
     slider("k_I", 0.0, 0.1, g.k_i, [this](double v) { scenario_.controller.gains.k_i = v; apply_agents(); status("k_I = " + number(v)); });
     slider("Gamma", 0.03, 3.0, g.gamma(1), [this](double v) { scenario_.controller.gains.gamma.setConstant(v); apply_agents(); status("Gamma = " + number(v) + " I"); });
     slider("v_des", 0.01, 0.5, scenario_.task.v_des, [this](double v) { scenario_.task.v_des = v; apply_agents(); status("v_des = " + number(v)); });
-    slider("mu_f", 0.0, 0.5, scenario_.floor.mu_f, [this](double v) { scenario_.floor.mu_f = v; sim_->world_mut().set_floor(v, scenario_.floor.mu_v); status("mu_f = " + number(v)); });
-    slider("mu_v", 0.0, 1.0, scenario_.floor.mu_v, [this](double v) { scenario_.floor.mu_v = v; sim_->world_mut().set_floor(scenario_.floor.mu_f, v); status("mu_v = " + number(v)); });
+    slider("mu_f", 0.0, 0.5, scenario_.floor.mu_f, [this](double v) { scenario_.floor.mu_f = v; apply_agents(); status("mu_f = " + number(v)); });
+    slider("mu_v", 0.0, 1.0, scenario_.floor.mu_v, [this](double v) { scenario_.floor.mu_v = v; apply_agents(); status("mu_v = " + number(v)); });
     slider("rep. gain", 0.01, 5.0, scenario_.avoidance.gain, [this](double v) { scenario_.avoidance.gain = v; apply_agents(); status("repulsive gain = " + number(v)); });
     slider("rep. range", 0.1, 3.1, scenario_.avoidance.influence, [this](double v) {
       scenario_.avoidance.influence = v;
-      if (scenario_.sensing.sensor.range < v) {
-        scenario_.sensing.sensor.range = v;
-        if (scenario_.sensing.enabled) sim_->set_sensing(scenario_.sensing);
-      }
+      if (scenario_.sensing.sensor.range < v) scenario_.sensing.sensor.range = v;
       apply_agents();
       status("repulsive range = " + number(v) + " m");
     });
@@ -305,6 +349,7 @@ class Viewer {
   // --- drawing ----------------------------------------------------------------
   void zoom(double f) { renderer_->set_camera(renderer_->camera().center(), renderer_->camera().scale() * f); }
   void pan(const Eigen::Vector2d& pixels) {
+    user_panned_ = true;
     const auto& c = renderer_->camera();
     renderer_->set_camera(c.center() + Eigen::Vector2d(pixels.x(), -pixels.y()) / c.scale(), c.scale());
   }
@@ -317,7 +362,20 @@ class Viewer {
   }
   void status(const std::string& s) { status_ = s; }
 
+  // Unless the user panned or follows, the camera re-centres on the payload when it
+  // nears the edge of the view (the run would otherwise leave the window).
+  void keep_payload_in_view() {
+    if (follow_ || user_panned_) return;
+    const video::Camera& cam = renderer_->camera();
+    const cv::Rect v = cam.viewport();
+    const cv::Point2d p = cam.to_pixel(sim_->world().com_position());
+    const double margin = 0.1 * std::min(v.width, v.height);
+    if (p.x < v.x + margin || p.x > v.x + v.width - margin || p.y < v.y + margin || p.y > v.y + v.height - margin)
+      renderer_->set_camera(sim_->world().com_position(), cam.scale());
+  }
+
   void draw_world() {
+    keep_payload_in_view();
     video::SceneView scene = (*capture_)(*sim_);
     scene.draw_rays = rays_;
     renderer_->draw(scene, frame_);
@@ -339,6 +397,7 @@ class Viewer {
   void draw() {
     const cv::Rect v = renderer_->camera().viewport();
     if (!broken_ || frame_.empty()) draw_world();  // a broken state is not drawn: the last frame stays
+    window_.set_controls_text(control_values());
     const std::string line = std::string(paused_ ? "PAUSED" : "running") + "  x" + number(time_scale_) +
                              "  repulsive " + (scenario_.avoidance.enabled ? "on" : "off") + "  click adds " +
                              (add_box_ ? "box" : "circle") + "  |  " + status_ + "   (h: help)";
@@ -376,6 +435,9 @@ class Viewer {
   bool broken_ = false;  // diverged or welds torn: stepping stops until a reset
   bool paused_ = false, follow_ = false, charts_ = true, rays_ = true, help_ = false, add_box_ = false;
   int dragging_ = -1, recordings_ = 0;
+  double next_record_t_ = 0.0;  // the simulated time of the next recorded frame [s]
+  bool user_panned_ = false;    // the user moved the camera: no auto-framing
+  bool paused_at_ = false;      // --pause-at has paused the run once
   bool dragging_goal_ = false, moved_ = false;
   cv::Point press_, panning_from_;
   Eigen::Vector2d drag_from_ = Eigen::Vector2d::Zero(), mouse_world_ = Eigen::Vector2d::Zero();

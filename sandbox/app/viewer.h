@@ -22,6 +22,9 @@ struct ViewOptions {
   double scale = 0.0;              ///< pixels per metre at the start; 0: fit the course
   double quit_after = 0.0;         ///< close by itself after this many wall seconds (benchmarks); 0: never
   bool report_fps = false;         ///< print drawn frames per second on exit
+  bool start_paused = false;       ///< open paused at t = 0
+  double pause_at = 0.0;           ///< pause when the simulated time reaches this [s]; 0: never
+  bool report_state = false;       ///< print the run's state and the status line on exit
 };
 
 /// Runs the window until the user quits; returns the exit code (1 without a display).

@@ -53,6 +53,7 @@ video::SceneView SceneCapture::operator()(const Simulation& sim) const {
   for (int i = 0; i < w.robot_count(); ++i) {
     v.robots[i].position = w.robot_position(i);
     v.robots[i].force = w.robot_force(i);
+    v.robots[i].repulsion = sim.agents()[i].repulsion();
     v.robots[i].coulomb_error = errors[i];
     if (sc.sensing.enabled) v.robots[i].sensor_range = sc.sensing.sensor.range;
     for (const auto& r : sim.rays(i))

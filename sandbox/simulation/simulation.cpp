@@ -74,8 +74,20 @@ long long Simulation::saturated_ticks() const {
   return n;
 }
 
-void Simulation::set_agent_config(const agents::AgentConfig& config) {
-  for (auto& a : agents_) a.set_config(config);
+void Simulation::set_parameters(const Scenario& edited) {
+  const bool sensing_changed = edited.sensing.enabled != scenario_.sensing.enabled ||
+                               edited.sensing.sensor.range != scenario_.sensing.sensor.range ||
+                               edited.sensing.sensor.rays != scenario_.sensing.sensor.rays;
+  scenario_.controller.gains = edited.controller.gains;
+  scenario_.task.v_des = edited.task.v_des;
+  scenario_.task.profile = edited.task.profile;
+  scenario_.avoidance = edited.avoidance;
+  scenario_.sensing = edited.sensing;
+  scenario_.floor.mu_f = edited.floor.mu_f;
+  scenario_.floor.mu_v = edited.floor.mu_v;
+  world_.set_floor(edited.floor.mu_f, edited.floor.mu_v);
+  for (int i = 0; i < static_cast<int>(agents_.size()); ++i) agents_[i].set_config(agent_config(scenario_, i));
+  if (sensing_changed) set_sensing(scenario_.sensing);
 }
 
 void Simulation::set_sensing(const SensingDef& sensing) {

@@ -60,9 +60,12 @@ class Simulation {
   TrackingErrors path_tracking() const;
   const Eigen::Vector2d& heading() const { return heading_; }
 
-  /// Interactive changes (the window): every agent gets `config` (its state carries
-  /// on); sensors are made when avoidance or sensing is switched on.
-  void set_agent_config(const agents::AgentConfig& config);
+  /// Interactive changes (the window): the controller, task speed, avoidance, sensing and
+  /// floor coefficients of `edited` become the run's, so that what the HUD, sigma and a
+  /// saved file read is what the agents run with. Each agent keeps its state and gets
+  /// agent_config(edited, i) (a robot's own overrides stay); sensors are made when
+  /// sensing is switched on.
+  void set_parameters(const Scenario& edited);
   void set_sensing(const SensingDef& sensing);
   World& world_mut() { return world_; }
   double initial_angle() const { return angle0_; }

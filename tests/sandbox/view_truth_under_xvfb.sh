@@ -1,0 +1,111 @@
+#!/usr/bin/env bash
+# carry view tells the truth (issue 15), under Xvfb with real X input (xdotool):
+#  - opened and saved untouched, paper_n6 and fig9 run exactly as their files do;
+#  - at 60 simulated seconds the window's state (speed error) is carry run's;
+#  - --set controller.k=1000 diverges in the window and says so;
+#  - a recording of 10 simulated seconds at speed 10 lasts 1 s (30 frames, +-1);
+#  - r after the end of a run starts it again, running.
+#   view_truth_under_xvfb.sh CARRY_EXE SOURCE_DIR
+set -euo pipefail
+carry=$1
+src=$2
+work=$(mktemp -d)
+display=":$((90 + RANDOM % 400))"
+cleanup() {
+  [ -n "${view_pid:-}" ] && kill "$view_pid" 2>/dev/null || true
+  [ -n "${xvfb_pid:-}" ] && kill "$xvfb_pid" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+for attempt in 1 2 3 4 5; do
+  Xvfb "$display" -screen 0 1700x1000x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+  xvfb_pid=$!
+  export DISPLAY=$display
+  for _ in $(seq 50); do xdotool getmouselocation >/dev/null 2>&1 && break; sleep 0.1; done
+  xdotool getmouselocation >/dev/null 2>&1 && break
+  kill "$xvfb_pid" 2>/dev/null || true
+  display=":$((90 + RANDOM % 400))"
+done
+xdotool getmouselocation >/dev/null 2>&1 || fail "Xvfb did not start"
+
+# Starts carry view in the background with the given arguments; waits for its window.
+open_view() {
+  "$carry" view "$@" >"$work/view.log" 2>&1 &
+  view_pid=$!
+  timeout 20 xdotool search --sync --name '^carry view$' >/dev/null || fail "no window appeared"
+  sleep 1
+}
+# Sends keys to the window (focused by a click on the status line, nothing there to edit).
+keys() { xdotool key "$@"; }
+quit_view() {
+  xdotool key q
+  for _ in $(seq 100); do kill -0 "$view_pid" 2>/dev/null || break; sleep 0.1; done
+  kill -0 "$view_pid" 2>/dev/null && fail "carry view did not quit"
+  wait "$view_pid" || fail "carry view exited with an error: $(tail -3 "$work/view.log")"
+  view_pid=""
+}
+summary_numbers() {  # the run's outcome, without what names the file or times the machine
+  grep -vE '"(scenario|wall_seconds|realtime_factor|version)"' "$1/summary.json"
+}
+
+# Untouched and saved: the saved file runs exactly as the original.
+for file in scenarios/paper_n6 courses/fig9; do
+  name=$(basename "$file")
+  open_view "$src/assets/$file.yaml" --paused --save "$work/$name.yaml"
+  keys s
+  for _ in $(seq 50); do [ -s "$work/$name.yaml" ] && break; sleep 0.1; done
+  quit_view
+  [ -s "$work/$name.yaml" ] || fail "$name: nothing saved"
+  "$carry" run "$src/assets/$file.yaml" --out "$work/a_$name" --set simulation.duration=30 >/dev/null
+  "$carry" run "$work/$name.yaml" --out "$work/b_$name" --set simulation.duration=30 >/dev/null
+  diff <(summary_numbers "$work/a_$name") <(summary_numbers "$work/b_$name") >/dev/null ||
+    fail "$name: the saved file runs differently: $(diff <(summary_numbers "$work/a_$name") <(summary_numbers "$work/b_$name") | head -6)"
+  grep -q '^description:' "$work/$name.yaml" || fail "$name: description dropped"
+done
+
+# At 60 simulated seconds the window's speed error is carry run's (within 0.1 % of v_des).
+open_view "$src/assets/scenarios/paper_n6.yaml" --speed 50 --pause-at 60 --report-state
+sleep 3
+quit_view
+state=$(grep '^t = ' "$work/view.log") || fail "no state reported: $(tail -2 "$work/view.log")"
+window_error=$(printf '%s' "$state" | sed -n 's/.*speed error \([-0-9.e]*\) %.*/\1/p')
+"$carry" run "$src/assets/scenarios/paper_n6.yaml" --out "$work/run60" --set simulation.duration=60 >/dev/null
+run_error=$(sed -n 's/.*"final_speed_error_fraction": \([-0-9.e]*\).*/\1/p' "$work/run60/summary.json")
+awk -v w="$window_error" -v r="$run_error" 'BEGIN { d = w - 100 * r; if (d < 0) d = -d; exit !(d < 0.1) }' ||
+  fail "window speed error $window_error % against carry run's $(awk -v r="$run_error" 'BEGIN{print 100*r}') % ($state)"
+printf '%s' "$state" | grep -q '^t = 60 s' || fail "not paused at 60 s: $state"
+
+# k = 1000: the window diverges and says so, as carry run does.
+open_view "$src/assets/scenarios/paper_n6.yaml" --set controller.k=1000 --speed 20 --report-state
+sleep 1.5
+quit_view
+grep -q 'status: diverged at t = ' "$work/view.log" || fail "k = 1000 did not say diverged: $(grep '^t = ' "$work/view.log")"
+"$carry" run "$src/assets/scenarios/paper_n6.yaml" --out "$work/k1000" --set controller.k=1000 >/dev/null 2>&1 || true
+grep -q '"diverged": true' "$work/k1000/summary.json" || fail "carry run did not diverge with k = 1000"
+
+# A recording of 10 simulated seconds at speed 10: 1 s of video at 30 fps.
+open_view "$src/assets/scenarios/paper_n6.yaml" --paused --speed 10 --pause-at 10 --record "$work/rec"
+keys m
+sleep 0.3
+keys space
+sleep 2.5
+keys m
+sleep 0.5
+quit_view
+[ -s "$work/rec_1.mp4" ] || fail "no recording"
+frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$work/rec_1.mp4")
+[ "$frames" -ge 29 ] && [ "$frames" -le 31 ] || fail "10 simulated seconds at speed 10 gave $frames frames, not 30 +- 1"
+
+# r after the end runs again.
+open_view "$src/assets/scenarios/paper_n6.yaml" --set simulation.duration=20 --speed 10 --report-state
+sleep 3.5
+keys r
+sleep 0.3
+quit_view
+state=$(grep '^t = ' "$work/view.log")
+t=$(printf '%s' "$state" | sed -n 's/^t = \([0-9.e-]*\) s.*/\1/p')
+awk -v t="$t" 'BEGIN { exit !(t > 0 && t < 20) }' || fail "r after the end did not run again: $state"
+
+echo "PASS: untouched saves run as their files, the window's state at 60 s is carry run's, k = 1000 diverges and says so, a 10 s recording at x10 has $frames frames, r after the end runs"
