@@ -55,7 +55,8 @@ carry_tests(experiments LIBRARIES carry::experiments carry_test_support SOURCES
 
 carry_tests(video LIBRARIES carry::video carry::run carry_test_support SOURCES
   video/test_camera_plot.cpp
-  video/test_mp4_output.cpp)
+  video/test_mp4_output.cpp
+  video/test_renderer.cpp)
 
 # Integration: the MP4 plays in headless Chromium (runs in CI too).
 add_test(NAME "video: the MP4 plays in a browser video element"

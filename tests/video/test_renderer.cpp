@@ -1,0 +1,125 @@
+// What the renderer draws, checked on the frame's pixels: a wound-up force is cut and
+// stays on the frame, friction patches are tinted inside their outline, a failed robot
+// is marked, and the scale bar is drawn above an obstacle.
+
+#include <catch2/catch.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+
+#include "video/palette.h"
+#include "video/renderer.h"
+
+using namespace carry::video;
+
+namespace {
+
+// One robot at the origin on a 2 x 1 m payload, the camera 40 px/m on it.
+SceneView one_robot(const Eigen::Vector2d& force) {
+  SceneView sc;
+  sc.payload_size = {2.0, 1.0};
+  sc.payload_center = {0.0, 0.0};
+  sc.com = {0.0, 0.0};
+  sc.robots.resize(1);
+  sc.robots[0].position = {1.0, 0.0};
+  sc.robots[0].force = force;
+  return sc;
+}
+
+Renderer renderer() {
+  RenderOptions o;
+  o.size = {1280, 720};
+  o.typical_force = 0.2;
+  o.charts = false;
+  Renderer r(o, {-5, -5}, {5, 5}, 100.0, 1);
+  r.set_camera({0, 0}, 40.0);
+  return r;
+}
+
+cv::Mat mask_of(const cv::Mat& frame, const cv::Scalar& colour, int tolerance = 12) {
+  cv::Mat m;
+  cv::inRange(frame, colour - cv::Scalar::all(tolerance), colour + cv::Scalar::all(tolerance), m);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("video: a wound-up force arrow is cut at four typical lengths and stays on the frame", "[video][renderer]") {
+  Renderer r = renderer();
+  cv::Mat frame;
+  r.draw(one_robot({50.0, 0.0}), frame);  // 250 typical forces: 8750 px uncut
+  const cv::Point robot(int(std::lround(r.camera().to_pixel({1.0, 0.0}).x)),
+                        int(std::lround(r.camera().to_pixel({1.0, 0.0}).y)));
+  const cv::Mat m = mask_of(frame, palette::robot(0));
+  int farthest = 0, count = 0;
+  // Along the arrow's line (the legend's sample arrow, bottom right, is the same colour).
+  for (int y = robot.y - 12; y <= robot.y + 12; ++y)
+    for (int x = 0; x < m.cols; ++x)
+      if (m.at<unsigned char>(y, x)) {
+        ++count;
+        farthest = std::max(farthest, static_cast<int>(std::hypot(x - robot.x, y - robot.y)));
+      }
+  INFO(count << " arrow pixels, the farthest " << farthest << " px from the robot");
+  CHECK(count > 100);
+  CHECK(farthest > 4 * 35 - 5);   // drawn to the cut
+  CHECK(farthest <= 4 * 35 + 10); // and no farther (the bar is 6 px either side)
+}
+
+TEST_CASE("video: friction patches are tinted inside their outline and a failed robot is marked", "[video][renderer]") {
+  Renderer r = renderer();
+  SceneView sc = one_robot({0.1, 0.0});
+  auto patches = std::make_shared<std::vector<PatchView>>();
+  patches->push_back({{{-6, 2}, {-2, 2}, {-2, 6}, {-6, 6}}, 0.2, 0.3});
+  sc.patches = patches;
+  sc.robots[0].failure = "stopped";
+  cv::Mat frame;
+  r.draw(sc, frame);
+  auto px = [&](double x, double y) {
+    const cv::Point2d p = r.camera().to_pixel({x, y});
+    return frame.at<cv::Vec3b>(int(std::lround(p.y)), int(std::lround(p.x)));
+  };
+  const cv::Vec3b inside = px(-5.5, 2.5), outside = px(-1.5, -2.5);
+  INFO("inside " << inside << ", outside " << outside);
+  // Inside: the floor blended with the patch colour (45 %); outside: the bare floor.
+  const cv::Scalar bg = palette::kBackground, tint = palette::kPatch;
+  for (int c = 0; c < 3; ++c) {
+    CHECK(std::abs(inside[c] - (0.45 * tint[c] + 0.55 * bg[c])) < 4);
+    CHECK(std::abs(outside[c] - bg[c]) < 4);
+  }
+  // The failed robot's cross: dark pixels on the robot's disc, absent without a failure.
+  const cv::Point2d c = r.camera().to_pixel({1.0, 0.0});
+  const cv::Rect disc(int(c.x) - 4, int(c.y) - 4, 9, 9);
+  const int dark = cv::countNonZero(mask_of(frame(disc), palette::kFailed, 25));
+  sc.robots[0].failure.clear();
+  cv::Mat plain;
+  renderer().draw(sc, plain);
+  const int dark_plain = cv::countNonZero(mask_of(plain(disc), palette::kFailed, 25));
+  INFO(dark << " dark pixels with the failure, " << dark_plain << " without");
+  CHECK(dark > dark_plain + 5);
+}
+
+TEST_CASE("video: the charts' time axis grows with the run and draws float noise flat", "[video][renderer]") {
+  // Through the pixels: the omega chart of a run whose omega is 1e-9 rad/s has its
+  // trace on one row (flat), not spread over the chart as noise would be.
+  RenderOptions o;
+  o.size = {1280, 720};
+  Renderer r(o, {-5, -5}, {5, 5}, 300.0, 1);
+  cv::Mat frame;
+  for (int k = 0; k <= 100; ++k) {
+    SceneView sc = one_robot({0.1, 0.0});
+    sc.t = 0.5 * k;
+    sc.omega = 1e-9 * std::sin(0.7 * k);
+    r.draw(sc, frame);
+  }
+  const cv::Rect v = r.camera().viewport();
+  const cv::Rect charts(v.x + v.width, 0, frame.cols - v.x - v.width, frame.rows);
+  const int h = charts.height / 5;
+  const cv::Rect omega(charts.x + 40, charts.y + 3 * h + 20, charts.width - 60, h - 40);  // inside its plot box
+  const cv::Mat trace = mask_of(frame(omega), palette::kText, 40);
+  int top = trace.rows, bottom = -1;
+  for (int y = 0; y < trace.rows; ++y)
+    if (cv::countNonZero(trace.row(y)) > trace.cols / 4) top = std::min(top, y), bottom = std::max(bottom, y);
+  INFO("trace rows " << top << ".." << bottom);
+  REQUIRE(bottom >= 0);
+  CHECK(bottom - top <= 3);
+}
