@@ -223,29 +223,46 @@ void write_plan_png(const PlanFigureData& d, const std::string& path) {
     cv::putText(img, l, P({d.bounds_min.x(), y}) + cv::Point(-8 - cv::getTextSize(l, kFont, 0.5, 1, &base).width, 5),
                 kFont, 0.5, palette::kText, 1, cv::LINE_AA);
   }
+  // Everything of the world inside the plot box: drawn on the box's own view, which clips.
+  const cv::Point tl = P({d.bounds_min.x(), d.bounds_max.y()}), br = P({d.bounds_max.x(), d.bounds_min.y()});
+  const cv::Rect box_px = cv::Rect(tl, br + cv::Point(1, 1)) & cv::Rect(0, 0, img.cols, img.rows);
+  cv::Mat world = img(box_px);
+  auto Q = [&](const Eigen::Vector2d& w) { return P(w) - box_px.tl(); };
   for (std::size_t i = 0; i < d.obstacles.size(); ++i) {
     std::vector<cv::Point> pts;
-    for (const auto& p : d.obstacles[i]) pts.push_back(P(p));
+    for (const auto& p : d.obstacles[i]) pts.push_back(Q(p));
     if (d.closed[i] && pts.size() >= 3)
-      cv::fillPoly(img, std::vector<std::vector<cv::Point>>{pts}, palette::kObstacle, cv::LINE_AA);
+      cv::fillPoly(world, std::vector<std::vector<cv::Point>>{pts}, palette::kObstacle, cv::LINE_AA);
     else if (pts.size() >= 2)
-      cv::polylines(img, pts, false, palette::kObstacleEdge, 3, cv::LINE_AA);
+      cv::polylines(world, pts, false, palette::kObstacleEdge, 3, cv::LINE_AA);
   }
-  const int r = std::max(2, int(std::lround((d.robot_radius + d.clearance) * cam.scale())));
+  // The footprint: the payload box and the robots at their true size, and around them
+  // (light) the margin the planner keeps, `clearance`.
+  const int r = std::max(1, int(std::lround(d.robot_radius * cam.scale())));
+  const int margin_r = std::max(2, int(std::lround((d.robot_radius + d.clearance) * cam.scale())));
+  const cv::Scalar light(200, 200, 200);
   for (const auto& f : d.footprints) {
     if (f.size() < 4) continue;
-    std::vector<cv::Point> box = {P(f[0]), P(f[1]), P(f[2]), P(f[3])};
-    cv::polylines(img, box, true, palette::kPayloadEdge, 1, cv::LINE_AA);
-    for (std::size_t k = 4; k < f.size(); ++k) cv::circle(img, P(f[k]), r, palette::kPayloadEdge, 1, cv::LINE_AA);
+    const Eigen::Vector2d ex = (f[1] - f[0]).normalized(), ey = (f[3] - f[0]).normalized(), c = d.clearance * (ex + ey);
+    const Eigen::Vector2d cx = d.clearance * (ex - ey);
+    std::vector<cv::Point> grown = {Q(f[0] - c), Q(f[1] + cx), Q(f[2] + c), Q(f[3] - cx)};
+    if (d.clearance > 0.0) cv::polylines(world, grown, true, light, 1, cv::LINE_AA);
+    std::vector<cv::Point> box = {Q(f[0]), Q(f[1]), Q(f[2]), Q(f[3])};
+    cv::polylines(world, box, true, palette::kPayloadEdge, 1, cv::LINE_AA);
+    for (std::size_t k = 4; k < f.size(); ++k) {
+      if (d.clearance > 0.0) cv::circle(world, Q(f[k]), margin_r, light, 1, cv::LINE_AA);
+      cv::circle(world, Q(f[k]), r, palette::kPayloadEdge, cv::FILLED, cv::LINE_AA);
+    }
   }
-  cv::circle(img, P(d.goal), std::max(3, int(std::lround(d.goal_tolerance * cam.scale()))), palette::kDesiredLine, 2,
+  cv::circle(world, Q(d.goal), std::max(3, int(std::lround(d.goal_tolerance * cam.scale()))), palette::kGoal, 2,
              cv::LINE_AA);
   std::vector<cv::Point> poly;
-  for (const auto& p : d.polyline) poly.push_back(P(p));
-  if (poly.size() >= 2) cv::polylines(img, poly, false, palette::kRouteActive, 3, cv::LINE_AA);
-  for (const auto& p : poly) cv::circle(img, p, 5, palette::kRouteActive, cv::FILLED, cv::LINE_AA);
-  cv::putText(img, "violet: planned path of the centre of mass (goal lines); outlines: the footprint at the start and "
-                   "at each corner; green: the goal region; axes in metres",
+  for (const auto& p : d.polyline) poly.push_back(Q(p));
+  if (poly.size() >= 2) cv::polylines(world, poly, false, palette::kRouteActive, 3, cv::LINE_AA);
+  for (const auto& p : poly) cv::circle(world, p, 5, palette::kRouteActive, cv::FILLED, cv::LINE_AA);
+  cv::rectangle(img, box_px, cv::Scalar(120, 120, 120), 1);
+  cv::putText(img, "violet: planned path of the centre of mass; brown: the footprint, robots to size, at the start and "
+                   "each corner; grey: its clearance; green: the goal; metres",
               {20, img.rows - 15}, kFont, 0.5, palette::kText, 1, cv::LINE_AA);
   std::vector<std::string> written;
   save(path, img, written);
