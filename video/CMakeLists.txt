@@ -3,7 +3,7 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui)
 
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED cairo)  # the sweep plots, PNG and SVG
+pkg_check_modules(CAIRO REQUIRED cairo)  # the sweep plots (PNG, SVG) and vector figures (SVG, PDF)
 
 add_library(carry_video
   camera.cpp
@@ -13,10 +13,11 @@ add_library(carry_video
   plot.cpp
   renderer.cpp
   sweep_plots.cpp
+  vector_figures.cpp
   window.cpp
 )
 add_library(carry::video ALIAS carry_video)
 target_link_libraries(carry_video PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_highgui Eigen3::Eigen ${CMAKE_DL_LIBS})
-carry_library(carry_video video HEADERS camera.h figures.h mp4_writer.h palette.h plot.h renderer.h scene.h sweep_plots.h window.h)
+carry_library(carry_video video HEADERS camera.h figures.h mp4_writer.h palette.h plot.h renderer.h scene.h sweep_plots.h vector_figures.h window.h)
 target_include_directories(carry_video SYSTEM PRIVATE ${CAIRO_INCLUDE_DIRS})
 target_link_libraries(carry_video PRIVATE ${CAIRO_LIBRARIES})

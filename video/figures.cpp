@@ -1,4 +1,5 @@
 #include "video/figures.h"
+#include "video/vector_figures.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -274,6 +275,7 @@ std::vector<std::string> write_figures(const FigureData& data, const std::string
   save((fs::path(dir) / "snapshots.png").string(), snapshots(data), written);
   save((fs::path(dir) / "timeseries.png").string(), timeseries(data), written);
   save((fs::path(dir) / "estimates.png").string(), estimates(data), written);
+  for (auto& f : write_vector_figures(data, dir)) written.push_back(f);  // SVG and PDF, with symbols
   return written;
 }
 

@@ -60,8 +60,8 @@ struct PlanFigureData {
 /// Writes the map with obstacles, the path, its vertices and the footprint along it.
 void write_plan_png(const PlanFigureData& data, const std::string& path);
 
-/// Writes snapshots.png, timeseries.png and estimates.png into `dir` (which must
-/// exist); returns their paths. Throws std::runtime_error when a file cannot be written.
+/// Writes snapshots, timeseries and estimates into `dir` (which must exist) as PNG, and
+/// as SVG and PDF with proper symbols (vector_figures.h); returns their paths. Throws std::runtime_error when a file cannot be written.
 std::vector<std::string> write_figures(const FigureData& data, const std::string& dir);
 
 }  // namespace carry::video

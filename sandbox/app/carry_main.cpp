@@ -67,11 +67,11 @@ int main(int argc, char** argv) {
   run->add_flag("--follow", run_args.follow, "Video camera follows the payload instead of framing the whole run");
   run->add_flag("--no-charts", run_args.no_charts, "Video without the strip charts");
   run->add_flag("--figures", run_args.figures,
-                "Also write the paper-style figures snapshots.png, timeseries.png, estimates.png into --out");
+                "Also write the paper-style figures snapshots, timeseries, estimates (PNG, SVG, PDF) into --out");
   run->add_flag("--force", run_args.force, "Replace the outputs of another run (other scenario or --set) in --out");
 
   auto* fig = app.add_subcommand(
-      "figures", "Simulate a scenario and write only the paper-style PNG figures into --out");
+      "figures", "Simulate a scenario and write only the paper-style figures (PNG, SVG, PDF) into --out");
   fig->add_option("scenario", scenario_path, "Scenario file (YAML)")->required();
   fig->add_option("--out", out_dir, "Output folder (created if missing); default out/<scenario name>");
   fig->add_option("--set", overrides, "Override a scenario value (repeatable)")->allow_extra_args(false);

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "video/palette.h"
+#include "test_support.h"
 #include "video/renderer.h"
 
 using namespace carry::video;
@@ -122,4 +123,24 @@ TEST_CASE("video: the charts' time axis grows with the run and draws float noise
   INFO("trace rows " << top << ".." << bottom);
   REQUIRE(bottom >= 0);
   CHECK(bottom - top <= 3);
+}
+
+TEST_CASE("video: carry figures writes the paper's figures as PNG, SVG and PDF", "[video][figures]") {
+  const std::string out = carry::test::temp_dir("figures");
+  const auto r = carry::test::run_carry("figures " + carry::test::source_path("assets/scenarios/paper_n3.yaml") +
+                                        " --out " + out + " --set simulation.duration=20");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  for (const std::string name : {"snapshots", "timeseries", "estimates"}) {
+    const std::string png = carry::test::read_text(out + "/" + name + ".png");
+    const std::string svg = carry::test::read_text(out + "/" + name + ".svg");
+    const std::string pdf = carry::test::read_text(out + "/" + name + ".pdf");
+    INFO(name);
+    CHECK(png.rfind("\x89PNG", 0) == 0);
+    CHECK(svg.rfind("<?xml", 0) == 0);
+    CHECK(svg.find("</svg>") != std::string::npos);
+    CHECK(pdf.rfind("%PDF-", 0) == 0);
+    CHECK(pdf.find("%%EOF") != std::string::npos);
+    CHECK(pdf.find("DejaVu") != std::string::npos);  // the font of the symbols, embedded
+  }
 }
