@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <cmath>
 
@@ -143,4 +144,34 @@ TEST_CASE("video: carry figures writes the paper's figures as PNG, SVG and PDF",
     CHECK(pdf.find("%%EOF") != std::string::npos);
     CHECK(pdf.find("DejaVu") != std::string::npos);  // the font of the symbols, embedded
   }
+}
+
+TEST_CASE("video: the MP4 shows the goal region, and filled once the run reaches it", "[video][mp4][goal]") {
+  const std::string out = carry::test::temp_dir("goal_video");
+  // paper_n3 heads along 30 degrees; a goal 1.5 m along it is reached after about 15 s.
+  const auto r = carry::test::run_carry(
+      "run " + carry::test::source_path("assets/scenarios/paper_n3.yaml") + " --out " + out +
+      " --video " + out + "/g.mp4 --size 640x360 --speed 4 --no-charts" +
+      " --set 'task.goal={position: [1.299, 0.75], tolerance: 0.5}' --set simulation.duration=60");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  cv::VideoCapture cap(out + "/g.mp4", cv::CAP_FFMPEG);
+  REQUIRE(cap.isOpened());
+  cv::Mat frame, first, last;
+  while (cap.read(frame)) {
+    if (first.empty()) first = frame.clone();
+    last = frame.clone();
+  }
+  REQUIRE(!first.empty());
+  // The ring in the goal's colour from the first frame (H.264 moves colours a little).
+  const int ring_first = cv::countNonZero(mask_of(first, palette::kGoal, 30));
+  // Reached: the disc is tinted, 25 % goal colour over the floor.
+  cv::Scalar tint;
+  for (int c = 0; c < 3; ++c) tint[c] = 0.25 * palette::kGoal[c] + 0.75 * palette::kBackground[c];
+  const int tinted_first = cv::countNonZero(mask_of(first, tint, 6));
+  const int tinted_last = cv::countNonZero(mask_of(last, tint, 6));
+  INFO("ring pixels " << ring_first << ", tinted pixels first " << tinted_first << ", last " << tinted_last);
+  CHECK(ring_first > 50);
+  CHECK(tinted_last > 200);
+  CHECK(tinted_last > 5 * (tinted_first + 10));
 }
