@@ -209,8 +209,6 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
       cv::circle(layer, c - box.tl(), r, palette::kGoal, cv::FILLED, cv::LINE_AA);
       cv::addWeighted(layer, 0.25, roi, 0.75, 0.0, roi);
     }
-    cv::circle(view, c, r, palette::kGoal, 2, cv::LINE_AA);
-    cv::drawMarker(view, c, palette::kGoal, cv::MARKER_CROSS, 10, 2, cv::LINE_AA);
   }
 
   // Planned goal lines; the one robot 1 follows now drawn bold.
@@ -268,6 +266,13 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
       cv::putText(view, rb.failure, c + cv::Point(r + 4, r + 12), kFont, 0.4, palette::kFailed, 1, cv::LINE_AA);
     }
     draw_avoidance_mode(view, rb, c, r, sc);
+  }
+
+  // The goal's ring on top (the tint is under the team): a goal smaller than the payload stays visible.
+  if (sc.has_goal) {
+    const int gr = std::max(3, static_cast<int>(std::lround(sc.goal_tolerance * camera_.scale())));
+    cv::circle(view, P(sc.goal), gr, palette::kGoal, 2, cv::LINE_AA);
+    cv::drawMarker(view, P(sc.goal), palette::kGoal, cv::MARKER_CROSS, 10, 2, cv::LINE_AA);
   }
 
   // Velocity of the centre of mass.
