@@ -8,27 +8,7 @@
 set -euo pipefail
 carry=$1
 src=$2
-work=$(mktemp -d)
-display=":$((90 + RANDOM % 400))"
-cleanup() {
-  [ -n "${view_pid:-}" ] && kill "$view_pid" 2>/dev/null || true
-  [ -n "${xvfb_pid:-}" ] && kill "$xvfb_pid" 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
-fail() { echo "FAIL: $*"; [ -f "$work/view.log" ] && tail -5 "$work/view.log"; exit 1; }
-
-# A free display: try a few numbers, in case one is taken.
-for attempt in 1 2 3 4 5; do
-  Xvfb "$display" -screen 0 1700x1000x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
-  xvfb_pid=$!
-  export DISPLAY=$display
-  for _ in $(seq 50); do xdotool getmouselocation >/dev/null 2>&1 && break; sleep 0.1; done
-  xdotool getmouselocation >/dev/null 2>&1 && break
-  kill "$xvfb_pid" 2>/dev/null || true
-  display=":$((90 + RANDOM % 400))"
-done
-xdotool getmouselocation >/dev/null 2>&1 || fail "Xvfb did not start: $(tail -2 "$work/xvfb.log")"
+source "$(dirname "$0")/xvfb_session.sh"
 
 # Camera: world (10, 0) at the centre of the 819 x 720 world view, 40 px per metre,
 # so pixel (x, y) is world (10 + (x - 409.5) / 40, -(y - 360) / 40).
