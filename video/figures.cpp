@@ -44,6 +44,10 @@ cv::Mat snapshots(const FigureData& d) {
   for (const auto& p : d.trail) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   for (const auto& s : d.snapshots)
     for (const auto& r : s.robots) lo = lo.cwiseMin(r), hi = hi.cwiseMax(r);
+  if (d.has_goal) {
+    lo = lo.cwiseMin(d.goal - Eigen::Vector2d::Constant(d.goal_tolerance));
+    hi = hi.cwiseMax(d.goal + Eigen::Vector2d::Constant(d.goal_tolerance));
+  }
   if (!(lo.x() <= hi.x())) lo.setZero(), hi.setOnes();
   const cv::Rect view(90, 60, img.cols - 120, img.rows - 130);
   const Camera cam = Camera::framing(view, lo, hi, 0.3);
@@ -87,6 +91,16 @@ cv::Mat snapshots(const FigureData& d) {
     else if (pts.size() >= 2)
       cv::polylines(img, pts, false, palette::kObstacleEdge, 3, cv::LINE_AA);
   }
+  if (d.has_goal) {  // the goal region, filled once reached
+    const cv::Point g = ipt(cam.to_pixel(d.goal));
+    const int r = std::max(3, int(std::lround(d.goal_tolerance * cam.scale())));
+    if (d.goal_time >= 0.0) {
+      cv::Mat layer = img.clone();
+      cv::circle(layer, g, r, palette::kGoal, cv::FILLED, cv::LINE_AA);
+      cv::addWeighted(layer, 0.25, img, 0.75, 0.0, img);
+    }
+    cv::circle(img, g, r, palette::kGoal, 2, cv::LINE_AA);
+  }
   if (d.route.size() >= 2) {
     std::vector<cv::Point> pts;
     for (const auto& p : d.route) pts.push_back(ipt(cam.to_pixel(p)));
@@ -122,7 +136,7 @@ cv::Mat snapshots(const FigureData& d) {
     const int top = std::min({box[0].y, box[1].y, box[2].y, box[3].y});
     cv::putText(img, label, {c.x - 25, top - 8}, kFont, 0.5, palette::kText, 1, cv::LINE_AA);
   }
-  cv::putText(img, "green: desired line (violet: planned goal lines); blue: path of the centre of mass; grey: obstacles; khaki: friction patches", {view.x, img.rows - 8},
+  cv::putText(img, "green: desired line (violet: planned goal lines); blue: path of the centre of mass; grey: obstacles; khaki: patches; green ring: goal", {view.x, img.rows - 8},
               kFont, 0.5, palette::kText, 1, cv::LINE_AA);
   return img;
 }

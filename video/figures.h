@@ -41,6 +41,9 @@ struct FigureData {
   std::vector<bool> obstacle_closed;                    ///< per obstacle: polygon or line
   std::vector<Eigen::Vector2d> route;                   ///< planned goal lines, if any
   std::vector<std::vector<Eigen::Vector2d>> patches;    ///< friction patches' outlines, world [m]
+  bool has_goal = false;                                ///< task.goal: drawn as a ring, filled once reached
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();
+  double goal_tolerance = 0.0, goal_time = -1.0;        ///< [m]; [s], < 0 if never reached
 };
 
 /// A map with a planned path, for plan.png.

@@ -198,6 +198,7 @@ void snapshots(const FigureData& d, const std::string& stem, std::vector<std::st
   for (const auto& p : d.trail) grow(p);
   for (const auto& s : d.snapshots)
     for (const auto& r : s.robots) grow(r);
+  if (d.has_goal) grow(d.goal - Eigen::Vector2d::Constant(d.goal_tolerance)), grow(d.goal + Eigen::Vector2d::Constant(d.goal_tolerance));
   if (!std::isfinite(lo.x())) lo = {-1, -1}, hi = {1, 1};
   const double margin = 0.5 + 0.5 * d.payload_size.maxCoeff();
   lo -= Eigen::Vector2d::Constant(margin), hi += Eigen::Vector2d::Constant(margin);
@@ -232,6 +233,14 @@ void snapshots(const FigureData& d, const std::string& stem, std::vector<std::st
         cairo_set_line_width(cr, 2.5);
         cairo_stroke(cr);
       }
+    }
+    if (d.has_goal) {  // the goal region, filled once reached
+      cairo_arc(cr, X(d.goal), Y(d.goal), d.goal_tolerance * scale, 0, 2 * kPi);
+      cairo_set_source_rgba(cr, 0.16, 0.63, 0.24, d.goal_time >= 0.0 ? 0.25 : 0.0);
+      cairo_fill_preserve(cr);
+      cairo_set_source_rgb(cr, 0.16, 0.63, 0.24);
+      cairo_set_line_width(cr, 1.5);
+      cairo_stroke(cr);
     }
     // The desired line, dashed, and the path of the centre of mass.
     const double dash[] = {6, 4};
@@ -279,7 +288,7 @@ void snapshots(const FigureData& d, const std::string& stem, std::vector<std::st
     cairo_line_to(cr, bx + 10 + step * scale, by + bh + 18);
     cairo_stroke(cr);
     text(cr, tick_label(step, step) + " m", bx + 14 + step * scale, by + bh + 22, 10);
-    text(cr, "green dashed: desired line; blue: path of the centre of mass; grey: obstacles; khaki: friction patches",
+    text(cr, "green dashed: desired line; blue: path of the centre of mass; grey: obstacles; khaki: patches; green ring: goal",
          bx, by + bh + 38, 9);
   }, written);
 }

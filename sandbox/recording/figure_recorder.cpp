@@ -21,6 +21,9 @@ FigureRecorder::FigureRecorder(const Scenario& sc, int samples, int snapshots) {
   }
   data_.route = sc.task.route;
   for (const auto& p : sc.floor.patches) data_.patches.push_back(obstacles::outline(p.region));
+  data_.has_goal = sc.task.goal.enabled;
+  data_.goal = sc.task.goal.position;
+  data_.goal_tolerance = sc.task.goal.tolerance;
   data_.title = sc.name + " (" + sc.controller.gains.law +
                 ", N = " + std::to_string(sc.robots.attach.size()) + ")";
 }
@@ -29,6 +32,7 @@ void FigureRecorder::observe(const Simulation& sim) {
   const long long k = sim.steps();
   const World& w = sim.world();
   if (k == 0) data_.line_origin = sim.initial_com();
+  data_.goal_time = sim.goal_time();
   if (k % sample_every_ == 0 || sim.finished()) {
     video::FigureSample s;
     s.t = w.time();
