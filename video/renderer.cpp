@@ -371,7 +371,7 @@ void Renderer::draw_charts(cv::Mat& img, const cv::Rect& area) const {
   const double now = t_.empty() ? 0.0 : t_.back();
   const double tick = nice_step(std::max(now, 1.0), 5);
   spec.x_max = std::min(duration_, std::max(tick, std::ceil((now + 1e-9) / tick) * tick));
-  spec.font_scale = 0.4;
+  spec.font_scale = 0.4 * std::clamp(img.rows / 720.0, 0.75, 2.0);  // sized with the frame, as the HUD
 
   spec.title = goal_line_frame_ ? "sigma, goal line frame [m]" : "sigma [m]";
   draw_plot(img, cell(0), spec,
