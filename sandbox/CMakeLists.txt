@@ -80,6 +80,7 @@ carry_library(carry_experiments experiments HEADERS
 add_library(carry_app
   app/commands.cpp
   app/course_edits.cpp
+  app/live_values.cpp
   app/output_folder.cpp
   app/viewer.cpp
 )

@@ -29,6 +29,7 @@ const std::vector<std::pair<std::string, std::string>>& viewer_help() {
     {"s", "save the edited course"},       {"h", "this help"},
     {"q  Esc", "quit"},                    {"controls window", "sliders: k, k_I, Gamma, v_des,"},
     {"", "mu_f, mu_v, repulsive gain, range"},
+    {"e", "type an exact value: k=0.35 Enter"},
 };
   return help;
 }

@@ -1,6 +1,7 @@
 #include "sandbox/app/viewer.h"
 
 #include "sandbox/app/course_edits.h"
+#include "sandbox/app/live_values.h"
 
 #include <opencv2/highgui.hpp>
 #include <opencv2/imgproc.hpp>
@@ -164,6 +165,12 @@ class Viewer {
   bool handle_key(const video::KeyPress& key) {
     using Kind = video::KeyPress::Kind;
     const char k = key.kind == Kind::Character ? key.character : 0;
+    if (entering_) return type_entry(key), true;
+    if (k == 'e') {
+      entering_ = true;
+      entry_.clear();
+      return true;
+    }
     if (k == 'q' || key.kind == Kind::Escape) return false;
     if (k == ' ') paused_ = !paused_, status(paused_ ? "paused" : "running");
     else if (k == '.' || k == 'n') paused_ = true, advance(kStepSeconds), status("stepped 0.1 s");
@@ -307,6 +314,38 @@ class Viewer {
     recorder_.reset();
   }
 
+  // --- exact entry: e, then NAME=VALUE and Enter -------------------------------
+  void type_entry(const video::KeyPress& key) {
+    using Kind = video::KeyPress::Kind;
+    if (key.kind == Kind::Escape) {
+      entering_ = false;
+      return status("entry cancelled");
+    }
+    if (key.kind != Kind::Character) return;
+    const char c = key.character;
+    if (c == '\r' || c == '\n') {
+      entering_ = false;
+      return apply_entry(entry_);
+    }
+    if (c == '\b' || c == 127) {
+      if (!entry_.empty()) entry_.pop_back();
+    } else if (c >= 32 && c < 127) {
+      entry_ += c;
+    }
+  }
+
+  void apply_entry(const std::string& text) {
+    Scenario edited = scenario_;
+    if (const std::string why = set_live_value(edited, text); !why.empty()) return status(why);
+    try {
+      sim_->set_parameters(edited);  // checks the gains before they become the window's
+      scenario_ = edited;
+      status(text + " (typed)");
+    } catch (const std::exception& e) {
+      status(std::string("refused: ") + e.what());
+    }
+  }
+
   // --- sliders ---------------------------------------------------------------
   // A slider over [lo, hi] in 100 steps. A file's value outside the range widens it (a
   // value is never clamped); the controls window lists every value in its units.
@@ -316,17 +355,6 @@ class Viewer {
     const int pos = static_cast<int>(std::lround(100.0 * (value - lo) / (hi - lo)));
     window_.add_slider(name + " " + number(lo) + ".." + number(hi), 100, std::clamp(pos, 0, 100),
                        [=](int p) { set(lo + (hi - lo) * p / 100.0); });
-  }
-
-  // What the controls window shows: each live value as the run uses it, in units.
-  std::vector<std::string> control_values() const {
-    const Scenario& s = sim_->scenario();
-    const auto& g = s.controller.gains;
-    return {"values (the run's):",
-            "k = " + number(g.k) + " N s/m,  k_I = " + number(g.k_i) + " N/m",
-            "Gamma = " + number(g.gamma(1)) + " I,  v_des = " + number(s.task.v_des) + " m/s",
-            "mu_f = " + number(s.floor.mu_f) + ",  mu_v = " + number(s.floor.mu_v) + " N s/m",
-            "rep. gain " + number(s.avoidance.gain) + " N m^2, range " + number(s.avoidance.influence) + " m"};
   }
 
   void add_sliders() {
@@ -397,8 +425,10 @@ class Viewer {
   void draw() {
     const cv::Rect v = renderer_->camera().viewport();
     if (!broken_ || frame_.empty()) draw_world();  // a broken state is not drawn: the last frame stays
-    window_.set_controls_text(control_values());
-    const std::string line = std::string(paused_ ? "PAUSED" : "running") + "  x" + number(time_scale_) +
+    window_.set_controls_text(live_values_text(sim_->scenario()));
+    const std::string line = entering_ ? "type NAME=VALUE, Enter applies, Esc cancels (k, k_i, gamma, v_des, mu_f, "
+                                         "mu_v, gain, influence):  " + entry_ + "_"
+                                       : std::string(paused_ ? "PAUSED" : "running") + "  x" + number(time_scale_) +
                              "  repulsive " + (scenario_.avoidance.enabled ? "on" : "off") + "  click adds " +
                              (add_box_ ? "box" : "circle") + "  |  " + status_ + "   (h: help)";
     cv::rectangle(frame_, {v.x, v.y + v.height - kStatusHeight, v.width, kStatusHeight}, cv::Scalar(255, 255, 255),
@@ -438,6 +468,8 @@ class Viewer {
   double next_record_t_ = 0.0;  // the simulated time of the next recorded frame [s]
   bool user_panned_ = false;    // the user moved the camera: no auto-framing
   bool paused_at_ = false;      // --pause-at has paused the run once
+  bool entering_ = false;       // e: the keys type a NAME=VALUE entry
+  std::string entry_;
   bool dragging_goal_ = false, moved_ = false;
   cv::Point press_, panning_from_;
   Eigen::Vector2d drag_from_ = Eigen::Vector2d::Zero(), mouse_world_ = Eigen::Vector2d::Zero();

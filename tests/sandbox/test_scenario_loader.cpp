@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "sandbox/app/live_values.h"
 #include "sandbox/model/input_error.h"
 #include "sandbox/model/perimeter.h"
 #include "sandbox/model/scenario_loader.h"
@@ -107,4 +108,26 @@ TEST_CASE("sandbox: a saved scenario reads back to the same scenario", "[sandbox
   CHECK(b.planner.enabled == a.planner.enabled);
   CHECK(b.planner.config.bounds_max == a.planner.config.bounds_max);
   CHECK(b.simulation.seed == a.simulation.seed);
+}
+
+TEST_CASE("sandbox: the window's typed values are checked like the file's and set exactly", "[sandbox][viewer]") {
+  carry::sandbox::Scenario s = load_scenario(source_path("assets/scenarios/paper_n6.yaml"));
+  using carry::sandbox::set_live_value;
+  CHECK(set_live_value(s, "k=0.35") == "");
+  CHECK(s.controller.gains.k == 0.35);
+  CHECK(set_live_value(s, "gamma=0.25") == "");
+  CHECK(s.controller.gains.gamma == Eigen::Vector4d::Constant(0.25));
+  CHECK(set_live_value(s, "v_des=0.123456789") == "");
+  CHECK(s.task.v_des == 0.123456789);  // exactly, not a slider's 1-in-100 step
+  CHECK(set_live_value(s, "influence=2.5") == "");
+  CHECK(s.sensing.sensor.range >= 2.5);
+  const carry::sandbox::Scenario before = s;
+  CHECK_THAT(set_live_value(s, "k=0"), Catch::Matchers::Contains("must be > 0"));
+  CHECK_THAT(set_live_value(s, "mu_f=-1"), Catch::Matchers::Contains("must be >= 0"));
+  CHECK_THAT(set_live_value(s, "k=abc"), Catch::Matchers::Contains("not a finite number"));
+  CHECK_THAT(set_live_value(s, "k=inf"), Catch::Matchers::Contains("not a finite number"));
+  CHECK_THAT(set_live_value(s, "mass=2"), Catch::Matchers::Contains("no live value 'mass'"));
+  CHECK_THAT(set_live_value(s, "k"), Catch::Matchers::Contains("not NAME=NUMBER"));
+  CHECK(s.controller.gains.k == before.controller.gains.k);
+  CHECK(set_live_value(s, "mu_f=0") == "");  // zero is a floor without Coulomb friction
 }

@@ -4,7 +4,8 @@
 #  - at 60 simulated seconds the window's state (speed error) is carry run's;
 #  - --set controller.k=1000 diverges in the window and says so;
 #  - a recording of 10 simulated seconds at speed 10 lasts 1 s (30 frames, +-1);
-#  - r after the end of a run starts it again, running.
+#  - r after the end of a run starts it again, running;
+#  - a value typed with e (v_des=0.123) is the run's and the saved file's.
 #   view_truth_under_xvfb.sh CARRY_EXE SOURCE_DIR
 set -euo pipefail
 carry=$1
@@ -65,6 +66,18 @@ quit_view
 grep -q 'status: diverged at t = ' "$work/view.log" || fail "k = 1000 did not say diverged: $(grep '^t = ' "$work/view.log")"
 "$carry" run "$src/assets/scenarios/paper_n6.yaml" --out "$work/k1000" --set controller.k=1000 >/dev/null 2>&1 || true
 grep -q '"diverged": true' "$work/k1000/summary.json" || fail "carry run did not diverge with k = 1000"
+
+# An exact value typed with e: the run and the saved file have it, to the digit.
+open_view "$src/assets/scenarios/paper_n6.yaml" --paused --save "$work/typed.yaml" --report-state
+keys e
+xdotool type --delay 30 "v_des=0.123"
+keys Return
+sleep 0.3
+keys s
+for _ in $(seq 50); do [ -s "$work/typed.yaml" ] && break; sleep 0.1; done
+quit_view
+grep -q 'v_des: 0.123$' "$work/typed.yaml" || fail "the typed v_des is not in the saved file: $(grep v_des "$work/typed.yaml")"
+grep -q 'v_des 0.123 m/s' "$work/view.log" || fail "the run does not have the typed v_des: $(grep '^t = ' "$work/view.log")"
 
 # A recording of 10 simulated seconds at speed 10: 1 s of video at 30 fps.
 open_view "$src/assets/scenarios/paper_n6.yaml" --paused --speed 10 --pause-at 10 --record "$work/rec"
