@@ -95,6 +95,7 @@ void TransportAgent::turn_with_steering(const Eigen::Vector2d& tracked) {
   // meets turns with the motion (eq. 1), so the Coulomb estimate and the integral turn
   // by the change of that angle, as at a goal line's corner with corner: rotate.
   if (tracked.isZero() || target_velocity_.isZero()) return;
+  if (steer_ == 0.0 && tracked == target_velocity_) return;  // not steered: no atan2 on the hot path
   const Eigen::Vector2d& a = target_velocity_;
   const double steer = std::atan2(a.x() * tracked.y() - a.y() * tracked.x(), a.dot(tracked));
   const double change = steer - steer_;

@@ -5,10 +5,9 @@
 namespace carry::sandbox {
 
 VelocitySensor::VelocitySensor(const VelocitySensorDef& def, std::uint64_t seed)
-    : def_(def), rng_(seed), ring_(static_cast<std::size_t>(def.delay) + 1, Eigen::Vector2d::Zero()) {}
+    : def_(def), ideal_(def.ideal()), rng_(seed), ring_(static_cast<std::size_t>(def.delay) + 1, Eigen::Vector2d::Zero()) {}
 
-Eigen::Vector2d VelocitySensor::read(const Eigen::Vector2d& truth) {
-  if (def_.ideal()) return truth;
+Eigen::Vector2d VelocitySensor::measure(const Eigen::Vector2d& truth) {
   Eigen::Vector2d r = truth + def_.bias;
   if (def_.noise > 0.0) r += def_.noise * Eigen::Vector2d(obstacles::normal(rng_), obstacles::normal(rng_));
   if (def_.quantization > 0.0) r = (r / def_.quantization).array().round().matrix() * def_.quantization;
@@ -19,16 +18,12 @@ Eigen::Vector2d VelocitySensor::read(const Eigen::Vector2d& truth) {
   return filled_ < ring_.size() ? ring_.front() : ring_[next_];
 }
 
-Eigen::Vector2d Actuator::apply(const Eigen::Vector2d& command) {
+Eigen::Vector2d Actuator::limit(const Eigen::Vector2d& command) {
   if (failed_) return failed_force_;
-  if (max_force_ > 0.0) {
-    const double n = command.norm();
-    if (n > max_force_) {
-      ++saturated_;
-      return command * (max_force_ / n);
-    }
-  }
-  return command;
+  const double n = command.norm();
+  if (n <= max_force_) return command;
+  ++saturated_;
+  return command * (max_force_ / n);
 }
 
 void Actuator::fail(FailureMode mode, const Eigen::Vector2d& force) {

@@ -19,10 +19,13 @@ class VelocitySensor {
  public:
   VelocitySensor(const VelocitySensorDef& def, std::uint64_t seed);
   /// Call once per control tick with the true velocity.
-  Eigen::Vector2d read(const Eigen::Vector2d& truth);
+  Eigen::Vector2d read(const Eigen::Vector2d& truth) { return ideal_ ? truth : measure(truth); }
 
  private:
+  Eigen::Vector2d measure(const Eigen::Vector2d& truth);
+
   VelocitySensorDef def_;
+  bool ideal_ = true;  // the paper's sensor: the reading is the truth
   obstacles::Rng rng_;
   std::vector<Eigen::Vector2d> ring_;  // the last delay + 1 readings
   std::size_t next_ = 0, filled_ = 0;
@@ -33,13 +36,18 @@ class VelocitySensor {
 class Actuator {
  public:
   explicit Actuator(double max_force = 0.0) : max_force_(max_force) {}
-  Eigen::Vector2d apply(const Eigen::Vector2d& command);
+  /// Inline: the paper's unlimited, working motor costs two tests per tick.
+  Eigen::Vector2d apply(const Eigen::Vector2d& command) {
+    return failed_ || max_force_ > 0.0 ? limit(command) : command;
+  }
   void fail(FailureMode mode, const Eigen::Vector2d& force);
   bool failed() const { return failed_; }
   /// Control ticks at which the command was capped.
   long long saturated_ticks() const { return saturated_; }
 
  private:
+  Eigen::Vector2d limit(const Eigen::Vector2d& command);
+
   double max_force_ = 0.0;
   bool failed_ = false;
   Eigen::Vector2d failed_force_ = Eigen::Vector2d::Zero();
