@@ -413,7 +413,7 @@ class Viewer {
       return cv::Point(int(std::lround(p.x)), int(std::lround(p.y)));
     };
     const cv::Rect v = cam.viewport();
-    if (scenario_.task.goal.enabled) {  // the goal marker, clipped to the world view
+    if (scenario_.task.goal.enabled && dragging_goal_) {  // where the dragged goal goes (the renderer draws the run's)
       cv::Mat world = frame_(v);
       const cv::Point g = P(scenario_.task.goal.position) - v.tl();
       cv::circle(world, g, std::max(6, int(std::lround(scenario_.task.goal.tolerance * cam.scale()))),
