@@ -35,21 +35,34 @@ void draw_plot(cv::Mat& img, const cv::Rect& area, const PlotSpec& spec,
   const double fs = spec.font_scale;
   int base = 0;
   const int text_h = cv::getTextSize("0", font, fs, 1, &base).height;
-  const int title_h = text_h + 10;
+  // Title, then the legend entries in their colours, wrapped onto more rows when the
+  // cell is too narrow for one (a legend is never cut at the frame's edge).
+  struct Entry { const Series* s; int x, row; };
+  std::vector<Entry> entries;
+  const int right = area.x + area.width - 4;
+  int x = area.x + 4 + cv::getTextSize(spec.title, font, fs, 1, &base).width + 12, row = 0;
+  for (const auto& s : series) {
+    if (s.label.empty()) continue;
+    const int w = 26 + cv::getTextSize(s.label, font, fs, 1, &base).width;
+    if (x + w - 8 > right && x > area.x + 4) {  // nothing yet on a new row: it goes there whole
+      ++row;
+      x = area.x + 4;
+    }
+    entries.push_back({&s, x, row});
+    x += w;
+  }
+  const int row_h = text_h + 6;
+  const int title_h = text_h + 10 + row * row_h;
   const int left = cv::getTextSize("-0.0000", font, fs, 1, &base).width + 8;
   const int bottom = spec.x_label.empty() ? text_h + 8 : 2 * text_h + 14;
   const cv::Rect box(area.x + left, area.y + title_h, std::max(10, area.width - left - 16),
                      std::max(10, area.height - title_h - bottom));
 
-  // Title, then the legend entries in their colours.
-  int x = area.x + 4;
-  cv::putText(img, spec.title, {x, area.y + text_h + 2}, font, fs, palette::kText, 1, cv::LINE_AA);
-  x += cv::getTextSize(spec.title, font, fs, 1, &base).width + 12;
-  for (const auto& s : series) {
-    if (s.label.empty()) continue;
-    cv::line(img, {x, area.y + text_h / 2 + 2}, {x + 14, area.y + text_h / 2 + 2}, s.color, 2, cv::LINE_AA);
-    cv::putText(img, s.label, {x + 18, area.y + text_h + 2}, font, fs, s.color, 1, cv::LINE_AA);
-    x += 26 + cv::getTextSize(s.label, font, fs, 1, &base).width;
+  cv::putText(img, spec.title, {area.x + 4, area.y + text_h + 2}, font, fs, palette::kText, 1, cv::LINE_AA);
+  for (const auto& e : entries) {
+    const int y = area.y + e.row * row_h;
+    cv::line(img, {e.x, y + text_h / 2 + 2}, {e.x + 14, y + text_h / 2 + 2}, e.s->color, 2, cv::LINE_AA);
+    cv::putText(img, e.s->label, {e.x + 18, y + text_h + 2}, font, fs, e.s->color, 1, cv::LINE_AA);
   }
 
   // y range from the data.

@@ -104,12 +104,14 @@ void Renderer::record(const SceneView& sc) {
 
 void Renderer::draw(const SceneView& scene, cv::Mat& frame) {
   record(scene);
+  run_ended_ = scene.run_ended;
   if (options_.follow) camera_.center_on(scene.com);
   frame.create(options_.size, CV_8UC3);
   frame.setTo(palette::kBackground);
   draw_floor(frame);
   draw_world(frame, scene);
   draw_scale_bar(frame);  // above the obstacles
+  hud_text_ = hud_lines(scene);
   draw_hud(frame, scene);
   if (options_.charts) {
     const cv::Rect v = camera_.viewport();
@@ -123,17 +125,24 @@ void Renderer::draw(const SceneView& scene, cv::Mat& frame) {
 void Renderer::draw_scale_bar(cv::Mat& img) const {
   const cv::Rect v = camera_.viewport();
   const double step = nice_step(v.width / camera_.scale(), std::max(2, v.width / 90));  // the grid's
-  // Bottom left: one grid step, on a white backing so that obstacles do not hide it.
+  // Bottom left: one grid step, on a white backing so that obstacles do not hide it; the
+  // text sized with the frame, as the HUD.
+  const double k = std::clamp(img.rows / 720.0, 0.6, 2.5);
+  const int thick = k > 1.4 ? 2 : 1;
+  const std::string label = (step >= 1.0 ? format("%.0f m", step) : format("%.0f cm", step * 100)) + "  (grid)";
+  int base = 0;
+  const cv::Size text = cv::getTextSize(label, kFont, 0.45 * k, thick, &base);
   const int len = static_cast<int>(std::lround(step * camera_.scale()));
+  const int lift = static_cast<int>(std::lround(9 * k));
   const cv::Point a(v.x + 16, v.y + v.height - 20 - options_.bottom_reserved), b(a.x + len, a.y);
-  const cv::Rect backing = cv::Rect(a.x - 6, a.y - 26, std::max(len, 110) + 12, 34) & v;
+  const cv::Rect backing = cv::Rect(a.x - 6, a.y - lift - text.height - 8, std::max(len, text.width) + 12,
+                                    lift + text.height + 16) & v;
   cv::Mat roi = img(backing);
   roi = 0.3 * roi + 0.7 * cv::Scalar(255, 255, 255);
   cv::line(img, a, b, palette::kText, 2);
   cv::line(img, {a.x, a.y - 5}, {a.x, a.y + 5}, palette::kText, 2);
   cv::line(img, {b.x, b.y - 5}, {b.x, b.y + 5}, palette::kText, 2);
-  const std::string label = step >= 1.0 ? format("%.0f m", step) : format("%.0f cm", step * 100);
-  cv::putText(img, label + "  (grid)", {a.x, a.y - 9}, kFont, 0.45, palette::kText, 1, cv::LINE_AA);
+  cv::putText(img, label, {a.x, a.y - lift}, kFont, 0.45 * k, palette::kText, thick, cv::LINE_AA);
 }
 
 void Renderer::draw_floor(cv::Mat& img) const {
@@ -314,7 +323,7 @@ void Renderer::draw_avoidance_mode(cv::Mat& view, const RobotView& rb, const cv:
                   0, 0.25);
 }
 
-void Renderer::draw_hud(cv::Mat& img, const SceneView& sc) const {
+std::vector<std::string> hud_lines(const SceneView& sc) {
   const double speed = sc.com_velocity.norm();
   std::vector<std::string> lines = {
       format("t = %.1f s", sc.t),
@@ -333,6 +342,11 @@ void Renderer::draw_hud(cv::Mat& img, const SceneView& sc) const {
   for (const auto& r : sc.robots) failed += r.failure.empty() ? 0 : 1;
   if (failed > 0) lines.push_back("failed robots: " + std::to_string(failed) + " of " + std::to_string(sc.robots.size()));
   if (sc.goal_time >= 0.0) lines.push_back(format("goal reached at t = %.1f s", sc.goal_time));
+  return lines;
+}
+
+void Renderer::draw_hud(cv::Mat& img, const SceneView& sc) const {
+  const std::vector<std::string>& lines = hud_text_;
   // Sized with the frame: 720 px high is the reference (0.6 to 2.5 times it).
   const double k = std::clamp(img.rows / 720.0, 0.6, 2.5);
   const double fs = 0.5 * k;
@@ -349,16 +363,23 @@ void Renderer::draw_hud(cv::Mat& img, const SceneView& sc) const {
     cv::putText(img, lines[i], {box.x + pad, box.y + lh + lh * static_cast<int>(i)}, kFont, fs,
                 palette::kText, thick, cv::LINE_AA);
 
-  // Arrow legend, bottom right of the world view.
+  // Arrow legend, bottom right of the world view: the arrows at the world's scale (they
+  // measure the arrows drawn there), the text sized with the frame as the HUD.
   const cv::Rect v = camera_.viewport();
-  const int y = v.y + v.height - 40 - options_.bottom_reserved;
-  const int x = v.x + v.width - 230;
+  const double lfs = 0.42 * k;
+  const std::string force_text = format("robot force %.2g N", options_.typical_force);
+  const std::string speed_text = format("velocity %.2g m/s", sc.v_nominal);
+  const int text_w = std::max(cv::getTextSize(force_text, kFont, lfs, thick, &base).width,
+                              cv::getTextSize(speed_text, kFont, lfs, thick, &base).width);
+  const int gap = static_cast<int>(std::lround(8 * k));
+  const int x = v.x + v.width - pad - text_w - gap - static_cast<int>(std::max(kForceArrowPx, kVelocityArrowPx));
+  const int y = v.y + v.height - options_.bottom_reserved - static_cast<int>(std::lround(40 * k));
+  const int up = static_cast<int>(std::lround(5 * k));
   cv::arrowedLine(img, {x, y}, {x + int(kForceArrowPx), y}, palette::robot(0), 2, cv::LINE_AA, 0, 0.25);
-  cv::putText(img, format("robot force %.2g N", options_.typical_force), {x + int(kForceArrowPx) + 8, y + 5},
-              kFont, 0.42, palette::kText, 1, cv::LINE_AA);
-  cv::arrowedLine(img, {x, y + 20}, {x + int(kVelocityArrowPx), y + 20}, palette::kVelocity, 2, cv::LINE_AA, 0, 0.2);
-  cv::putText(img, format("velocity %.2g m/s", sc.v_nominal), {x + int(kVelocityArrowPx) + 8, y + 25}, kFont,
-              0.42, palette::kText, 1, cv::LINE_AA);
+  cv::putText(img, force_text, {x + int(kForceArrowPx) + gap, y + up}, kFont, lfs, palette::kText, thick, cv::LINE_AA);
+  cv::arrowedLine(img, {x, y + lh}, {x + int(kVelocityArrowPx), y + lh}, palette::kVelocity, 2, cv::LINE_AA, 0, 0.2);
+  cv::putText(img, speed_text, {x + int(kVelocityArrowPx) + gap, y + lh + up}, kFont, lfs, palette::kText, thick,
+              cv::LINE_AA);
 }
 
 void Renderer::draw_charts(cv::Mat& img, const cv::Rect& area) const {
@@ -367,10 +388,12 @@ void Renderer::draw_charts(cv::Mat& img, const cv::Rect& area) const {
   auto cell = [&](int k) { return cv::Rect(area.x + 4, area.y + k * h + 2, area.width - 8, h - 4); };
   PlotSpec spec;
   spec.x_min = 0.0;
-  // The time axis grows with the run (to the next round value past now), up to its duration.
+  // The time axis grows with the run (to the next round value past now), up to its
+  // duration; at the run's end (its duration or the goal) it ends there.
   const double now = t_.empty() ? 0.0 : t_.back();
   const double tick = nice_step(std::max(now, 1.0), 5);
   spec.x_max = std::min(duration_, std::max(tick, std::ceil((now + 1e-9) / tick) * tick));
+  if (run_ended_ && now > 0.0) spec.x_max = now;
   spec.font_scale = 0.4 * std::clamp(img.rows / 720.0, 0.75, 2.0);  // sized with the frame, as the HUD
 
   spec.title = goal_line_frame_ ? "sigma, goal line frame [m]" : "sigma [m]";

@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "video/camera.h"
@@ -41,6 +42,8 @@ class Renderer {
   void set_follow(bool follow) { options_.follow = follow; }
   void set_charts(bool charts);
   const RenderOptions& options() const { return options_; }
+  /// The HUD's lines as drawn in the last frame (what a user reads there).
+  const std::vector<std::string>& hud_text() const { return hud_text_; }
 
  private:
   void record(const SceneView& scene);
@@ -61,9 +64,15 @@ class Renderer {
   // History, one entry per drawn frame.
   std::vector<Eigen::Vector2d> trail_;
   std::vector<double> t_, sx_, sy_, vx_, vy_, theta_deg_, omega_, total_error_;
+  std::vector<std::string> hud_text_;
+  bool run_ended_ = false;  // the last frame drawn is the run's last state
   bool goal_line_frame_ = false;  // sigma and s are per goal line (a planned route)
   std::vector<std::vector<double>> robot_error_;  // per robot: |a_if^ - a_if| [N]
 };
+
+/// The HUD's lines for a scene: time, controller, speed and its error, drift or path
+/// deviation, rotation, avoidance modes, failures, the goal.
+std::vector<std::string> hud_lines(const SceneView& scene);
 
 /// The world view's viewport within a frame of `size` (left part when charts are on).
 cv::Rect world_viewport(const cv::Size& size, bool charts);

@@ -62,6 +62,7 @@ struct SceneView {
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();  ///< [m]
   double goal_tolerance = 0.0;                     ///< [m]
   double goal_time = -1.0;                         ///< [s]; < 0 while not reached
+  bool run_ended = false;                          ///< the run's last state: charts end at its time
 
   // The task: the desired line through line_origin along line_direction (unit).
   Eigen::Vector2d line_origin = Eigen::Vector2d::Zero();

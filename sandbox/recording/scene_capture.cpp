@@ -81,6 +81,7 @@ video::SceneView SceneCapture::operator()(const Simulation& sim) const {
     v.goal = sc.task.goal.position;
     v.goal_tolerance = sc.task.goal.tolerance;
     v.goal_time = sim.goal_time();
+    v.run_ended = sim.finished();
   }
   v.line_origin = sim.initial_com();
   v.line_direction = sim.heading();

@@ -175,3 +175,43 @@ TEST_CASE("video: the MP4 shows the goal region, and filled once the run reaches
   CHECK(tinted_last > 200);
   CHECK(tinted_last > 5 * (tinted_first + 10));
 }
+
+TEST_CASE("video: at the goal the charts' time axis ends at the run's end", "[video][mp4][goal]") {
+  // Decoded from the MP4's last frame: in the sigma chart the trace reaches the plot box's
+  // right edge. The run stops at the goal after about 15 s of its 60 s duration; a time
+  // axis spanning the duration would end the trace a quarter of the way across.
+  const std::string out = carry::test::temp_dir("axis_video");
+  const auto r = carry::test::run_carry(
+      "run " + carry::test::source_path("assets/scenarios/paper_n3.yaml") + " --out " + out + " --video " + out +
+      "/a.mp4 --size 960x540 --speed 4 --set 'task.goal={position: [1.299, 0.75], tolerance: 0.5}'" +
+      " --set simulation.duration=60");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  cv::VideoCapture cap(out + "/a.mp4", cv::CAP_FFMPEG);
+  REQUIRE(cap.isOpened());
+  cv::Mat frame, last;
+  while (cap.read(frame)) last = frame.clone();
+  REQUIRE(!last.empty());
+  const cv::Rect v = world_viewport(last.size(), true);
+  const int h = last.rows / 5;
+  const cv::Rect cell(v.x + v.width, 20, last.cols - v.x - v.width, h - 30);  // sigma's, below its title
+  // The plot box's right border: the rightmost column that is mostly its grey.
+  const cv::Mat border = mask_of(last(cell), cv::Scalar(160, 160, 160), 25);
+  int box_right = -1;
+  for (int x = 0; x < border.cols; ++x)
+    if (cv::countNonZero(border.col(x)) > border.rows / 2) box_right = x;
+  // The traces: blue (x) or red (y) dominant pixels. H.264's halved chroma washes a thin
+  // line's colour out, so hue is tested, not the exact colour.
+  int trace_right = -1;
+  const cv::Mat c = last(cell);
+  for (int y = 0; y < c.rows; ++y)
+    for (int x = 0; x < c.cols; ++x) {
+      const cv::Vec3b p = c.at<cv::Vec3b>(y, x);  // B, G, R
+      const bool blue = p[0] > std::max(p[1], p[2]) + 40, red = p[2] > std::max(p[0], p[1]) + 40;
+      if (blue || red) trace_right = std::max(trace_right, x);
+    }
+  INFO("plot box right edge at " << box_right << " px, trace ends at " << trace_right << " px (cell width " << cell.width << ")");
+  REQUIRE(box_right > cell.width / 2);
+  CHECK(trace_right >= box_right - 4);
+  CHECK(trace_right <= box_right + 1);
+}
