@@ -82,6 +82,9 @@ add_library(carry_app
   app/course_edits.cpp
   app/live_values.cpp
   app/output_folder.cpp
+  app/view_camera.cpp
+  app/view_overlay.cpp
+  app/view_recording.cpp
   app/viewer.cpp
 )
 add_library(carry::app ALIAS carry_app)

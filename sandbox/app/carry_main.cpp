@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
   view->add_option("--pause-at", view_options.pause_at, "Pause when the simulated time reaches this [s]")
       ->check(CLI::NonNegativeNumber);
   view->add_flag("--report-state", view_options.report_state,
-                 "Print the run's time, speed, speed error and the status line on exit (what the HUD showed)");
+                 "Print, for each drawn frame, the status line and HUD lines that changed in it, and on exit the run's time, speed, speed error and status");
 
   auto* sweep = app.add_subcommand(
       "sweep", "Run an experiment file: every point on every core (or one shard), results.csv and aggregate.csv in --out");

@@ -14,17 +14,54 @@ std::string number(double v) {
   return buf;
 }
 
-struct Target {
-  const char* name;
-  double* value;
-  bool zero_ok;  // >= 0 rather than > 0
-};
+// Where each live value lives in a scenario, by name.
+double* field(Scenario& s, const std::string& name) {
+  auto& g = s.controller.gains;
+  if (name == "k") return &g.k;
+  if (name == "k_i") return &g.k_i;
+  if (name == "v_des") return &s.task.v_des;
+  if (name == "mu_f") return &s.floor.mu_f;
+  if (name == "mu_v") return &s.floor.mu_v;
+  if (name == "gain") return &s.avoidance.gain;
+  if (name == "influence") return &s.avoidance.influence;
+  return nullptr;  // gamma: four entries
+}
 
 }  // namespace
 
+const std::vector<LiveValue>& live_values() {
+  static const std::vector<LiveValue> values = {
+      {"k", "k", 0.01, 1.0, false, [](const Scenario& s) { return s.controller.gains.k; }},
+      {"k_i", "k_I", 0.0, 0.1, true, [](const Scenario& s) { return s.controller.gains.k_i; }},
+      {"gamma", "Gamma", 0.03, 3.0, false, [](const Scenario& s) { return s.controller.gains.gamma(1); }},
+      {"v_des", "v_des", 0.01, 0.5, false, [](const Scenario& s) { return s.task.v_des; }},
+      {"mu_f", "mu_f", 0.0, 0.5, true, [](const Scenario& s) { return s.floor.mu_f; }},
+      {"mu_v", "mu_v", 0.0, 1.0, true, [](const Scenario& s) { return s.floor.mu_v; }},
+      {"gain", "rep. gain", 0.01, 5.0, false, [](const Scenario& s) { return s.avoidance.gain; }},
+      {"influence", "rep. range", 0.1, 3.1, false, [](const Scenario& s) { return s.avoidance.influence; }},
+  };
+  return values;
+}
+
 const std::vector<std::string>& live_value_names() {
-  static const std::vector<std::string> names = {"k", "k_i", "gamma", "v_des", "mu_f", "mu_v", "gain", "influence"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& v : live_values()) n.emplace_back(v.name);
+    return n;
+  }();
   return names;
+}
+
+std::string set_live_value(Scenario& s, const std::string& name, double v) {
+  for (const auto& lv : live_values()) {
+    if (name != lv.name) continue;
+    if (!std::isfinite(v) || v < 0.0 || (!lv.zero_ok && v == 0.0)) return name + (lv.zero_ok ? " must be >= 0" : " must be > 0");
+    if (name == "gamma") s.controller.gains.gamma.setConstant(v);
+    else *field(s, name) = v;
+    if (name == "influence" && s.sensing.sensor.range < v) s.sensing.sensor.range = v;
+    return "";
+  }
+  return "no live value '" + name + "' (k, k_i, gamma, v_des, mu_f, mu_v, gain, influence)";
 }
 
 std::string set_live_value(Scenario& s, const std::string& text) {
@@ -34,20 +71,7 @@ std::string set_live_value(Scenario& s, const std::string& text) {
   char* end = nullptr;
   const double v = std::strtod(value.c_str(), &end);
   if (value.empty() || *end != '\0' || !std::isfinite(v)) return "not a finite number: '" + value + "'";
-  auto& g = s.controller.gains;
-  double gamma = g.gamma(1);
-  const Target targets[] = {{"k", &g.k, false},         {"k_i", &g.k_i, true},       {"gamma", &gamma, false},
-                            {"v_des", &s.task.v_des, false}, {"mu_f", &s.floor.mu_f, true}, {"mu_v", &s.floor.mu_v, true},
-                            {"gain", &s.avoidance.gain, false}, {"influence", &s.avoidance.influence, false}};
-  for (const auto& t : targets) {
-    if (name != t.name) continue;
-    if (v < 0.0 || (!t.zero_ok && v == 0.0)) return name + (t.zero_ok ? " must be >= 0" : " must be > 0");
-    *t.value = v;
-    if (name == "gamma") g.gamma.setConstant(v);
-    if (name == "influence" && s.sensing.sensor.range < v) s.sensing.sensor.range = v;
-    return "";
-  }
-  return "no live value '" + name + "' (k, k_i, gamma, v_des, mu_f, mu_v, gain, influence)";
+  return set_live_value(s, name, v);
 }
 
 std::vector<std::string> live_values_text(const Scenario& s) {

@@ -1,6 +1,6 @@
 #pragma once
-// The values the window changes while a run goes on (sliders, and `e` NAME=VALUE): which
-// they are, how they are listed, and the checked change of one of them by name.
+// The values the window changes while a run goes on (its sliders, and `e` NAME=VALUE):
+// which they are, their slider ranges, how they are listed, and the checked change of one.
 
 #include <string>
 #include <vector>
@@ -9,12 +9,25 @@
 
 namespace carry::sandbox {
 
+struct LiveValue {
+  const char* name;    ///< as typed after e: k, k_i, gamma, v_des, mu_f, mu_v, gain, influence
+  const char* label;   ///< the slider's
+  double lo, hi;       ///< the slider's range (a file's value outside it widens it)
+  bool zero_ok;        ///< >= 0 rather than > 0
+  double (*get)(const Scenario&);
+};
+
+/// Every live value, in the controls window's order.
+const std::vector<LiveValue>& live_values();
+
 /// The names `e` accepts: k, k_i, gamma, v_des, mu_f, mu_v, gain, influence.
 const std::vector<std::string>& live_value_names();
 
-/// Sets NAME=VALUE in `s` (gamma sets all four entries; influence widens the sensor's range
-/// to hold it). Returns "" when set, else why not (unknown name, not a number, out of range),
-/// leaving `s` as it was.
+/// Sets the live value `name` to v in `s` (gamma sets all four entries; influence widens
+/// the sensor's range to hold it). Returns "" when set, else why not (unknown name, out of
+/// range), leaving `s` as it was.
+std::string set_live_value(Scenario& s, const std::string& name, double v);
+/// The same from the text NAME=VALUE (also "not a finite number").
 std::string set_live_value(Scenario& s, const std::string& assignment);
 
 /// Each live value of `s` in its units, for the controls window.

@@ -2,6 +2,9 @@
 
 #include "sandbox/app/course_edits.h"
 #include "sandbox/app/live_values.h"
+#include "sandbox/app/view_camera.h"
+#include "sandbox/app/view_overlay.h"
+#include "sandbox/app/view_recording.h"
 
 #include <opencv2/highgui.hpp>
 #include <opencv2/imgproc.hpp>
@@ -19,7 +22,6 @@
 #include "sandbox/recording/scene_capture.h"
 #include "sandbox/simulation/simulation.h"
 #include "sandbox/run/step_loop.h"
-#include "video/mp4_writer.h"
 #include "video/palette.h"
 #include "video/renderer.h"
 #include "video/window.h"
@@ -30,11 +32,6 @@ namespace {
 
 constexpr double kStepSeconds = 0.1;  // what one single step advances [s]
 constexpr double kNewObstacle = 0.5;  // size of an obstacle added by a click [m]
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
-constexpr int kStatusHeight = 24;     // the status line under the world view [px]
-constexpr double kRecordFps = 30.0;   // frames per second of a recording
-
-
 
 class Viewer {
  public:
@@ -72,7 +69,8 @@ class Viewer {
       }
       draw();
       window_.show(frame_);
-      record();
+      if (recording_) recording_->add(frame_, sim_->world().time(), time_scale_);
+      if (o_.report_state) report_frame(frames);
       ++frames;
       if (o_.quit_after > 0 && std::chrono::duration<double>(now - start).count() > o_.quit_after) break;
     }
@@ -98,13 +96,14 @@ class Viewer {
     sim_ = std::make_unique<Simulation>(scenario_);
     loop_ = std::make_unique<StepLoop>(*sim_);
     broken_ = false;
+    if (recording_) recording_->restart_at(0.0);
     capture_ = std::make_unique<SceneCapture>(scenario_);
     video::RenderOptions r;
     r.size = {o_.width, o_.height};
     r.charts = charts_;
     r.follow = follow_;
     r.typical_force = typical_robot_force(scenario_);
-    r.bottom_reserved = kStatusHeight;
+    r.bottom_reserved = kStatusLineHeight;
     const Eigen::Vector2d c = renderer_ ? renderer_->camera().center() : Eigen::Vector2d(scenario_.payload.position);
     const double scale = renderer_ ? renderer_->camera().scale() : 50.0;
     renderer_ = std::make_unique<video::Renderer>(r, c, c, scenario_.simulation.duration,
@@ -130,17 +129,7 @@ class Viewer {
   }
 
   void fit_camera() {
-    Eigen::Vector2d lo = scenario_.payload.position, hi = lo;
-    for (const auto& ob : scenario_.course.obstacles) {
-      Eigen::Vector2d a, b;
-      obstacles::bounds(ob, a, b);
-      lo = lo.cwiseMin(a);
-      hi = hi.cwiseMax(b);
-    }
-    if (scenario_.task.goal.enabled) lo = lo.cwiseMin(scenario_.task.goal.position), hi = hi.cwiseMax(scenario_.task.goal.position);
-    lo -= Eigen::Vector2d::Constant(2.0);
-    hi += Eigen::Vector2d::Constant(2.0);
-    const video::Camera fit = video::Camera::framing(video::world_viewport({o_.width, o_.height}, charts_), lo, hi, 0.0);
+    const video::Camera fit = course_framing(scenario_, {o_.width, o_.height}, charts_);
     renderer_->set_camera(o_.has_center ? o_.center : fit.center(), o_.scale > 0 ? o_.scale : fit.scale());
   }
 
@@ -174,7 +163,7 @@ class Viewer {
     if (k == 'q' || key.kind == Kind::Escape) return false;
     if (k == ' ') paused_ = !paused_, status(paused_ ? "paused" : "running");
     else if (k == '.' || k == 'n') paused_ = true, advance(kStepSeconds), status("stepped 0.1 s");
-    else if (k == 'r') restart(), paused_ = false, next_record_t_ = 0.0, status("reset");
+    else if (k == 'r') restart(), paused_ = false, status("reset");
     else if (k == '+' || k == '=') time_scale_ = std::min(1000.0, time_scale_ * 2), status("speed x" + number(time_scale_));
     else if (k == '-') time_scale_ = std::max(0.125, time_scale_ / 2), status("speed x" + number(time_scale_));
     else if (k == 'f') follow_ = !follow_, renderer_->set_follow(follow_), status(follow_ ? "camera follows" : "camera fixed");
@@ -188,7 +177,7 @@ class Viewer {
     else if (k == 'a') toggle_avoidance();
     else if (k == 'd' || key.kind == Kind::Delete) delete_at(mouse_world_);
     else if (k == 's') save();
-    else if (k == 'm') recorder_ ? stop_recording() : start_recording();
+    else if (k == 'm') recording_ ? stop_recording() : start_recording();
     else if (key.kind == Kind::Left) pan({-60, 0});
     else if (key.kind == Kind::Right) pan({60, 0});
     else if (key.kind == Kind::Up) pan({0, -60});
@@ -289,29 +278,22 @@ class Viewer {
     const std::string prefix = o_.record_prefix.empty() ? scenario_.name + "_view" : o_.record_prefix;
     const std::string path = prefix + "_" + std::to_string(++recordings_) + ".mp4";
     try {
-      recorder_ = std::make_unique<video::Mp4Writer>(path, cv::Size(o_.width, o_.height), kRecordFps);
-      next_record_t_ = sim_->world().time();
+      recording_ = std::make_unique<ViewRecording>(path, cv::Size(o_.width, o_.height), sim_->world().time());
       status("recording " + path + " at x" + number(time_scale_) + " (simulated time)");
     } catch (const std::exception& e) {
       status(std::string("cannot record: ") + e.what());
     }
   }
-  // Frames at 30 per second of video, each 1/30 of speed-many simulated seconds apart, as
-  // carry run --video does: a recording plays at the speed it was watched (a frame drawn
-  // late is written as often as its time needs). Paused stretches add no frames.
-  void record() {
-    if (!recorder_) return;
-    const double t = sim_->world().time();
-    while (t + 1e-9 >= next_record_t_) {
-      recorder_->write(frame_);
-      next_record_t_ += time_scale_ / kRecordFps;
-    }
-  }
 
   void stop_recording() {
-    if (!recorder_) return;
-    status("saved " + recorder_->path() + " (" + std::to_string(recorder_->frames()) + " frames)");
-    recorder_.reset();
+    if (!recording_) return;
+    try {
+      recording_->close();
+      status("saved " + recording_->path() + " (" + std::to_string(recording_->frames()) + " frames)");
+    } catch (const std::exception& e) {
+      status(std::string("recording failed: ") + e.what());
+    }
+    recording_.reset();
   }
 
   // --- exact entry: e, then NAME=VALUE and Enter -------------------------------
@@ -337,41 +319,49 @@ class Viewer {
   void apply_entry(const std::string& text) {
     Scenario edited = scenario_;
     if (const std::string why = set_live_value(edited, text); !why.empty()) return status(why);
+    apply_live(edited, text + " (typed)");
+  }
+
+  // A live value changed (typed or a slider): the run goes on with it.
+  void apply_live(const Scenario& edited, const std::string& what) {
     try {
       sim_->set_parameters(edited);  // checks the gains before they become the window's
       scenario_ = edited;
-      status(text + " (typed)");
+      status(what);
     } catch (const std::exception& e) {
       status(std::string("refused: ") + e.what());
     }
   }
 
   // --- sliders ---------------------------------------------------------------
-  // A slider over [lo, hi] in 100 steps. A file's value outside the range widens it (a
-  // value is never clamped); the controls window lists every value in its units.
-  void slider(const std::string& name, double lo, double hi, double value, std::function<void(double)> set) {
-    if (std::isfinite(value) && value > hi) hi = value;
-    if (std::isfinite(value) && value < lo) lo = value;
-    const int pos = static_cast<int>(std::lround(100.0 * (value - lo) / (hi - lo)));
-    window_.add_slider(name + " " + number(lo) + ".." + number(hi), 100, std::clamp(pos, 0, 100),
-                       [=](int p) { set(lo + (hi - lo) * p / 100.0); });
+  // A slider over each live value's range in 100 steps. A file's value outside the range
+  // widens it (a value is never clamped); the controls window lists every value in its units.
+  void add_sliders() {
+    for (const LiveValue& lv : live_values()) {
+      const double value = lv.get(scenario_);
+      const double lo = std::isfinite(value) ? std::min(lv.lo, value) : lv.lo;
+      const double hi = std::isfinite(value) ? std::max(lv.hi, value) : lv.hi;
+      const int pos = static_cast<int>(std::lround(100.0 * (value - lo) / (hi - lo)));
+      const std::string name = lv.name;
+      window_.add_slider(std::string(lv.label) + " " + number(lo) + ".." + number(hi), 100, std::clamp(pos, 0, 100),
+                         [this, name, lo, hi](int p) {
+                           Scenario edited = scenario_;
+                           const double v = lo + (hi - lo) * p / 100.0;
+                           if (const std::string why = set_live_value(edited, name, v); !why.empty()) return status(why);
+                           apply_live(edited, name + " = " + number(v) + " (slider)");
+                         });
+    }
   }
 
-  void add_sliders() {
-    auto& g = scenario_.controller.gains;
-    slider("k", 0.01, 1.0, g.k, [this](double v) { scenario_.controller.gains.k = v; apply_agents(); status("k = " + number(v)); });
-    slider("k_I", 0.0, 0.1, g.k_i, [this](double v) { scenario_.controller.gains.k_i = v; apply_agents(); status("k_I = " + number(v)); });
-    slider("Gamma", 0.03, 3.0, g.gamma(1), [this](double v) { scenario_.controller.gains.gamma.setConstant(v); apply_agents(); status("Gamma = " + number(v) + " I"); });
-    slider("v_des", 0.01, 0.5, scenario_.task.v_des, [this](double v) { scenario_.task.v_des = v; apply_agents(); status("v_des = " + number(v)); });
-    slider("mu_f", 0.0, 0.5, scenario_.floor.mu_f, [this](double v) { scenario_.floor.mu_f = v; apply_agents(); status("mu_f = " + number(v)); });
-    slider("mu_v", 0.0, 1.0, scenario_.floor.mu_v, [this](double v) { scenario_.floor.mu_v = v; apply_agents(); status("mu_v = " + number(v)); });
-    slider("rep. gain", 0.01, 5.0, scenario_.avoidance.gain, [this](double v) { scenario_.avoidance.gain = v; apply_agents(); status("repulsive gain = " + number(v)); });
-    slider("rep. range", 0.1, 3.1, scenario_.avoidance.influence, [this](double v) {
-      scenario_.avoidance.influence = v;
-      if (scenario_.sensing.sensor.range < v) scenario_.sensing.sensor.range = v;
-      apply_agents();
-      status("repulsive range = " + number(v) + " m");
-    });
+  // --report-state: what changed in each drawn frame's status line and HUD, as a user
+  // saw it (a slider's change names the frame it came in).
+  void report_frame(long frame) {
+    if (status_ != reported_status_) std::cout << "frame " << frame << " status: " << status_ << "\n";
+    reported_status_ = status_;
+    const std::vector<std::string>& hud = renderer_->hud_text();
+    for (std::size_t i = 0; i < hud.size(); ++i)
+      if (i >= reported_hud_.size() || hud[i] != reported_hud_[i]) std::cout << "frame " << frame << " HUD: " << hud[i] << "\n";
+    reported_hud_ = hud;
   }
 
   // --- drawing ----------------------------------------------------------------
@@ -390,16 +380,11 @@ class Viewer {
   }
   void status(const std::string& s) { status_ = s; }
 
-  // Unless the user panned or follows, the camera re-centres on the payload when it
-  // nears the edge of the view (the run would otherwise leave the window).
+  // Unless the user panned or follows, the camera re-centres on the payload near the
+  // view's edge (the run would otherwise leave the window).
   void keep_payload_in_view() {
     if (follow_ || user_panned_) return;
-    const video::Camera& cam = renderer_->camera();
-    const cv::Rect v = cam.viewport();
-    const cv::Point2d p = cam.to_pixel(sim_->world().com_position());
-    const double margin = 0.1 * std::min(v.width, v.height);
-    if (p.x < v.x + margin || p.x > v.x + v.width - margin || p.y < v.y + margin || p.y > v.y + v.height - margin)
-      renderer_->set_camera(sim_->world().com_position(), cam.scale());
+    renderer_->set_camera(recentred(renderer_->camera(), sim_->world().com_position()), renderer_->camera().scale());
   }
 
   void draw_world() {
@@ -431,25 +416,8 @@ class Viewer {
                                        : std::string(paused_ ? "PAUSED" : "running") + "  x" + number(time_scale_) +
                              "  repulsive " + (scenario_.avoidance.enabled ? "on" : "off") + "  click adds " +
                              (add_box_ ? "box" : "circle") + "  |  " + status_ + "   (h: help)";
-    cv::rectangle(frame_, {v.x, v.y + v.height - kStatusHeight, v.width, kStatusHeight}, cv::Scalar(255, 255, 255),
-                  cv::FILLED);
-    cv::line(frame_, {v.x, v.y + v.height - kStatusHeight}, {v.x + v.width, v.y + v.height - kStatusHeight},
-             cv::Scalar(200, 200, 200), 1);
-    cv::Mat world_view = frame_(v);  // a long line is clipped at the charts, not drawn over them
-    cv::putText(world_view, line, {8, v.height - 8}, kFont, 0.45, video::palette::kText, 1, cv::LINE_AA);
-    if (help_) {  // two columns of key and action
-      const int rows = (int(viewer_help().size()) + 1) / 2, col = (v.width - 60) / 2;
-      const cv::Rect box(v.x + 30, v.y + 120, v.width - 60, 36 + 20 * rows);
-      cv::Mat roi = frame_(box & cv::Rect(0, 0, frame_.cols, frame_.rows));
-      roi = 0.1 * roi + 0.9 * cv::Scalar(255, 255, 255);
-      cv::rectangle(frame_, box, cv::Scalar(120, 120, 120), 1);
-      cv::putText(frame_, "carry view - controls", {box.x + 12, box.y + 20}, kFont, 0.5, video::palette::kText, 1, cv::LINE_AA);
-      for (std::size_t i = 0; i < viewer_help().size(); ++i) {
-        const int x = box.x + 12 + col * int(i / rows), y = box.y + 42 + 20 * int(i % rows);
-        cv::putText(frame_, viewer_help()[i].first, {x, y}, kFont, 0.42, video::palette::kRouteActive, 1, cv::LINE_AA);
-        cv::putText(frame_, viewer_help()[i].second, {x + 150, y}, kFont, 0.42, video::palette::kText, 1, cv::LINE_AA);
-      }
-    }
+    draw_status_line(frame_, v, line);
+    if (help_) draw_help(frame_, v);
   }
 
   ViewOptions o_;
@@ -460,12 +428,11 @@ class Viewer {
   std::unique_ptr<StepLoop> loop_;  // steps sim_
   std::unique_ptr<SceneCapture> capture_;
   std::unique_ptr<video::Renderer> renderer_;
-  std::unique_ptr<video::Mp4Writer> recorder_;
+  std::unique_ptr<ViewRecording> recording_;
   cv::Mat frame_;
   bool broken_ = false;  // diverged or welds torn: stepping stops until a reset
   bool paused_ = false, follow_ = false, charts_ = true, rays_ = true, help_ = false, add_box_ = false;
   int dragging_ = -1, recordings_ = 0;
-  double next_record_t_ = 0.0;  // the simulated time of the next recorded frame [s]
   bool user_panned_ = false;    // the user moved the camera: no auto-framing
   bool paused_at_ = false;      // --pause-at has paused the run once
   bool entering_ = false;       // e: the keys type a NAME=VALUE entry
@@ -474,6 +441,8 @@ class Viewer {
   cv::Point press_, panning_from_;
   Eigen::Vector2d drag_from_ = Eigen::Vector2d::Zero(), mouse_world_ = Eigen::Vector2d::Zero();
   std::string status_ = "h: help";
+  std::string reported_status_;             // --report-state: the last frame's status line
+  std::vector<std::string> reported_hud_;   // and HUD
 };
 
 }  // namespace

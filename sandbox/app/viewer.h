@@ -24,7 +24,7 @@ struct ViewOptions {
   bool report_fps = false;         ///< print drawn frames per second on exit
   bool start_paused = false;       ///< open paused at t = 0
   double pause_at = 0.0;           ///< pause when the simulated time reaches this [s]; 0: never
-  bool report_state = false;       ///< print the run's state and the status line on exit
+  bool report_state = false;       ///< print each frame's changed status and HUD lines, and the state on exit
 };
 
 /// Runs the window until the user quits; returns the exit code (1 without a display).

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # carry view tells the truth (issue 15), under Xvfb with real X input (xdotool):
 #  - opened and saved untouched, paper_n6 and fig9 run exactly as their files do;
-#  - at 60 simulated seconds the window's state (speed error) is carry run's;
+#  - at 60 simulated seconds the HUD's speed error is carry run's;
+#  - a slider dragged with the mouse shows in the HUD in the frame it came in (or the next);
 #  - --set controller.k=1000 diverges in the window and says so;
 #  - a recording of 10 simulated seconds at speed 10 lasts 1 s (30 frames, +-1);
 #  - r after the end of a run starts it again, running;
@@ -47,17 +48,40 @@ for file in scenarios/paper_n6 courses/fig9; do
   grep -q '^description:' "$work/$name.yaml" || fail "$name: description dropped"
 done
 
-# At 60 simulated seconds the window's speed error is carry run's (within 0.1 % of v_des).
+# At 60 simulated seconds the HUD's speed error (the text drawn, as --report-state logs
+# it) is carry run's, within 0.1 % of v_des.
 open_view "$src/assets/scenarios/paper_n6.yaml" --speed 50 --pause-at 60 --report-state
 sleep 3
 quit_view
 state=$(grep '^t = ' "$work/view.log") || fail "no state reported: $(tail -2 "$work/view.log")"
-window_error=$(printf '%s' "$state" | sed -n 's/.*speed error \([-0-9.e]*\) %.*/\1/p')
+printf '%s' "$state" | grep -q '^t = 60 s' || fail "not paused at 60 s: $state"
+hud=$(grep ' HUD: speed ' "$work/view.log" | tail -1)
+window_error=$(printf '%s' "$hud" | sed -n 's/.*error \([-+0-9.]*\) %.*/\1/p')
+[ -n "$window_error" ] || fail "no speed error in the HUD: $hud"
 "$carry" run "$src/assets/scenarios/paper_n6.yaml" --out "$work/run60" --set simulation.duration=60 >/dev/null
 run_error=$(sed -n 's/.*"final_speed_error_fraction": \([-0-9.e]*\).*/\1/p' "$work/run60/summary.json")
 awk -v w="$window_error" -v r="$run_error" 'BEGIN { d = w - 100 * r; if (d < 0) d = -d; exit !(d < 0.1) }' ||
-  fail "window speed error $window_error % against carry run's $(awk -v r="$run_error" 'BEGIN{print 100*r}') % ($state)"
-printf '%s' "$state" | grep -q '^t = 60 s' || fail "not paused at 60 s: $state"
+  fail "HUD speed error $window_error % against carry run's $(awk -v r="$run_error" 'BEGIN{print 100*r}') % ($hud)"
+
+# A slider dragged: a click on the v_des slider's groove, right of its knob, pages it up.
+# The HUD shows the new value in the frame the change came in, or the next.
+open_view "$src/assets/scenarios/paper_n6.yaml" --paused --report-state
+controls=$(xdotool search --name '^carry view - controls$' | head -1)
+eval "$(xdotool getwindowgeometry --shell "$controls")"  # X, Y, WIDTH, HEIGHT
+rows=8; panel=$((12 + 18 * 5))  # the values panel above the sliders (live_values_text's 5 lines)
+row_h=$(( (HEIGHT - panel) / rows ))
+xdotool mousemove $((X + WIDTH - 8)) $((Y + panel + 3 * row_h + row_h / 2)) click 1  # v_des: the 4th
+sleep 0.5
+quit_view
+change=$(grep -m1 'status: v_des = .* (slider)' "$work/view.log") || fail "the slider click changed nothing: $(grep status "$work/view.log")"
+changed_at=$(printf '%s' "$change" | sed -n 's/^frame \([0-9]*\) .*/\1/p')
+value=$(printf '%s' "$change" | sed -n 's/.*v_des = \([0-9.e-]*\) (slider).*/\1/p')
+awk -v v="$value" 'BEGIN { exit !(v > 0.1005) }' || fail "the slider did not move v_des up: $change"
+shown_at=$(awk -v v="$value" '/ HUD: speed / { s = $0; sub(/.*\(v_des /, "", s); sub(/\).*/, "", s);
+  d = s - v; if (d < 0) d = -d; if (d < 6e-4) { print $2; exit } }' "$work/view.log")
+[ -n "$shown_at" ] || fail "the HUD never showed v_des $value: $(grep ' HUD: speed' "$work/view.log" | tail -2)"
+[ $((shown_at - changed_at)) -le 1 ] && [ "$shown_at" -ge "$changed_at" ] ||
+  fail "the slider's v_des $value came in frame $changed_at, the HUD showed it in frame $shown_at"
 
 # k = 1000: the window diverges and says so, as carry run does.
 open_view "$src/assets/scenarios/paper_n6.yaml" --set controller.k=1000 --speed 20 --report-state
@@ -76,7 +100,7 @@ sleep 0.3
 keys s
 for _ in $(seq 50); do [ -s "$work/typed.yaml" ] && break; sleep 0.1; done
 quit_view
-grep -q 'v_des: 0.123$' "$work/typed.yaml" || fail "the typed v_des is not in the saved file: $(grep v_des "$work/typed.yaml")"
+grep -qE 'v_des: 0\.123( |$)' "$work/typed.yaml" || fail "the typed v_des is not in the saved file: $(grep v_des "$work/typed.yaml")"
 grep -q 'v_des 0.123 m/s' "$work/view.log" || fail "the run does not have the typed v_des: $(grep '^t = ' "$work/view.log")"
 
 # A recording of 10 simulated seconds at speed 10: 1 s of video at 30 fps.
@@ -102,4 +126,4 @@ state=$(grep '^t = ' "$work/view.log")
 t=$(printf '%s' "$state" | sed -n 's/^t = \([0-9.e-]*\) s.*/\1/p')
 awk -v t="$t" 'BEGIN { exit !(t > 0 && t < 20) }' || fail "r after the end did not run again: $state"
 
-echo "PASS: untouched saves run as their files, the window's state at 60 s is carry run's, k = 1000 diverges and says so, a 10 s recording at x10 has $frames frames, r after the end runs"
+echo "PASS: untouched saves run as their files, the HUD at 60 s is carry run's, a slider change shows in the HUD in frame $shown_at (came in $changed_at), k = 1000 diverges and says so, a 10 s recording at x10 has $frames frames, r after the end runs"
