@@ -14,6 +14,7 @@ add_library(carry_model
   model/scenario.cpp
   model/scenario_loader.cpp
   model/scenario_writer.cpp
+  model/yaml_comments.cpp
   model/yaml_reader.cpp
 )
 add_library(carry::model ALIAS carry_model)

@@ -48,7 +48,8 @@ carry_tests(sandbox LIBRARIES carry::sandbox carry_test_support SOURCES
   sandbox/test_realistic_robots.cpp
   sandbox/test_scenario_loader.cpp
   sandbox/test_steady_state.cpp
-  sandbox/test_world.cpp)
+  sandbox/test_world.cpp
+  sandbox/test_yaml_comments.cpp)
 
 carry_tests(experiments LIBRARIES carry::experiments carry_test_support SOURCES
   experiments/test_sweep.cpp)

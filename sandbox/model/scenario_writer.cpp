@@ -6,10 +6,13 @@
 #include <charconv>
 #include <cstdlib>
 #include <cctype>
+#include <fstream>
+#include <sstream>
 #include <string_view>
 
 #include "sandbox/model/atomic_file.h"
 #include "sandbox/model/names.h"
+#include "sandbox/model/yaml_comments.h"
 
 namespace carry::sandbox {
 
@@ -301,6 +304,15 @@ std::string scenario_yaml(const Scenario& s) {
          shortest_numbers(e.c_str()) + "\n";
 }
 
-void save_scenario(const Scenario& s, const std::string& path) { write_file_atomically(path, scenario_yaml(s)); }
+void save_scenario(const Scenario& s, const std::string& path) {
+  std::string text = scenario_yaml(s);
+  // The file it came from: its comments of intent go back above (and beside) their keys.
+  if (std::ifstream in(s.source); !s.source.empty() && in) {
+    std::ostringstream original;
+    original << in.rdbuf();
+    text = with_yaml_comments(text, read_yaml_comments(original.str()));
+  }
+  write_file_atomically(path, text);
+}
 
 }  // namespace carry::sandbox

@@ -10,7 +10,9 @@
 namespace carry::sandbox {
 
 std::string scenario_yaml(const Scenario& s);
-/// Throws std::runtime_error when the file cannot be written.
+/// scenario_yaml(s) with the comments of s.source (the file it came from) put back above and
+/// beside the keys they belonged to (yaml_comments.h). Throws std::runtime_error when the
+/// file cannot be written.
 void save_scenario(const Scenario& s, const std::string& path);
 
 }  // namespace carry::sandbox
