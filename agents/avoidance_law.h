@@ -28,6 +28,10 @@ struct AvoidanceInput {
   /// Under translation every robot of a team has the same value.
   double line_offset = 0.0;
   double t = 0.0;  ///< own clock [s]
+  /// Own turn since the start, from own compass [rad], in (-pi, pi]; every robot welded to
+  /// the payload reads the same. has_rotation false: no compass (or not asked for).
+  double rotation = 0.0;
+  bool has_rotation = false;
   const Grasp* grasp = nullptr;  ///< where the robot holds the payload (never null in act(); may be unknown)
 };
 

@@ -55,6 +55,10 @@ struct AvoidanceGains {
   double lookahead = 3.0;    ///< gap: free length a heading needs ahead [m], > 0
   double max_turn_deg = 80.0;  ///< gap: the farthest heading from the task's [deg], in (0, 90)
   double return_gain = 0.05;   ///< vortex, gap: back to the goal line when clear [1/s], >= 0
+  /// gap: from each robot's own compass, turn the team back to its starting angle at this
+  /// rate [1/s], place the footprint at the angle it has, and take the goal-line offset of
+  /// the payload's centre rather than of the robot; >= 0, 0: off (the fixed-angle law).
+  double heading_hold = 0.0;
   Windup windup = Windup::None;
 };
 

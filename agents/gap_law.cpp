@@ -36,6 +36,8 @@ GapLaw::GapLaw(const AvoidanceGains& g) : gains_(g) {
                   g.max_turn_deg);
   detail::require(std::isfinite(g.return_gain) && g.return_gain >= 0.0, who, "return_gain must be finite and >= 0",
                   g.return_gain);
+  detail::require(std::isfinite(g.heading_hold) && g.heading_hold >= 0.0, who, "heading_hold must be finite and >= 0",
+                  g.heading_hold);
   candidates_ = std::max(1, static_cast<int>(std::floor(g.max_turn_deg * kPi / 180.0 / kStep + 1e-9)));
   step_ = g.max_turn_deg * kPi / 180.0 / candidates_;
 }
@@ -101,7 +103,11 @@ AvoidanceCommand GapLaw::act(const AvoidanceInput& in) {
   const double max_turn = candidates_ * step_;
   // The way home: back to the goal line at return_gain, the same for every robot.
   const double home = std::clamp(std::atan2(-gains_.return_gain * in.line_offset, v), -max_turn, max_turn);
-  const auto free_at = [&](double a) { return free_length(*in.readings, rotated(d, a), *in.grasp, gains_.clearance); };
+  // With a compass (heading_hold): the footprint where the payload has turned to.
+  const bool hold = gains_.heading_hold > 0.0 && in.has_rotation;
+  Grasp grasp = *in.grasp;
+  if (hold) grasp.offset = rotated(grasp.offset, in.rotation), grasp.angle += in.rotation;
+  const auto free_at = [&](double a) { return free_length(*in.readings, rotated(d, a), grasp, gains_.clearance); };
 
   double want = home, speed = v;
   if (free_at(home) >= gains_.lookahead) {
@@ -134,6 +140,9 @@ AvoidanceCommand GapLaw::act(const AvoidanceInput& in) {
               : in.line_offset < -kBand        ? 1
                                                : -1;
     }
+    // Blocked on the side chosen while the other is open: go round the other way. Robots
+    // that see the same points switch alike; one that does not follows the team's motion.
+    if (gains_.heading_hold > 0.0 && !open[side_ > 0 ? 1 : 0] && open[side_ > 0 ? 0 : 1]) side_ = -side_;
     const int k = side_ > 0 ? 1 : 0;
     if (open[k]) {
       want = nearest[k];
@@ -147,6 +156,14 @@ AvoidanceCommand GapLaw::act(const AvoidanceInput& in) {
   // Turn at a bounded rate: a heading that jumps would jolt the team into rotating.
   chosen_ += std::clamp(want - chosen_, -kTurnRate * h, kTurnRate * h);
   c.target_velocity = speed * rotated(d, chosen_);
+  if (hold) {
+    // The team turned back to its starting angle: each robot adds its own point's velocity
+    // of the rigid turn omega = -heading_hold * rotation about the payload's centre. Every
+    // robot reads the same rotation, so the field is one rigid motion: nobody fights.
+    const double omega = -gains_.heading_hold * in.rotation;
+    const Eigen::Vector2d r = grasp.known ? grasp.offset : Eigen::Vector2d::Zero();
+    c.target_velocity += omega * Eigen::Vector2d(-r.y(), r.x());
+  }
   return c;
 }
 

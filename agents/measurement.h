@@ -19,6 +19,11 @@ struct Measurement {
   Eigen::Vector2d last_force = Eigen::Vector2d::Zero();  ///< own force applied since the last tick [N]
   double t = 0.0;                                        ///< time [s], >= 0
   double dt = 0.0;  ///< time since the last tick [s], > 0 (ignored on the first tick)
+  /// Own orientation from the robot's compass (the one its range rays are given in), world
+  /// frame [rad]; a robot welded to the payload turns with it. Read only by avoidance laws
+  /// that ask for it (avoidance.heading_hold); has_heading false: no compass.
+  double heading = 0.0;
+  bool has_heading = false;
   std::vector<RangeReading> ranges;  ///< own range readings; empty without a sensor
 };
 

@@ -9,6 +9,8 @@ namespace carry::agents {
 
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
 inline void require(bool ok, const char* what, double value) { detail::require(ok, "TransportAgent", what, value); }
 
 void check_task(const TransportTask& task) {
@@ -53,7 +55,9 @@ TransportAgent::TransportAgent(const TransportAgent& o)
       mode_(o.mode_),
       steer_(o.steer_),
       frozen_(o.frozen_),
-      started_(o.started_) {}
+      started_(o.started_),
+      heading_start_(o.heading_start_),
+      heading_known_(o.heading_known_) {}
 
 TransportAgent& TransportAgent::operator=(const TransportAgent& o) {
   if (this != &o) *this = TransportAgent(o);
@@ -81,12 +85,14 @@ void TransportAgent::set_config(const AgentConfig& config) {
   target_velocity_ = speed_ * direction_;
 }
 
-double TransportAgent::line_offset() const {
+double TransportAgent::line_offset() const { return line_offset(odometry_); }
+
+double TransportAgent::line_offset(const Eigen::Vector2d& displacement) const {
   const auto& route = config_.task.route;
-  if (route.empty()) return config_.task.heading.x() * odometry_.y() - config_.task.heading.y() * odometry_.x();
+  if (route.empty()) return config_.task.heading.x() * displacement.y() - config_.task.heading.y() * displacement.x();
   if (segment_ >= route.size()) return 0.0;
   const Eigen::Vector2d& d = route[segment_].heading;
-  const Eigen::Vector2d r = odometry_ - segment_start_;
+  const Eigen::Vector2d r = displacement - segment_start_;
   return d.x() * r.y() - d.y() * r.x();
 }
 
@@ -155,6 +161,17 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
     in.target_velocity = target_velocity_;
     in.line_offset = line_offset();
     in.t = m.t;
+    if (config_.avoidance.heading_hold > 0.0 && m.has_heading) {
+      if (!heading_known_) heading_start_ = m.heading, heading_known_ = true;
+      in.rotation = std::remainder(m.heading - heading_start_, 2.0 * kPi);
+      in.has_rotation = true;
+      // The payload centre's offset from the goal line, the same for every robot of the
+      // team whatever it turned: own odometry less the turn of own grasp arm.
+      const double c = std::cos(in.rotation), s = std::sin(in.rotation);
+      const Eigen::Vector2d arm = grasp_.known ? grasp_.offset : Eigen::Vector2d::Zero();
+      const Eigen::Vector2d turned(c * arm.x() - s * arm.y(), s * arm.x() + c * arm.y());
+      in.line_offset = line_offset(odometry_ - (turned - arm));
+    }
     in.grasp = &grasp_;
     cmd = avoidance_->act(in);
   }

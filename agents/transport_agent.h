@@ -53,6 +53,8 @@ class TransportAgent {
   const Eigen::Vector2d& odometry() const { return odometry_; }
   /// Own signed distance to the left of the current goal line, from odometry [m].
   double line_offset() const;
+  /// The same for a displacement from the start other than own odometry [m].
+  double line_offset(const Eigen::Vector2d& displacement) const;
 
   const ControlLaw& law() const { return *law_; }
   /// The law's Theta_i^ = [m_i^ kg, a_ifx^ N, a_ify^ N, a_iv^ N s/m] (zeros for laws without).
@@ -97,6 +99,8 @@ class TransportAgent {
   double steer_ = 0.0;  // the tracked heading's angle from the task's, last tick [rad]
   bool frozen_ = false;  // decided at a tick, applies to the integration over the next interval
   bool started_ = false;
+  double heading_start_ = 0.0;  // own compass at the first tick (avoidance.heading_hold)
+  bool heading_known_ = false;
 };
 
 }  // namespace carry::agents

@@ -305,6 +305,7 @@ void read_avoidance(Section sec, agents::AvoidanceGains& a) {
   a.lookahead = sec.number("lookahead", a.lookahead, Range::positive());
   a.max_turn_deg = sec.number("max_turn_deg", a.max_turn_deg, {0.0, 90.0, true, true});
   a.return_gain = sec.number("return_gain", a.return_gain, Range::non_negative());
+  a.heading_hold = sec.number("heading_hold", a.heading_hold, Range::non_negative());
   a.law = sec.choice("law", a.law, agents::avoidance_law_names());  // the registered laws
   a.windup = value_of(sec.choice("windup", name_of(a.windup, windup_names()), names(windup_names())), windup_names());
   sec.finish();

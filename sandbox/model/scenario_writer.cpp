@@ -267,7 +267,8 @@ std::string scenario_yaml(const Scenario& s) {
   e << YAML::Key << "influence" << YAML::Value << a.influence << YAML::Key << "max_force" << YAML::Value << a.max_force;
   e << YAML::Key << "tangential" << YAML::Value << a.tangential << YAML::Key << "clearance" << YAML::Value << a.clearance;
   e << YAML::Key << "lookahead" << YAML::Value << a.lookahead << YAML::Key << "max_turn_deg" << YAML::Value
-    << a.max_turn_deg << YAML::Key << "return_gain" << YAML::Value << a.return_gain;
+    << a.max_turn_deg << YAML::Key << "return_gain" << YAML::Value << a.return_gain << YAML::Key
+    << "heading_hold" << YAML::Value << a.heading_hold;
   e << YAML::Key << "windup" << YAML::Value << name_of(a.windup, windup_names()) << YAML::EndMap;
   if (s.planner.enabled) {
     const auto& p = s.planner;

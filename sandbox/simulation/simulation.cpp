@@ -111,6 +111,8 @@ void Simulation::control_tick() {
         m.ranges[j] = {rays_[i][j].direction, rays_[i][j].distance, rays_[i][j].hit};
     }
     m.velocity = velocity_sensors_[i].read(world_.robot_velocity(i));
+    m.heading = world_.robot_heading(i);
+    m.has_heading = true;
     m.last_force = world_.robot_force(i);  // what its motors applied (capped, or failed)
     m.t = t;
     m.dt = control_period_;  // exact, so the agents' filters keep their coefficients

@@ -30,6 +30,7 @@ World::World(const WorldDef& def)
   }
   attached_.assign(n, true);
   last_position_.assign(n, Eigen::Vector2d::Zero());
+  last_heading_.assign(n, 0.0);
   update_system();
   set_floor(def_.floor.mu_f, def_.floor.mu_v);  // eq. (1): the Coulomb limits, the viscous rate
 
@@ -143,6 +144,7 @@ void World::detach_robot(int i) {
   if (!attached_.at(i)) return;
   const Eigen::Vector2d payload = payload_position();  // stays where it is; the com moves
   last_position_[i] = robot_position(i);
+  last_heading_[i] = angle_;
   b2Body* body = robots_[i];
   team_fixtures_.erase(std::remove_if(team_fixtures_.begin(), team_fixtures_.end(),
                                       [body](const b2Fixture* f) { return f->GetBody() == body; }),

@@ -53,6 +53,10 @@ class World {
   Eigen::Vector2d robot_velocity(int i) const;
   /// Where a detached robot let go.
   Eigen::Vector2d robot_position(int i) const;
+  /// Robot i's orientation, as its own compass reads it [rad]: welded (or rigid), it turns
+  /// with the payload (mounted at the payload's starting angle, so the two agree); a
+  /// detached robot's is the payload's angle when it let go.
+  double robot_heading(int i) const { return attached_[i] ? angle_ : last_heading_[i]; }
   /// Where robot i was designed to sit: its attachment point on the payload, in the world.
   Eigen::Vector2d attachment_position(int i) const { return com_ + arm(i); }
 
@@ -147,6 +151,7 @@ class World {
   std::vector<double> robot_masses_, robot_inertias_;
   std::vector<bool> attached_;
   std::vector<Eigen::Vector2d> last_position_;  // of detached robots
+  std::vector<double> last_heading_;
   SupportPoints support_;  // with friction patches
   Eigen::Vector2d coulomb_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d com_ = Eigen::Vector2d::Zero(), com_velocity_ = Eigen::Vector2d::Zero();

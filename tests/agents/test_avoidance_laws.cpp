@@ -259,10 +259,139 @@ TEST_CASE("agents: the new laws refuse parameters out of range", "[agents][gap][
   g = gains("gap");
   g.clearance = 0.0;
   CHECK_THROWS_AS(GapLaw(g), std::invalid_argument);
+  g = gains("gap");
+  g.heading_hold = -0.1;
+  CHECK_THROWS_AS(GapLaw(g), std::invalid_argument);
   g = gains("vortex");
   g.tangential = -1.0;
   CHECK_THROWS_AS(VortexLaw(g), std::invalid_argument);
   g.tangential = 1.0;
   g.gain = std::nan("");
   CHECK_THROWS_AS(VortexLaw(g), std::invalid_argument);
+}
+
+TEST_CASE("agents: the gap law's heading hold, worked by hand", "[agents][gap][heading]") {
+  // Nothing sensed, on the line, the payload turned 0.1 rad: the robot whose grasp arm was
+  // (1, 0.5) m at the start adds its point's velocity of the turn omega = -0.2 * 0.1 rad/s
+  // about the payload's centre, its arm now R(0.1) (1, 0.5) = (0.945087, 0.597335) m:
+  // omega (-0.597335, 0.945087) = (0.0119467, -0.0189017) m/s.
+  AvoidanceGains g = gains("gap");
+  g.heading_hold = 0.2;
+  GapLaw law(g);
+  const Grasp grasp = grasp_at({1.0, 0.5});
+  const auto r = ring(24);
+  AvoidanceInput in = input(r, grasp);
+  in.rotation = 0.1;
+  in.has_rotation = true;
+  const AvoidanceCommand c = law.act(in);
+  CHECK(c.mode == GapLaw::Free);
+  CHECK_THAT(c.target_velocity.x(), WithinAbs(0.1 + 0.0119467, 1e-7));
+  CHECK_THAT(c.target_velocity.y(), WithinAbs(-0.0189017, 1e-7));
+  // Without a compass reading (or with heading_hold 0) the fixed-angle law, untouched.
+  in.has_rotation = false;
+  CHECK(GapLaw(g).act(in).target_velocity == in.target_velocity);
+}
+
+TEST_CASE("agents: robots holding the heading ask for one rigid motion of the payload", "[agents][gap][heading]") {
+  // Every robot reads the same rotation: the velocities they ask for differ as the points
+  // of one rigid body turning at omega do, v_i - v_j = omega z x (r_i - r_j), so the
+  // hold turns the team without robots pulling against each other.
+  AvoidanceGains g = gains("gap");
+  g.heading_hold = 0.3;
+  const double theta = -0.7, omega = -0.3 * theta;
+  const Eigen::Vector2d arms[] = {{1.0, 0.5}, {-1.0, 0.5}, {0.2, -0.5}, {-0.6, -0.5}};
+  std::vector<Eigen::Vector2d> v, now;
+  for (const auto& arm : arms) {
+    GapLaw law(g);
+    const Grasp grasp = grasp_at(arm);
+    const auto r = ring(24);
+    AvoidanceInput in = input(r, grasp);
+    in.rotation = theta;
+    in.has_rotation = true;
+    v.push_back(law.act(in).target_velocity);
+    now.push_back({std::cos(theta) * arm.x() - std::sin(theta) * arm.y(), std::sin(theta) * arm.x() + std::cos(theta) * arm.y()});
+  }
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    const Eigen::Vector2d d = now[i] - now[0];
+    const Eigen::Vector2d expected = omega * Eigen::Vector2d(-d.y(), d.x());
+    CHECK((v[i] - v[0] - expected).norm() < 1e-12);
+  }
+}
+
+TEST_CASE("agents: with a compass the gap law places the footprint where the payload turned", "[agents][gap][heading]") {
+  // A 2 x 1 m footprint (0.15 m clearance) held at its centre; a point 2 m ahead and
+  // 0.8 m to the left. At the starting angle the footprint (half width 0.65 m) passes it;
+  // turned by 90 degrees (half width 1.15 m) it would hit it 2 - 0.65 = 1.35 m ahead.
+  AvoidanceGains g = gains("gap");
+  g.heading_hold = 0.2;
+  const Grasp grasp = grasp_at({0.0, 0.0});
+  const auto r = seen_from({0.0, 0.0}, {{2.0, 0.8}});
+  CHECK(GapLaw::free_length(r, {1.0, 0.0}, grasp, 0.15) == std::numeric_limits<double>::infinity());
+  Grasp turned = grasp;
+  turned.angle = kPi / 2;
+  CHECK_THAT(GapLaw::free_length(r, {1.0, 0.0}, turned, 0.15), WithinAbs(1.35, 1e-9));
+  // Through act(): not free at 90 degrees (3 m of lookahead), free at the start.
+  AvoidanceInput in = input(r, grasp);
+  in.has_rotation = true;
+  CHECK(GapLaw(g).act(in).mode == GapLaw::Free);
+  in.rotation = kPi / 2;
+  CHECK(GapLaw(g).act(in).mode != GapLaw::Free);
+}
+
+TEST_CASE("agents: with a compass the goal-line offset is the payload centre's", "[agents][gap][heading]") {
+  // The payload turns about its centre at 0.1 rad/s for 5 s, nothing sensed. Robot 1's own
+  // odometry moves 0.42 m to the left of the line (its arm (1, 0.5) turned by 0.5 rad), but
+  // the centre has not moved: its offset is 0 and the way home is the task's heading. The
+  // tracked velocity is then v_des d plus the hold's turn (worked as above) and nothing else.
+  AgentConfig c;
+  c.task.heading = {1.0, 0.0};
+  c.avoidance = gains("gap");
+  c.avoidance.heading_hold = 0.2;
+  c.avoidance.return_gain = 0.5;  // a large pull home: an offset would show at once
+  const Eigen::Vector2d arm(1.0, 0.5);
+  TransportAgent agent(c, grasp_at(arm));
+  const double w = 0.1, dt = 0.01;
+  for (int k = 0; k <= 500; ++k) {
+    const double theta = w * dt * k;
+    const Eigen::Vector2d r(std::cos(theta) * arm.x() - std::sin(theta) * arm.y(),
+                            std::sin(theta) * arm.x() + std::cos(theta) * arm.y());
+    Measurement m;
+    m.t = dt * k;
+    m.dt = dt;
+    m.velocity = w * Eigen::Vector2d(-r.y(), r.x());
+    m.heading = 0.3 + theta;  // the compass's zero is not the payload's
+    m.has_heading = true;
+    m.ranges = ring(24);
+    agent.act(m);
+    if (k == 500) {
+      CHECK(agent.odometry().y() > 0.4);  // the robot itself went left
+      const Eigen::Vector2d hold = -0.2 * theta * Eigen::Vector2d(-r.y(), r.x());
+      // (1e-6: the odometry's trapezoid rule; the uncorrected offset would turn it by 64 deg)
+      CHECK((agent.tracked_velocity() - Eigen::Vector2d(0.1, 0.0) - hold).norm() < 1e-6);
+    }
+  }
+}
+
+TEST_CASE("agents: with a compass a gap-law robot blocked on its side goes round the other way", "[agents][gap][heading]") {
+  // Tick 1: one point 2 m straight ahead; the turns either way are equal, on the line the
+  // rule says right. Tick 2: a wall 0.9 m to the right (y = -0.9 from x = -1 to 3) and a
+  // face across the way ahead (x = 2, y from -0.9 to 0.3): every heading to the right meets
+  // the wall within 3 m, while 80 degrees left passes. The fixed-angle law keeps its side
+  // and is blocked; with heading_hold the robot takes the open side.
+  std::vector<Eigen::Vector2d> wall;
+  for (int k = 0; k <= 16; ++k) wall.emplace_back(-1.0 + 0.25 * k, -0.9);
+  for (int k = 0; k <= 6; ++k) wall.emplace_back(2.0, -0.9 + 0.2 * k);
+  const Grasp grasp = grasp_at({0.0, 0.0});
+  const auto ahead = seen_from({0.0, 0.0}, {{2.0, 0.0}}), boxed = seen_from({0.0, 0.0}, wall);
+  for (const double hold : {0.0, 0.2}) {
+    AvoidanceGains g = gains("gap");
+    g.heading_hold = hold;
+    GapLaw law(g);
+    AvoidanceInput in = input(ahead, grasp, 0.0);
+    in.has_rotation = true;
+    CHECK(law.act(in).mode == GapLaw::Right);
+    in = input(boxed, grasp, 0.01);
+    in.has_rotation = true;
+    CHECK(law.act(in).mode == (hold > 0.0 ? GapLaw::Left : GapLaw::Blocked));
+  }
 }

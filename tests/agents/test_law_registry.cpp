@@ -25,6 +25,8 @@ std::vector<Measurement> readings(std::uint32_t seed, int ticks) {
     m.last_force = {v(rng), v(rng)};
     m.t = 0.01 * k;
     m.dt = 0.01;
+    m.heading = angle(rng);  // the robot's compass (read with avoidance.heading_hold)
+    m.has_heading = true;
     for (int r = 0; r < 8; ++r) {
       const double a = angle(rng);
       m.ranges.push_back({Eigen::Vector2d(std::cos(a), std::sin(a)), d(rng), r % 2 == 0});
@@ -34,13 +36,14 @@ std::vector<Measurement> readings(std::uint32_t seed, int ticks) {
   return out;
 }
 
-AgentConfig config_with(const std::string& law, const std::string& avoidance) {
+AgentConfig config_with(const std::string& law, const std::string& avoidance, double heading_hold) {
   AgentConfig c;
   c.gains.law = law;
   c.task.heading = Eigen::Vector2d(std::cos(0.5), std::sin(0.5));
   c.avoidance.enabled = !avoidance.empty();
   if (!avoidance.empty()) c.avoidance.law = avoidance;
   c.avoidance.windup = Windup::Freeze;
+  c.avoidance.heading_hold = heading_hold;
   return c;
 }
 
@@ -55,9 +58,10 @@ TEST_CASE("agents: every registered law depends on its own measurements alone", 
            std::vector<std::string> all = {std::string()};  // none, then every registered avoidance law
            all.insert(all.end(), avoidance.begin(), avoidance.end());
            return all;
-         }()) {
-      INFO("law " << law << ", avoidance '" << av << "'");
-      const AgentConfig c = config_with(law, av);
+         }())
+      for (const double hold : {0.0, 0.2}) {
+      INFO("law " << law << ", avoidance '" << av << "', heading_hold " << hold);
+      const AgentConfig c = config_with(law, av, hold);
       const auto mine = readings(1, 200), other = readings(2, 200);
       // Robot A alone; robots A and B ticked in turn, as a team is; a copy of A made
       // half-way. A's forces must not depend on B, nor the copy's on the original.

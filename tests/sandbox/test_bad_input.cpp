@@ -165,6 +165,8 @@ TEST_CASE("sandbox: values given with --set that the engine or the loader refuse
       {"avoidance.lookahead=nan", "avoidance.lookahead"},
       {"avoidance.tangential=-0.5", "avoidance.tangential"},
       {"avoidance.return_gain=inf", "avoidance.return_gain"},
+      {"avoidance.heading_hold=-0.1", "avoidance.heading_hold"},
+      {"avoidance.heading_hold=inf", "avoidance.heading_hold"},
       {"sensing.rays=0", "sensing.rays"},
       {"sensing.rays=100000", "sensing.rays"},
       {"sensing.range=-1", "sensing.range"},
