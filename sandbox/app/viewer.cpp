@@ -440,7 +440,7 @@ class Viewer {
   bool dragging_goal_ = false, moved_ = false;
   cv::Point press_, panning_from_;
   Eigen::Vector2d drag_from_ = Eigen::Vector2d::Zero(), mouse_world_ = Eigen::Vector2d::Zero();
-  std::string status_ = "h: help";
+  std::string status_ = "ready";
   std::string reported_status_;             // --report-state: the last frame's status line
   std::vector<std::string> reported_hud_;   // and HUD
 };

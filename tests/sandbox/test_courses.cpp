@@ -37,3 +37,15 @@ TEST_CASE("courses: on the Fig. 9-like course the repulsive term avoids every co
   CHECK(without.contacts > 0);
   CHECK(without.clearance == 0.0);
 }
+
+TEST_CASE("courses: the gap course's goal is reached by local avoidance alone with an 8 m sensor", "[courses][slow]") {
+  // No map and no plan: the gap law with each robot's compass and an 8 m sensor. It goes
+  // round the wall's end, not through the opening (FIRAS and the gap law with the
+  // shipped 2 m or a 4 m sensor stop in front of the wall).
+  const Pass compass = run("gap_compass");
+  INFO("compass: " << compass.contacts << " contacts, clearance " << compass.clearance << " m, goal at "
+                   << compass.goal_time << " s");
+  CHECK(compass.goal_time > 0.0);
+  CHECK(compass.contacts == 0);
+  CHECK(compass.clearance > 0.05);
+}
