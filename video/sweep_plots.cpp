@@ -171,7 +171,17 @@ std::vector<std::string> write_heat_map(const HeatMap& m, const std::string& ste
       }
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
     for (std::size_t c = 0; c < m.xs.size(); ++c) text(cr, m.xs[c], kLeft + (c + 0.5) * cw, kTop + h + 18, 11, 0.5);
-    for (std::size_t r = 0; r < m.ys.size(); ++r) text(cr, m.ys[r], kLeft - 6, kTop + (m.ys.size() - 0.5 - r) * ch + 4, 11, 1.0);
+    // A row's value too wide for the margin (zipped keys, "8.0, 144, 0.3") goes inside its
+    // first cell, top left, rather than over the axis' name.
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, 11);
+    for (std::size_t r = 0; r < m.ys.size(); ++r) {
+      cairo_text_extents_t e;
+      cairo_text_extents(cr, m.ys[r].c_str(), &e);
+      const double mid = kTop + (m.ys.size() - 0.5 - r) * ch + 4;
+      if (e.x_advance <= kLeft - 34) text(cr, m.ys[r], kLeft - 6, mid, 11, 1.0);
+      else text(cr, m.ys[r], kLeft + 6, kTop + (m.ys.size() - 1 - r) * ch + 16, 11, 0.0);
+    }
     text(cr, "success rate (runs)", kW - kRight - 60, kTop + h / 2, 11, 0.5, -M_PI / 2);
   });
 }

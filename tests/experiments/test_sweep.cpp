@@ -158,3 +158,20 @@ TEST_CASE("experiments: plots of a metric against one axis and a success heat ma
   CHECK(is_png(two + "/out/plots/success_controller_k_controller_k_i.png"));
   CHECK(read_text(two + "/out/plots/success_controller_k_controller_k_i.svg").find("<svg") != std::string::npos);
 }
+
+TEST_CASE("experiments: zipped keys are one axis of the plots", "[experiments][plots]") {
+  // A grid of one key and a zip of two: two plot axes, so a heat map and each metric
+  // against each, the zip's values joined ("0.2, 0.01"), its series "k, k_i = 0.2, 0.01".
+  const std::string base = source_path("assets/scenarios/paper_n3.yaml");
+  const std::string dir = temp_dir("sweep_plot_zip");
+  std::ofstream(dir + "/s.yaml") << "base: " << base << "\nset: {simulation.duration: 5}\n"
+                                 << "grid: {task.v_des: [0.1, 0.15]}\n"
+                                 << "zip: {controller.k: [0.2, 0.4], controller.k_i: [0.01, 0.02]}\n"
+                                 << "seeds: 1\nmetrics: [final_drift]\n";
+  REQUIRE(run_carry("sweep " + q(dir + "/s.yaml") + " --out " + q(dir + "/out")).exit_code == 0);
+  const auto is_png = [](const std::string& path) { return read_text(path).rfind("\x89PNG\r\n\x1a\n", 0) == 0; };
+  CHECK(is_png(dir + "/out/plots/success_task_v_des_controller_k__controller_k_i.png"));
+  CHECK(is_png(dir + "/out/plots/final_drift_vs_controller_k__controller_k_i.png"));
+  CHECK(is_png(dir + "/out/plots/final_drift_vs_task_v_des.png"));
+  CHECK(read_text(dir + "/out/plots/final_drift_vs_task_v_des.svg").find("<svg") != std::string::npos);
+}
