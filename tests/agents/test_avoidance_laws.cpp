@@ -183,6 +183,9 @@ TEST_CASE("agents: avoidance laws over random readings", "[agents][vortex][gap][
   vg.max_force = 0.3;
   VortexLaw vortex(vg);
   GapLaw gap(gains("gap"));
+  AvoidanceGains hg = gains("gap");
+  hg.heading_hold = 0.2;
+  GapLaw held(hg);  // with a compass: a random turn each tick
   double heading = 0.0;
   int seen = 0;
   for (int k = 0; k < 400; ++k) {
@@ -199,6 +202,15 @@ TEST_CASE("agents: avoidance laws over random readings", "[agents][vortex][gap][
     CHECK(v.force.norm() <= 0.3 + 1e-12);
     CHECK(g.force.isZero());
     CHECK(g.target_velocity.norm() <= 0.1 + 1e-12);
+    // With a compass: no force, and no more than v_des plus the hold's turn of its arm
+    // (|omega| |r| = 0.2 |theta| |(1, -0.5)|).
+    AvoidanceInput turned = in;
+    turned.has_rotation = true;
+    turned.rotation = 0.5 * angle(rng) / kPi;
+    const AvoidanceCommand h = held.act(turned);
+    CHECK(h.force.isZero());
+    CHECK(h.target_velocity.allFinite());
+    CHECK(h.target_velocity.norm() <= 0.1 + 0.2 * std::abs(turned.rotation) * std::sqrt(1.25) + 1e-12);
     if (g.target_velocity.norm() > 0.0) {  // stopped (blocked), the heading turns unseen
       const double a = std::atan2(g.target_velocity.y(), g.target_velocity.x());
       CHECK(std::abs(a - heading) <= 20.0 * kPi / 180.0 * 0.01 * (k - seen) + 1e-12);
