@@ -3,9 +3,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <fstream>
-#include <sstream>
-
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/model/scenario_writer.h"
 #include "sandbox/model/yaml_comments.h"
@@ -15,12 +12,7 @@ using namespace carry::sandbox;
 using Catch::Matchers::Contains;
 
 namespace {
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using carry::test::read_text;
 // The position of `needle` in `text`, which must hold it.
 std::size_t at(const std::string& text, const std::string& needle) {
   const auto p = text.find(needle);
@@ -74,7 +66,7 @@ TEST_CASE("sandbox: a shipped scenario saved again keeps its comments and its va
   const Scenario a = load_scenario(source);
   const std::string path = carry::test::temp_dir("comments") + "/saved.yaml";
   save_scenario(a, path);
-  const std::string saved = read(path), original = read(source);
+  const std::string saved = read_text(path), original = read_text(source);
   // Every comment line of the original above a key outside a sequence is in the saved file.
   const YamlComments c = read_yaml_comments(original);
   REQUIRE(!c.header.empty());
@@ -89,7 +81,7 @@ TEST_CASE("sandbox: fig9's comment on the attachments stays above robots.attach"
   const Scenario a = load_scenario(carry::test::source_path("assets/courses/fig9.yaml"));
   const std::string path = carry::test::temp_dir("comments") + "/fig9.yaml";
   save_scenario(a, path);
-  const std::string saved = read(path);
+  const std::string saved = read_text(path);
   const std::size_t comment = at(saved, "  # Four at the corners");
   CHECK(at(saved, "robots:") < comment);
   CHECK(saved.compare(saved.find('\n', comment) + 1, 9, "  attach:") == 0);
