@@ -142,7 +142,7 @@ AvoidanceCommand GapLaw::act(const AvoidanceInput& in) {
     }
     // Blocked on the side chosen while the other is open: go round the other way. Robots
     // that see the same points switch alike; one that does not follows the team's motion.
-    if (gains_.heading_hold > 0.0 && !open[side_ > 0 ? 1 : 0] && open[side_ > 0 ? 0 : 1]) side_ = -side_;
+    if (hold && !open[side_ > 0 ? 1 : 0] && open[side_ > 0 ? 0 : 1]) side_ = -side_;
     const int k = side_ > 0 ? 1 : 0;
     if (open[k]) {
       want = nearest[k];
