@@ -141,9 +141,13 @@ TEST_CASE("video: the payload's colour is where the camera puts the payload", "[
 TEST_CASE("video: a run stopped by a signal halfway leaves a playable MP4 and a complete CSV", "[video][signal]") {
   const int sig = GENERATE(SIGINT, SIGTERM);
   const std::string dir = temp_dir("signal_" + std::to_string(sig));
-  // 300 s at 2 simulated seconds per video second: 4500 frames, far more than the 3 s allow.
+  // 30000 s at 100 simulated seconds per video second: 9000 frames. No build simulates
+  // 30000 s in the 3 s before the signal (the fastest about 3000), so the signal falls
+  // while simulating; with 300 s the sanitizer build once finished the run just as it
+  // came and wrote every frame.
   const int pid = carry::test::spawn_carry({"run", source_path("assets/scenarios/paper_n6.yaml"), "--out", dir,
-                                            "--video", dir + "/run.mp4", "--size", "640x360", "--speed", "2"},
+                                            "--set", "simulation.duration=30000", "--video", dir + "/run.mp4",
+                                            "--size", "640x360", "--speed", "100"},
                                            dir + "/log.txt");
   REQUIRE(pid > 0);
   std::this_thread::sleep_for(std::chrono::seconds(3));
@@ -157,7 +161,7 @@ TEST_CASE("video: a run stopped by a signal halfway leaves a playable MP4 and a 
   // How many frames depends on where the signal falls (simulating or drawing) and on the
   // build's speed (the sanitizer build is several times slower): some, not all.
   CHECK(frames >= 1);
-  CHECK(frames < 4500);
+  CHECK(frames < 9000);
   CHECK(probe(dir + "/run.mp4", "codec_name") == "h264");
 
   std::ifstream csv(dir + "/telemetry.csv");
