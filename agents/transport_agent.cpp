@@ -1,5 +1,7 @@
 #include "agents/transport_agent.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -167,10 +169,8 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
       in.has_rotation = true;
       // The payload centre's offset from the goal line, the same for every robot of the
       // team whatever it turned: own odometry less the turn of own grasp arm.
-      const double c = std::cos(in.rotation), s = std::sin(in.rotation);
       const Eigen::Vector2d arm = grasp_.known ? grasp_.offset : Eigen::Vector2d::Zero();
-      const Eigen::Vector2d turned(c * arm.x() - s * arm.y(), s * arm.x() + c * arm.y());
-      in.line_offset = line_offset(odometry_ - (turned - arm));
+      in.line_offset = line_offset(odometry_ - (Eigen::Rotation2Dd(in.rotation) * arm - arm));
     }
     in.grasp = &grasp_;
     cmd = avoidance_->act(in);
