@@ -1,7 +1,14 @@
-# Sourced by the Xvfb tests: a work folder, a private X server on a free display, and
-# cleanup of both (and of a carry view in $view_pid) on exit. Defines fail().
+# Sourced by the Xvfb tests: a work folder, a private X server, and cleanup of both
+# (and of a carry view in $view_pid) on exit. Defines fail().
+#
+# The server picks its own free display (-displayfd) and writes the number only once it
+# listens. Picking a number here and probing it is racy: two tests beside each other
+# under ctest -j2 could choose the same number, the second Xvfb exits with "Server is
+# already active", the second test's probe succeeds on the first test's server, and
+# when the first test ends and stops its server the second fails with "Can't open
+# display" (issue 22; reproduced by starting two servers on one number). -noreset keeps
+# the server from resetting whenever its last client disconnects.
 work=$(mktemp -d)
-display=":$((90 + RANDOM % 400))"
 cleanup() {
   [ -n "${view_pid:-}" ] && kill "$view_pid" 2>/dev/null || true
   [ -n "${xvfb_pid:-}" ] && kill "$xvfb_pid" 2>/dev/null || true
@@ -10,14 +17,9 @@ cleanup() {
 trap cleanup EXIT
 fail() { echo "FAIL: $*"; [ -f "$work/view.log" ] && tail -5 "$work/view.log"; exit 1; }
 
-# A free display: try a few numbers, in case one is taken.
-for attempt in 1 2 3 4 5; do
-  Xvfb "$display" -screen 0 1700x1000x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
-  xvfb_pid=$!
-  export DISPLAY=$display
-  for _ in $(seq 50); do xdotool getmouselocation >/dev/null 2>&1 && break; sleep 0.1; done
-  xdotool getmouselocation >/dev/null 2>&1 && break
-  kill "$xvfb_pid" 2>/dev/null || true
-  display=":$((90 + RANDOM % 400))"
-done
-xdotool getmouselocation >/dev/null 2>&1 || fail "Xvfb did not start: $(tail -2 "$work/xvfb.log")"
+Xvfb -displayfd 3 -screen 0 1700x1000x24 -nolisten tcp -noreset 3>"$work/display" >"$work/xvfb.log" 2>&1 &
+xvfb_pid=$!
+for _ in $(seq 100); do grep -q '^[0-9][0-9]*$' "$work/display" 2>/dev/null && break; sleep 0.1; done
+grep -q '^[0-9][0-9]*$' "$work/display" || fail "Xvfb did not start: $(tail -2 "$work/xvfb.log")"
+export DISPLAY=":$(cat "$work/display")"
+xdotool getmouselocation >/dev/null 2>&1 || fail "Xvfb on $DISPLAY does not answer: $(tail -2 "$work/xvfb.log")"
