@@ -71,12 +71,13 @@ add_library(carry_experiments
   experiments/aggregate.cpp
   experiments/slurm.cpp
   experiments/sweep.cpp
+  experiments/sweep_folder.cpp
   experiments/sweep_runner.cpp
 )
 add_library(carry::experiments ALIAS carry_experiments)
 target_link_libraries(carry_experiments PUBLIC carry::run PRIVATE carry::video yaml-cpp)
 carry_library(carry_experiments experiments HEADERS
-  experiments/aggregate.h experiments/slurm.h experiments/sweep.h experiments/sweep_runner.h)
+  experiments/aggregate.h experiments/slurm.h experiments/sweep.h experiments/sweep_folder.h experiments/sweep_runner.h)
 
 add_library(carry_app
   app/commands.cpp

@@ -2,7 +2,8 @@ find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
 # One test executable per library, each linking what it tests. Random order, and
-# a test that asserts nothing fails.
+# a test that asserts nothing fails. (No ';' in a test's name: ctest splits it there,
+# and Catch2 2.13 takes one --warn only, so NoTests cannot guard it.)
 function(carry_tests name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(carry_tests_${name} ${ARG_SOURCES})
@@ -52,7 +53,8 @@ carry_tests(sandbox LIBRARIES carry::sandbox carry_test_support SOURCES
   sandbox/test_yaml_comments.cpp)
 
 carry_tests(experiments LIBRARIES carry::experiments carry_test_support SOURCES
-  experiments/test_sweep.cpp)
+  experiments/test_sweep.cpp
+  experiments/test_sweep_folder.cpp)
 
 carry_tests(video LIBRARIES carry::video carry::run carry_test_support SOURCES
   video/test_camera_plot.cpp

@@ -114,6 +114,8 @@ int main(int argc, char** argv) {
   sweep->add_option("--shard", sweep_args.shard, "Run only part I of N of the points, e.g. 2/8 (Slurm arrays, GNU parallel)");
   sweep->add_flag("--emit-slurm", sweep_args.emit_slurm,
                   "Write --out/sweep.sbatch, an sbatch array script (one shard per task; its time limit from one timed run)");
+  sweep->add_flag("--force", sweep_args.force,
+                  "Replace another sweep held in --out (its run folders, tables and plots are removed first)");
   sweep->add_option("--tasks", sweep_args.tasks, "Array tasks for --emit-slurm (default: one per 10 runs)")
       ->check(CLI::PositiveNumber);
   sweep->add_option("--aggregate", sweep_args.aggregate_dir,

@@ -6,11 +6,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "sandbox/app/output_folder.h"
 #include "sandbox/experiments/aggregate.h"
 #include "sandbox/experiments/slurm.h"
+#include "sandbox/experiments/sweep_folder.h"
 #include "sandbox/experiments/sweep_runner.h"
 #include "sandbox/model/atomic_file.h"
 #include "sandbox/model/engine_limits.h"
@@ -80,11 +82,33 @@ int plan_command(const CommandArgs& c, StopFlag& stop) {
   return 0;
 }
 
+namespace {
+
+// "11 of 24 runs missing (DIR/missing.csv): interrupted 2; not started 4, 6, 8, ..."
+void say_missing(const AggregateReport& g, bool shard) {
+  if (g.missing.empty()) return;
+  std::map<std::string, std::vector<int>> by_state;
+  for (const auto& m : g.missing) by_state[m.state].push_back(m.id);
+  std::cerr << g.missing.size() << " of " << g.points << " runs missing (" << g.missing_path << "):";
+  const char* sep = " ";
+  for (const auto& [state, ids] : by_state) {
+    std::cerr << sep << state;
+    for (std::size_t i = 0; i < ids.size() && i < 8; ++i) std::cerr << (i ? ", " : " ") << ids[i];
+    if (ids.size() > 8) std::cerr << ", ... (" << ids.size() << ")";
+    sep = "; ";
+  }
+  std::cerr << "\n";
+  if (shard) std::cerr << "(other shards' runs included: merge with --aggregate once every shard has ended)\n";
+}
+
+}  // namespace
+
 int sweep_command(const SweepArgs& a, StopFlag& stop) {
   if (!a.aggregate_dir.empty()) {
     const AggregateReport g = aggregate_sweep(a.aggregate_dir);
     std::cerr << g.complete << " of " << g.points << " runs complete; wrote " << g.results_path << " and "
               << g.aggregate_path << "\n";
+    say_missing(g, false);
     return 0;
   }
   if (a.sweep_path.empty()) throw InputError("carry sweep: give a sweep file, or --aggregate DIR");
@@ -97,6 +121,7 @@ int sweep_command(const SweepArgs& a, StopFlag& stop) {
   o.jobs = a.jobs;
   o.stop = &stop.stop;
   o.command_line = a.command_line;
+  o.force = a.force;
   if (!a.shard.empty()) {
     char slash = 0, extra = 0;
     if (std::sscanf(a.shard.c_str(), "%d%c%d%c", &o.shard, &slash, &o.shards, &extra) != 3 || slash != '/' ||
@@ -104,6 +129,8 @@ int sweep_command(const SweepArgs& a, StopFlag& stop) {
       throw InputError("--shard " + a.shard + ": expected I/N with 1 <= I <= N, e.g. 2/8");
   }
   if (a.emit_slurm) {
+    const auto lock = lock_sweep_folder(out, 1, 1, true, a.command_line);
+    claim_sweep_folder(out, sweep, a.force, a.command_line);
     SlurmJob job;
     job.tasks = a.tasks > 0 ? a.tasks : std::max(1, static_cast<int>((sweep.points.size() + 9) / 10));
     job.sweep_path = std::filesystem::absolute(a.sweep_path).string();
@@ -124,6 +151,7 @@ int sweep_command(const SweepArgs& a, StopFlag& stop) {
     return 0;
   }
   const SweepReport r = run_sweep(sweep, o);
+  if (!r.taken_over.empty()) std::cerr << "note: took over a stale lock (" << r.taken_over << ")\n";
   std::cerr << sweep.points.size() << " points";
   if (o.shards > 1) std::cerr << ", shard " << o.shard << "/" << o.shards << " has " << r.selected;
   std::cerr << ": " << r.ran << " ran, " << r.skipped << " complete already, " << r.failed << " failed\n";
@@ -132,6 +160,7 @@ int sweep_command(const SweepArgs& a, StopFlag& stop) {
             << " runs complete)";
   if (!g.plots.empty()) std::cerr << " and " << g.plots.size() << " plots in " << out << "/plots";
   std::cerr << "\n";
+  say_missing(g, o.shards > 1);
   if (r.interrupted) {
     std::cerr << "interrupted: the completed runs are kept; run the same command again to resume\n";
     return 128 + static_cast<int>(stop.signal);

@@ -44,6 +44,7 @@ struct SweepArgs {
   std::string sweep_path, out_dir, shard, aggregate_dir, command_line;
   int jobs = 0;            ///< 0: every core
   bool emit_slurm = false;
+  bool force = false;      ///< replace another sweep's folder
   int tasks = 0;           ///< array tasks for --emit-slurm; 0: one per 10 runs
 };
 

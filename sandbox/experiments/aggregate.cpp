@@ -142,11 +142,22 @@ AggregateReport aggregate_sweep(const std::string& dir) {
   };
   std::vector<Row> rows;
   AggregateReport report;
+  std::ostringstream missing;  // missing.csv: the points without a complete run, and why
+  missing << "run,folder,state";
+  for (const auto& a : axes) missing << "," << csv(a);
+  missing << "\n";
   for (const auto& p : sweep.at("points")) {
     ++report.points;
     const int id = p.at("id").get<int>();
     const std::string rdir = run_dir(dir, id);
-    if (!run_complete(rdir, p.at("hash").get<std::string>())) continue;
+    const std::string state = run_state(rdir, p.at("hash").get<std::string>());
+    if (state != "complete") {
+      report.missing.push_back({id, state});
+      missing << id << "," << csv(fs::relative(rdir, dir).string()) << "," << state;
+      for (const auto& a : axes) missing << "," << csv(p.at("values").value(a, ""));
+      missing << "\n";
+      continue;
+    }
     std::ifstream s(fs::path(rdir) / "summary.json");
     Row r;
     r.id = id;
@@ -182,6 +193,11 @@ AggregateReport aggregate_sweep(const std::string& dir) {
   }
   report.results_path = (fs::path(dir) / "results.csv").string();
   write_file_atomically(report.results_path, out.str());
+  report.missing_path = (fs::path(dir) / "missing.csv").string();
+  if (report.missing.empty())
+    fs::remove(report.missing_path);
+  else
+    write_file_atomically(report.missing_path, missing.str());
 
   // Cells: the axis values but the seed's, in order of first appearance.
   std::vector<std::size_t> cell_axes;

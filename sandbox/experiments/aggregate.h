@@ -6,6 +6,8 @@
 //   aggregate.csv  per cell of the axes (every axis but the seed) and metric: count, mean,
 //                  standard deviation, median, min, max, a 95 % interval of the mean
 //                  (Student's t), and the cell's success rate with its Wilson interval
+//   missing.csv    only while some point has no complete run: run, folder, state (why:
+//                  not started, unfinished, interrupted, ...) and its axis values
 //
 // Values are written as summary.json has them, so the files are byte-identical
 // whichever way the runs were made.
@@ -15,9 +17,15 @@
 
 namespace carry::sandbox {
 
+struct MissingRun {
+  int id = 0;
+  std::string state;  ///< as run_state() says it
+};
+
 struct AggregateReport {
   int points = 0, complete = 0;
-  std::string results_path, aggregate_path;
+  std::vector<MissingRun> missing;  ///< the points without a complete run, in point order
+  std::string results_path, aggregate_path, missing_path;
   std::vector<std::string> plots;  ///< PNG and SVG files under DIR/plots
 };
 

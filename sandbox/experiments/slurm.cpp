@@ -21,6 +21,8 @@ std::string slurm_script(const Sweep& sweep, const SlurmJob& job) {
     << " array tasks, about " << job.seconds_per_run << " s each (measured).\n"
     << "# Submit with: sbatch " << job.out_dir << "/sweep.sbatch\n"
     << "# Then merge: " << job.carry_path << " sweep --aggregate " << job.out_dir << "\n"
+    << "# Rerun task I alone (a cancelled or failed task; its complete runs are kept): sbatch --array=I "
+    << job.out_dir << "/sweep.sbatch\n"
     << "#SBATCH --job-name=carry-sweep\n"
     << "#SBATCH --array=1-" << job.tasks << "\n"
     << "#SBATCH --ntasks=1\n"
@@ -29,7 +31,7 @@ std::string slurm_script(const Sweep& sweep, const SlurmJob& job) {
     << "#SBATCH --output=" << job.out_dir << "/slurm/task_%a.txt\n"
     << "set -euo pipefail\n"
     << "'" << job.carry_path << "' sweep '" << sweep.def.file << "' --out '" << job.out_dir
-    << "' -j 1 --shard \"${SLURM_ARRAY_TASK_ID}/${SLURM_ARRAY_TASK_COUNT}\"\n";
+    << "' -j 1 --shard \"${SLURM_ARRAY_TASK_ID}/" << job.tasks << "\"\n";
   return s.str();
 }
 

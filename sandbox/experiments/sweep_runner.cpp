@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "sandbox/experiments/sweep_folder.h"
 #include "sandbox/model/atomic_file.h"
 #include "sandbox/model/version.h"
 #include "sandbox/recording/summary_json.h"
@@ -21,36 +22,6 @@ namespace carry::sandbox {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Json sweep_manifest(const Sweep& sweep, const std::string& command_line) {
-  Json j;
-  j["program"] = "carry";
-  j["version"] = kVersion;
-  j["command_line"] = command_line;
-  j["sweep_file"] = sweep.def.file;
-  j["sweep_text"] = read_file(sweep.def.file);
-  j["base"] = sweep.def.base;
-  j["axes"] = sweep.def.axes;
-  j["metrics"] = sweep.def.metrics;
-  Json success = Json::array();
-  for (const auto& c : sweep.def.success) success.push_back({{"field", c.field}, {"op", c.op}, {"value", c.value}});
-  j["success"] = success;
-  Json points = Json::array();
-  for (const auto& p : sweep.points) {
-    Json values = Json::object();
-    for (const auto& [k, v] : p.values) values[k] = v;
-    points.push_back({{"id", p.id}, {"hash", p.hash}, {"values", values}});
-  }
-  j["points"] = points;
-  return j;
-}
 
 // In the child: one point, start to end. Returns the process's exit code.
 int run_point(const Sweep& sweep, const SweepPoint& p, const std::string& dir, const SweepOptions& o) {
@@ -105,21 +76,29 @@ std::string run_dir(const std::string& out_dir, int id) {
   return (fs::path(out_dir) / "runs" / name).string();
 }
 
-bool run_complete(const std::string& dir, const std::string& hash) {
+std::string run_state(const std::string& dir, const std::string& hash) {
+  if (!fs::exists(fs::path(dir) / "manifest.json")) return "not started";
   try {
-    const auto m = Json::parse(read_file((fs::path(dir) / "manifest.json").string()));
-    if (m.value("hash", "") != hash) return false;
-    const auto s = Json::parse(read_file((fs::path(dir) / "summary.json").string()));
-    return s.value("interrupted", true) == false;
+    const auto m = Json::parse(read_whole_file((fs::path(dir) / "manifest.json").string()));
+    if (m.value("hash", "") != hash) return "another scenario";
   } catch (const std::exception&) {
-    return false;  // missing or half-written: not complete
+    return "unreadable manifest";
+  }
+  try {
+    const auto s = Json::parse(read_whole_file((fs::path(dir) / "summary.json").string()));
+    return s.value("interrupted", true) ? "interrupted" : "complete";
+  } catch (const std::exception&) {
+    return "unfinished";  // missing or half-written: the worker stopped, or is still running
   }
 }
 
+bool run_complete(const std::string& dir, const std::string& hash) { return run_state(dir, hash) == "complete"; }
+
 SweepReport run_sweep(const Sweep& sweep, const SweepOptions& o) {
-  fs::create_directories(fs::path(o.out_dir) / "runs");
-  write_file_atomically((fs::path(o.out_dir) / "sweep.json").string(), sweep_manifest(sweep, o.command_line).dump(2) + "\n");
   SweepReport report;
+  const auto lock = lock_sweep_folder(o.out_dir, o.shard, o.shards, o.force, o.command_line);
+  report.taken_over = lock->taken_over();
+  claim_sweep_folder(o.out_dir, sweep, o.force, o.command_line);
   std::vector<const SweepPoint*> todo;
   for (const auto& p : sweep.points) {
     if (p.id % o.shards != o.shard - 1) continue;

@@ -5,6 +5,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -23,6 +25,13 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   if (written && closed) err = errno;
   std::remove(tmp.c_str());  // nothing half-written left behind
   throw std::runtime_error(path + ": cannot write: " + std::strerror(err));
+}
+
+std::string read_whole_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace carry::sandbox

@@ -2,7 +2,10 @@
 # A real single-node Slurm on localhost: munged, slurmctld and slurmd started here
 # from a slurm.conf in a temporary folder, and stopped at the end. carry emits the
 # sbatch array script of a small sweep in two tasks; Slurm runs them; carry merges
-# the shards; results.csv must equal that of a local run.
+# the shards; results.csv must equal that of a local run. Then, on a longer sweep:
+# one task cancelled halfway (scancel) and the script resubmitted; one task whose
+# worker is killed with SIGKILL, its missing runs listed, and that task rerun alone;
+# each time the merged tables equal the local run's byte for byte.
 #   slurm_sweep.sh CARRY SOURCE_DIR
 set -euo pipefail
 carry=$1 src=$2
@@ -62,6 +65,7 @@ ReturnToService=2
 JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
 MpiDefault=none
+KillWait=5
 NodeName=$host CPUs=$cpus RealMemory=$mem State=UNKNOWN
 PartitionName=carry Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
@@ -83,16 +87,91 @@ sweep="$src/tests/data/sweeps/small.yaml"
 "$carry" sweep "$sweep" --out "$work/cluster" --emit-slurm --tasks 2
 grep -q -- "--array=1-2" "$work/cluster/sweep.sbatch"
 mkdir -p "$work/cluster/slurm"
+wait_job() {
+  for _ in $(seq 1200); do
+    [ -z "$(squeue -h -j "$1" 2> /dev/null)" ] && return 0
+    sleep 0.25
+  done
+  echo "job $1 did not finish"; squeue; exit 1
+}
 job=$(sbatch --parsable "$work/cluster/sweep.sbatch")
 echo "submitted job $job"
-for _ in $(seq 600); do
-  [ -z "$(squeue -h -j "$job" 2> /dev/null)" ] && break
-  sleep 0.5
-done
-if [ -n "$(squeue -h -j "$job")" ]; then echo "job $job did not finish"; squeue; exit 1; fi
+wait_job "$job"
 cat "$work/cluster/slurm/"task_*.txt
 "$carry" sweep --aggregate "$work/cluster"
 "$carry" sweep "$sweep" --out "$work/local" -j 2
 cmp "$work/cluster/results.csv" "$work/local/results.csv"
 cmp "$work/cluster/aggregate.csv" "$work/local/aggregate.csv"
 echo "the Slurm array's results equal the local run's"
+
+# The longer sweep, locally for reference.
+long="$src/tests/data/sweeps/slurm_long.yaml"
+"$carry" sweep "$long" --out "$work/long_local" -j 2 2> /dev/null
+
+# The parent carry of array task 1 (the shard's oldest process; its workers are forks).
+task1_parent() {
+  local p=""
+  for _ in $(seq 400); do
+    p=$(pgrep -o -f -- "--out $1 -j 1 --shard 1/2" || true)
+    [ -n "$p" ] && { echo "$p"; return 0; }
+    sleep 0.05
+  done
+  echo "array task 1 never started" >&2; exit 1
+}
+wait_file() { for _ in $(seq 1200); do [ -e "$1" ] && return 0; sleep 0.05; done; echo "no $1" >&2; exit 1; }
+
+# 1. Task 1 cancelled once its first run is complete. Stopped first (SIGSTOP), it starts
+#    no more runs before the cancel lands, however fast the machine; scancel continues it
+#    and sends SIGTERM, which it takes as an interrupt.
+c="$work/cancelled"
+"$carry" sweep "$long" --out "$c" --emit-slurm --tasks 2 2> /dev/null
+job=$(sbatch --parsable "$c/sweep.sbatch")
+parent=$(task1_parent "$c")
+wait_file "$c/runs/00000/summary.json"
+kill -STOP "$parent"
+scancel "${job}_1"
+wait_job "$job"
+"$carry" sweep --aggregate "$c" 2> "$work/agg1.txt"
+cat "$work/agg1.txt"
+grep -q "runs missing ($c/missing.csv)" "$work/agg1.txt" || { echo "the cancelled task left no runs missing"; exit 1; }
+if cmp -s "$c/results.csv" "$work/long_local/results.csv"; then echo "cancelled, yet complete"; exit 1; fi
+# Resubmitted as it is: task 2 finds its runs complete, task 1 does the rest.
+job=$(sbatch --parsable "$c/sweep.sbatch")
+wait_job "$job"
+"$carry" sweep --aggregate "$c"
+[ ! -e "$c/missing.csv" ] || { echo "runs still missing after the resubmission"; cat "$c/missing.csv"; exit 1; }
+cmp "$c/results.csv" "$work/long_local/results.csv"
+cmp "$c/aggregate.csv" "$work/long_local/aggregate.csv"
+echo "cancelled and resubmitted: the results equal the local run's"
+
+# 2. A worker of task 1 killed with SIGKILL mid-run: the task fails, the tables say which
+#    run is missing, and task 1 rerun alone fills it.
+k="$work/killed"
+"$carry" sweep "$long" --out "$k" --emit-slurm --tasks 2 2> /dev/null
+job=$(sbatch --parsable "$k/sweep.sbatch")
+parent=$(task1_parent "$k")
+wait_file "$k/runs/00000/summary.json"
+victim=""
+for _ in $(seq 200); do
+  kill -STOP "$parent"
+  victim=$(pgrep -P "$parent" || true)
+  [ -n "$victim" ] && break
+  kill -CONT "$parent"; sleep 0.02
+done
+[ -n "$victim" ] || { echo "never found a worker of task 1"; exit 1; }
+kill -KILL "$victim"
+kill -CONT "$parent"
+wait_job "$job"
+"$carry" sweep --aggregate "$k" 2> "$work/agg2.txt"
+cat "$work/agg2.txt"
+grep -q "of 24 runs missing" "$work/agg2.txt" || { echo "no missing run reported"; exit 1; }
+grep -q ",unfinished," "$k/missing.csv" || { echo "missing.csv does not name the killed run"; cat "$k/missing.csv"; exit 1; }
+grep -q ", 1 failed" "$k/slurm/task_1.txt" || { echo "task 1 did not report the failed run"; cat "$k/slurm/task_1.txt"; exit 1; }
+job=$(sbatch --parsable --array=1 "$k/sweep.sbatch")
+wait_job "$job"
+grep -q "shard 1/2 has 12: 1 ran" "$k/slurm/task_1.txt" || { echo "the rerun did more or less than the missing run"; cat "$k/slurm/task_1.txt"; exit 1; }
+"$carry" sweep --aggregate "$k"
+[ ! -e "$k/missing.csv" ] || { echo "runs still missing after the rerun"; exit 1; }
+cmp "$k/results.csv" "$work/long_local/results.csv"
+cmp "$k/aggregate.csv" "$work/long_local/aggregate.csv"
+echo "a killed worker's run listed as missing and filled by rerunning its task: the results equal the local run's"
