@@ -6,10 +6,12 @@
 #include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/run/step_loop.h"
@@ -103,6 +105,24 @@ int spawn_carry(const std::vector<std::string>& args, const std::string& log) {
   if (posix_spawn(&pid, CARRY_EXE, &fa, nullptr, argv.data(), environ) != 0) pid = -1;
   posix_spawn_file_actions_destroy(&fa);
   return pid;
+}
+
+bool wait_until(const std::function<bool()>& holds, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    if (holds()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return holds();
+}
+
+bool catches_signal(int pid, int sig) {
+  // SigCgt in /proc/PID/status: the mask of the signals it has handlers for, in hex.
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (sig - 1)) & 1u;
+  return false;
 }
 
 Exec wait_carry(int pid) {

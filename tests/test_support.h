@@ -25,6 +25,12 @@ Exec run_carry(const std::string& args);
 
 /// Starts the carry executable in the background (stdout and stderr to `log`); returns its pid.
 int spawn_carry(const std::vector<std::string>& args, const std::string& log);
+/// Polls `holds` every 20 ms until it is true or `seconds` have passed; returns whether it holds.
+/// Tests wait for a state this way, never for a fixed time (a loaded machine is slower).
+bool wait_until(const std::function<bool()>& holds, double seconds = 60);
+/// Whether process pid has a handler installed for signal sig (/proc/PID/status), so
+/// that a test's signal reaches the handler rather than killing a process still starting.
+bool catches_signal(int pid, int sig);
 /// Waits for pid; returns its Exec (exit code or signal; output left in the log file).
 Exec wait_carry(int pid);
 /// Runs a shell command and returns its output (stdout and stderr).

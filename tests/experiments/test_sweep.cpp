@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
-#include <thread>
 
 #include "sandbox/experiments/aggregate.h"
 #include "sandbox/experiments/sweep.h"
@@ -80,9 +79,7 @@ TEST_CASE("experiments: a signal keeps the completed runs, and the sweep resumes
                       << "grid: {controller.k: [0.15, 0.2, 0.25, 0.3]}\nseeds: 10\n";
   const int pid = carry::test::spawn_carry({"sweep", file, "--out", dir, "-j", "2"}, dir + "_log.txt");
   // Signalled once the first run is complete (a sleep would race a slow build).
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!std::filesystem::exists(dir + "/runs/00000/summary.json") && std::chrono::steady_clock::now() < give_up)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  REQUIRE(carry::test::wait_until([&] { return std::filesystem::exists(dir + "/runs/00000/summary.json"); }));
   kill(pid, SIGINT);
   const auto e = carry::test::wait_carry(pid);
   INFO(read_text(dir + "_log.txt"));

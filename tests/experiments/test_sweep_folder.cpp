@@ -5,12 +5,9 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
-#include <functional>
-#include <thread>
 
 #include "test_support.h"
 
@@ -29,16 +26,6 @@ std::size_t run_folders(const std::string& dir) {
   std::size_t n = 0;
   for ([[maybe_unused]] const auto& f : std::filesystem::directory_iterator(dir + "/runs")) ++n;
   return n;
-}
-
-// Polls a condition of the file system (no sleep-and-hope): true once it holds.
-bool eventually(const std::function<bool()>& holds, double seconds = 60) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < end) {
-    if (holds()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return holds();
 }
 
 // A sweep of `points` runs of paper_n3, `duration` simulated seconds each.
@@ -101,7 +88,7 @@ TEST_CASE("experiments: a second process on a running sweep's folder exits 2 nam
   REQUIRE(first > 0);
   const std::string holder = "pid " + std::to_string(first) + " on ";
   // The lock is taken (its record written) before any run starts.
-  REQUIRE(eventually([&] { return read_text(dir + "/sweep.lock").rfind(holder, 0) == 0; }));
+  REQUIRE(carry::test::wait_until([&] { return read_text(dir + "/sweep.lock").rfind(holder, 0) == 0; }));
 
   const auto second = run_carry("sweep " + q(file) + " --out " + q(dir) + " -j 1");
   INFO(second.output);
@@ -118,7 +105,7 @@ TEST_CASE("experiments: a second process on a running sweep's folder exits 2 nam
   kill(first, SIGKILL);
   CHECK(carry::test::wait_carry(first).signal == SIGKILL);
   carry::test::Exec third;
-  REQUIRE(eventually([&] {
+  REQUIRE(carry::test::wait_until([&] {
     third = run_carry("sweep " + q(file) + " --out " + q(dir) + " -j 2");
     if (third.exit_code == 2) CHECK(third.output.find("its worker processes are still running") != std::string::npos);
     return third.exit_code != 2;
@@ -138,7 +125,7 @@ TEST_CASE("experiments: shards of one sweep run side by side, the same shard twi
   const std::string file = sweep_file(files, "long.yaml", 20, 100);
   const int one = carry::test::spawn_carry({"sweep", file, "--out", dir, "-j", "1", "--shard", "1/2"}, files + "/1.txt");
   // Point 0 is shard 1's: its manifest is written after the folder was claimed.
-  REQUIRE(eventually([&] { return std::filesystem::exists(dir + "/runs/00000/manifest.json"); }));
+  REQUIRE(carry::test::wait_until([&] { return std::filesystem::exists(dir + "/runs/00000/manifest.json"); }));
   // Stopped, it holds its locks and starts no more runs, however fast the other shard is.
   kill(one, SIGSTOP);
   const auto twice = run_carry("sweep " + q(file) + " --out " + q(dir) + " -j 1 --shard 1/2");

@@ -5,8 +5,8 @@
 #include <catch2/catch.hpp>
 #include <csignal>
 #include <filesystem>
-#include <thread>
 #include <nlohmann/json.hpp>
+#include <chrono>
 #include <cmath>
 #include <regex>
 
@@ -131,7 +131,8 @@ TEST_CASE("planning: a signal stops the planner at once in carry plan and carry 
                                               "planner.kind=rrtstar", "--set", "planner.time=60", "--out", dir},
                                              dir + "/../" + cmd + "_log.txt");
     REQUIRE(pid > 0);
-    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    // Signalled once its handler is in place (before that a signal kills it outright).
+    REQUIRE(carry::test::wait_until([&] { return carry::test::catches_signal(pid, SIGINT); }));
     const auto t0 = std::chrono::steady_clock::now();
     kill(pid, SIGINT);
     const auto e = carry::test::wait_carry(pid);

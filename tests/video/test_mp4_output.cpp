@@ -10,7 +10,6 @@
 #include <csignal>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
 #include "sandbox/run/run.h"
 #include "sandbox/run/step_loop.h"
@@ -141,16 +140,19 @@ TEST_CASE("video: the payload's colour is where the camera puts the payload", "[
 TEST_CASE("video: a run stopped by a signal halfway leaves a playable MP4 and a complete CSV", "[video][signal]") {
   const int sig = GENERATE(SIGINT, SIGTERM);
   const std::string dir = temp_dir("signal_" + std::to_string(sig));
-  // 30000 s at 100 simulated seconds per video second: 9000 frames. No build simulates
-  // 30000 s in the 3 s before the signal (the fastest about 3000), so the signal falls
-  // while simulating; with 300 s the sanitizer build once finished the run just as it
-  // came and wrote every frame.
+  // 30000 s at 100 simulated seconds per video second: 9000 frames. The signal comes once
+  // the telemetry holds a dozen rows on disk (so the run is simulating and its handler is
+  // in place; a fixed 3 s sleep once came before a loaded machine had even started it), and
+  // no build simulates 30000 s in the time that takes (the fastest about 3000 s a second).
   const int pid = carry::test::spawn_carry({"run", source_path("assets/scenarios/paper_n6.yaml"), "--out", dir,
                                             "--set", "simulation.duration=30000", "--video", dir + "/run.mp4",
                                             "--size", "640x360", "--speed", "100"},
                                            dir + "/log.txt");
   REQUIRE(pid > 0);
-  std::this_thread::sleep_for(std::chrono::seconds(3));
+  REQUIRE(carry::test::wait_until([&] {
+    const std::string csv = carry::test::read_text(dir + "/telemetry.csv");
+    return std::count(csv.begin(), csv.end(), '\n') > 12;
+  }));
   kill(pid, sig);
   const auto e = carry::test::wait_carry(pid);
   INFO(carry::test::read_text(dir + "/log.txt"));
