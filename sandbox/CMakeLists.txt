@@ -11,6 +11,7 @@ add_library(carry_model
   model/perimeter.cpp
   model/polyline.cpp
   model/robot_hardware.cpp
+  model/rotation_prediction.cpp
   model/scenario.cpp
   model/scenario_loader.cpp
   model/scenario_writer.cpp
@@ -22,8 +23,8 @@ target_include_directories(carry_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
 target_link_libraries(carry_model PUBLIC carry::agents carry::obstacles carry::planning Eigen3::Eigen
                                   PRIVATE yaml-cpp)
 carry_library(carry_model model HEADERS
-  model/atomic_file.h model/bodies.h model/input_error.h model/polyline.h model/robot_hardware.h model/scenario.h model/scenario_loader.h
-  model/scenario_writer.h ${CMAKE_CURRENT_BINARY_DIR}/generated/sandbox/model/version.h)
+  model/atomic_file.h model/bodies.h model/input_error.h model/polyline.h model/robot_hardware.h model/rotation_prediction.h model/scenario.h
+  model/scenario_loader.h model/scenario_writer.h ${CMAKE_CURRENT_BINARY_DIR}/generated/sandbox/model/version.h)
 
 add_library(carry_simulation
   simulation/breakdown.cpp

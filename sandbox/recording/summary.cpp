@@ -5,6 +5,7 @@
 
 #include "sandbox/model/names.h"
 #include "sandbox/model/polyline.h"
+#include "sandbox/model/rotation_prediction.h"
 #include "sandbox/model/version.h"
 
 namespace carry::sandbox {
@@ -128,6 +129,8 @@ Summary SummaryRecorder::summary(const Simulation& sim, const RunInfo& info) con
     s.goal = g;
   }
   s.max_attachment_error = max_attachment_error_;
+  const RotationPrediction p = predict_rotation(sc);
+  s.prediction = {p.theta_ss, p.error_norm, e.sigma.norm(), p.rho, p.b, p.beta, p.D, p.arm_sum};
   s.wall_seconds = info.wall_seconds;
   return s;
 }

@@ -66,6 +66,15 @@ struct Summary {
   };
   std::optional<Goal> goal;                          ///< when the task has a goal
   double max_attachment_error = 0.0;                 ///< [m]
+  /// The paper's steady-state prediction from the initial placement (eqs. (29)-(31),
+  /// model/rotation_prediction.h), beside what the run gives.
+  struct Prediction {
+    double theta_ss = 0.0;              ///< eq. (29)'s stable root [rad]; NaN if degenerate
+    double error_norm = 0.0;            ///< eq. (31) [m]
+    double simulated_error_norm = 0.0;  ///< |sigma| at the end of the run [m]
+    double rho = 0.0, b = 0.0, beta = 0.0, D = 0.0, arm_sum = 0.0;
+  };
+  Prediction prediction;
   double wall_seconds = 0.0;
 };
 

@@ -81,6 +81,16 @@ Json to_json(const Summary& s) {
                  {"time", optional(g.time)}};
   }
   j["max_attachment_error"] = s.max_attachment_error;
+  const auto& p = s.prediction;
+  j["prediction"] = {{"theta_ss_deg", p.theta_ss * 180.0 / M_PI},
+                     {"error_norm", p.error_norm},
+                     {"simulated_theta_deg", s.total_rotation * 180.0 / M_PI},
+                     {"simulated_error_norm", p.simulated_error_norm},
+                     {"rho", p.rho},
+                     {"b", p.b},
+                     {"beta_deg", p.beta * 180.0 / M_PI},
+                     {"D", p.D},
+                     {"arm_sum", p.arm_sum}};
   j["wall_seconds"] = s.wall_seconds;
   j["realtime_factor"] = s.wall_seconds > 0 ? s.simulated_time / s.wall_seconds : NAN;
   return j;

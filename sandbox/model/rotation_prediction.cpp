@@ -1,0 +1,65 @@
+#include "sandbox/model/rotation_prediction.h"
+
+#include <cmath>
+#include <limits>
+
+namespace carry::sandbox {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Into (-pi, pi].
+double wrap(double a) {
+  a = std::remainder(a, 2.0 * kPi);
+  return a <= -kPi ? a + 2.0 * kPi : a;
+}
+
+}  // namespace
+
+RotationPrediction predict_rotation(const std::vector<double>& arm, const std::vector<double>& arm_angle, double mu_v,
+                                    double v_des) {
+  RotationPrediction p;
+  p.arm = arm;
+  p.arm_angle = arm_angle;
+  const std::size_t n = arm.size();
+  double rho2 = 0.0, c = 0.0, s = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    rho2 += arm[i] * arm[i];  // eq. (13)
+    c += arm[i] * std::cos(arm_angle[i]);
+    s += arm[i] * std::sin(arm_angle[i]);
+    for (std::size_t j = i + 1; j < n; ++j) p.D += 2.0 * arm[i] * arm[j] * std::cos(arm_angle[i] - arm_angle[j]);  // eq. (30)
+  }
+  p.rho = std::sqrt(rho2);
+  p.arm_sum = std::hypot(c, s);
+  p.b = n ? mu_v * v_des / static_cast<double>(n) * p.arm_sum : 0.0;  // eq. (12) = eq. (14)
+  p.beta = std::atan2(s, c);
+  // Eq. (29): sin(theta) (b cos beta - D) + cos(theta) b sin beta = 0.
+  const double y = p.b * std::sin(p.beta), x = p.D - p.b * std::cos(p.beta);
+  const double scale = p.b + std::abs(p.D) + rho2;
+  if (std::hypot(x, y) <= 1e-14 * scale) {
+    p.theta_ss = std::numeric_limits<double>::quiet_NaN();
+    p.error_norm = p.theta_ss;
+    return p;
+  }
+  const double first = wrap(std::atan2(y, x)), second = wrap(first + kPi);
+  const auto slope = [&](double t) { return p.b * std::cos(t + p.beta) - p.D * std::cos(t); };
+  const bool first_stable = slope(first) > slope(second);
+  p.roots = first_stable ? std::vector<double>{first, second} : std::vector<double>{second, first};
+  p.theta_ss = p.roots.front();
+  p.error_norm = std::sqrt(2.0 * rho2 * (1.0 - std::cos(p.theta_ss)));  // eq. (31)
+  return p;
+}
+
+RotationPrediction predict_rotation(const Scenario& s) {
+  const Eigen::Vector2d com = system_com_local(s);
+  std::vector<double> arm, angle;
+  for (const auto& a : s.robots.attach) {
+    const Eigen::Vector2d r = a - com;  // payload frame; the payload starts at s.payload.angle
+    arm.push_back(r.norm());
+    angle.push_back(wrap(std::atan2(r.y(), r.x()) + s.payload.angle - s.task.heading));
+  }
+  return predict_rotation(arm, angle, s.floor.mu_v, nominal_speed(s));
+}
+
+}  // namespace carry::sandbox
