@@ -362,6 +362,7 @@ class Viewer {
     for (std::size_t i = 0; i < hud.size(); ++i)
       if (i >= reported_hud_.size() || hud[i] != reported_hud_[i]) std::cout << "frame " << frame << " HUD: " << hud[i] << "\n";
     reported_hud_ = hud;
+    std::cout.flush();  // line by line, so that a script can wait for a state
   }
 
   // --- drawing ----------------------------------------------------------------

@@ -51,7 +51,7 @@ done
 # At 60 simulated seconds the HUD's speed error (the text drawn, as --report-state logs
 # it) is carry run's, within 0.1 % of v_des.
 open_view "$src/assets/scenarios/paper_n6.yaml" --speed 50 --pause-at 60 --report-state
-sleep 3
+wait_log 'status: paused at t = 60 s'
 quit_view
 state=$(grep '^t = ' "$work/view.log") || fail "no state reported: $(tail -2 "$work/view.log")"
 printf '%s' "$state" | grep -q '^t = 60 s' || fail "not paused at 60 s: $state"
@@ -85,7 +85,7 @@ shown_at=$(awk -v v="$value" '/ HUD: speed / { s = $0; sub(/.*\(v_des /, "", s);
 
 # k = 1000: the window diverges and says so, as carry run does.
 open_view "$src/assets/scenarios/paper_n6.yaml" --set controller.k=1000 --speed 20 --report-state
-sleep 1.5
+wait_log 'status: diverged at t = '
 quit_view
 grep -q 'status: diverged at t = ' "$work/view.log" || fail "k = 1000 did not say diverged: $(grep '^t = ' "$work/view.log")"
 "$carry" run "$src/assets/scenarios/paper_n6.yaml" --out "$work/k1000" --set controller.k=1000 >/dev/null 2>&1 || true
@@ -104,11 +104,11 @@ grep -qE 'v_des: 0\.123( |$)' "$work/typed.yaml" || fail "the typed v_des is not
 grep -q 'v_des 0.123 m/s' "$work/view.log" || fail "the run does not have the typed v_des: $(grep '^t = ' "$work/view.log")"
 
 # A recording of 10 simulated seconds at speed 10: 1 s of video at 30 fps.
-open_view "$src/assets/scenarios/paper_n6.yaml" --paused --speed 10 --pause-at 10 --record "$work/rec"
+open_view "$src/assets/scenarios/paper_n6.yaml" --paused --speed 10 --pause-at 10 --record "$work/rec" --report-state
 keys m
-sleep 0.3
+wait_log 'status: recording'
 keys space
-sleep 2.5
+wait_log 'status: paused at t = 10 s'
 keys m
 sleep 0.5
 quit_view
@@ -118,9 +118,9 @@ frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream
 
 # r after the end runs again.
 open_view "$src/assets/scenarios/paper_n6.yaml" --set simulation.duration=20 --speed 10 --report-state
-sleep 3.5
+wait_log 'status: run ended at t = '
 keys r
-sleep 0.3
+wait_log 'status: reset'  # logged in the frame that reset and stepped on
 quit_view
 state=$(grep '^t = ' "$work/view.log")
 t=$(printf '%s' "$state" | sed -n 's/^t = \([0-9.e-]*\) s.*/\1/p')

@@ -13,7 +13,7 @@ source "$(dirname "$0")/xvfb_session.sh"
 # Camera: world (10, 0) at the centre of the 819 x 720 world view, 40 px per metre,
 # so pixel (x, y) is world (10 + (x - 409.5) / 40, -(y - 360) / 40).
 "$carry" view "$src/assets/courses/fig9.yaml" --center 10,0 --scale 40 --save "$work/saved.yaml" \
-  --record "$work/rec" >"$work/view.log" 2>&1 &
+  --record "$work/rec" --report-state >"$work/view.log" 2>&1 &
 view_pid=$!
 win=$(timeout 20 xdotool search --sync --name '^carry view$' | head -1) || fail "no window appeared"
 sleep 1.5
@@ -27,25 +27,29 @@ hud() { convert "$work/$1.png" -crop "200x24+$((ox + 8))+$((oy + 8))" "$work/$1_
 # Pause: the clock stands still.
 xdotool mousemove $((ox + 600)) $((oy + 650))
 xdotool key space
-sleep 0.7; shot paused1; sleep 0.7; shot paused2
+wait_log 'status: paused'
+sleep 0.2; shot paused1; sleep 0.7; shot paused2
 hud paused1; hud paused2
 [ "$(compare -metric AE "$work/paused1_hud.png" "$work/paused2_hud.png" null: 2>&1 || true)" = "0" ] || fail "time moved while paused"
 # Single step: it moves by one step.
 xdotool key period
-sleep 0.7; shot stepped; hud stepped
+wait_log 'status: stepped 0.1 s'
+sleep 0.2; shot stepped; hud stepped
 [ "$(compare -metric AE "$work/paused2_hud.png" "$work/stepped_hud.png" null: 2>&1 || true)" != "0" ] || fail "a single step changed nothing"
 
 # Add an obstacle by a click on empty floor at pixel (300, 560): world (7.2625, -5.0).
 [ "$(pixel "$work/stepped.png" 300 560)" != "srgb(120,120,120)" ] || fail "the floor there is not empty"
 xdotool mousemove $((ox + 300)) $((oy + 560)) click 1
-sleep 0.7; shot added
+wait_log 'status: added a circle'
+sleep 0.2; shot added
 [ "$(pixel "$work/added.png" 300 560)" = "srgb(120,120,120)" ] || fail "no obstacle drawn where clicked: $(pixel "$work/added.png" 300 560)"
 
 # Drag fig9's circle at (10, -1) (pixel 410, 400) down by 80 px: to (10, -3).
 xdotool mousemove $((ox + 410)) $((oy + 400)) mousedown 1
 for dy in 10 20 30 40 50 60 70 80; do xdotool mousemove $((ox + 410)) $((oy + 400 + dy)); sleep 0.05; done
 xdotool mouseup 1
-sleep 0.7; shot dragged
+wait_log 'status: obstacle moved'
+sleep 0.2; shot dragged
 [ "$(pixel "$work/dragged.png" 410 480)" = "srgb(120,120,120)" ] || fail "the dragged obstacle is not at its new place"
 [ "$(pixel "$work/dragged.png" 410 400)" != "srgb(120,120,120)" ] || fail "the dragged obstacle is still at its old place"
 

@@ -16,6 +16,13 @@ cleanup() {
 }
 trap cleanup EXIT
 fail() { echo "FAIL: $*"; [ -f "$work/view.log" ] && tail -5 "$work/view.log"; exit 1; }
+# Waits until carry view's --report-state log ($work/view.log) has a line matching the
+# pattern: a state, not a fixed time (a loaded machine draws fewer frames a second). The
+# line is written after the frame that shows the state went to the window.
+wait_log() {
+  for _ in $(seq 600); do grep -q -- "$1" "$work/view.log" && return 0; sleep 0.1; done
+  fail "waited 60 s for '$1': $(tail -3 "$work/view.log")"
+}
 
 Xvfb -displayfd 3 -screen 0 1700x1000x24 -nolisten tcp -noreset 3>"$work/display" >"$work/xvfb.log" 2>&1 &
 xvfb_pid=$!
