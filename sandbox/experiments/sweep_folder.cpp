@@ -44,9 +44,17 @@ void write_record(int fd, const std::string& command_line) {
   std::ostringstream r;
   r << "pid " << getpid() << " on " << host_name() << " since " << when << ": " << command_line << "\n";
   const std::string text = r.str();
-  if (ftruncate(fd, 0) != 0 || pwrite(fd, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size())) {
-    // The record is for people; the lock itself holds without it.
-  }
+  // The record is for people; the lock holds without it, so a failed write is let be.
+  if (ftruncate(fd, 0) == 0) (void)!pwrite(fd, text.data(), text.size(), 0);
+}
+
+// Whether flock(fd, how | LOCK_NB) took the lock; false when another process holds it.
+// A file system without locks is an error of its own, not "held".
+bool try_lock(int fd, int how, const fs::path& path) {
+  if (flock(fd, how | LOCK_NB) == 0) return true;
+  if (errno == EWOULDBLOCK) return false;
+  throw std::runtime_error(path.string() + ": cannot lock (" + std::strerror(errno) +
+                           "); give --out on a file system with flock(2) locks");
 }
 
 std::string record_of(const fs::path& path) {
@@ -122,8 +130,7 @@ SweepLock::~SweepLock() {
   // the next holder), then release.
   for (int fd : {shard_fd_, folder_fd_}) {
     if (fd < 0) continue;
-    if (fd == record_fd_ && ftruncate(fd, 0) != 0) {
-    }
+    if (fd == record_fd_) (void)!ftruncate(fd, 0);
     ::close(fd);
   }
 }
@@ -136,7 +143,7 @@ std::unique_ptr<SweepLock> lock_sweep_folder(const std::string& out_dir, int sha
   const bool whole = exclusive || shards == 1;
   const std::string before = record_of(dir / "sweep.lock");
   lock->folder_fd_ = open_lock_file(dir / "sweep.lock");
-  if (flock(lock->folder_fd_, (whole ? LOCK_EX : LOCK_SH) | LOCK_NB) != 0) {
+  if (!try_lock(lock->folder_fd_, whole ? LOCK_EX : LOCK_SH, dir / "sweep.lock")) {
     const std::string who = holders(dir);
     throw InputError(out_dir + ": another carry sweep is running in this folder (" + who +
                      (record_is_dead(who) ? "; that process is gone, its worker processes are still running" : "") +
@@ -152,7 +159,7 @@ std::unique_ptr<SweepLock> lock_sweep_folder(const std::string& out_dir, int sha
   const fs::path shard_path = dir / "locks" / ("shard-" + std::to_string(shard) + "-of-" + std::to_string(shards) + ".lock");
   const std::string shard_before = record_of(shard_path);
   lock->shard_fd_ = open_lock_file(shard_path);
-  if (flock(lock->shard_fd_, LOCK_EX | LOCK_NB) != 0)
+  if (!try_lock(lock->shard_fd_, LOCK_EX, shard_path))
     throw InputError(out_dir + ": shard " + std::to_string(shard) + "/" + std::to_string(shards) +
                      " is running already (" + record_of(shard_path) + "); wait for it to end or stop it");
   write_record(lock->shard_fd_, command_line);
@@ -166,11 +173,12 @@ void claim_sweep_folder(const std::string& out_dir, const Sweep& sweep, bool for
   // Shards claim one by one, so that two sweeps started at once cannot both find it empty.
   fs::create_directories(dir / "locks");
   const int fd = open_lock_file(dir / "locks" / "claim.lock");
-  flock(fd, LOCK_EX);
   struct Unlock {
     int fd;
     ~Unlock() { ::close(fd); }
   } unlock{fd};
+  if (flock(fd, LOCK_EX) != 0)
+    throw std::runtime_error(out_dir + "/locks/claim.lock: cannot lock (" + std::strerror(errno) + ")");
 
   Json mine = Json::array();
   for (const auto& p : sweep.points) mine.push_back({{"id", p.id}, {"hash", p.hash}});
