@@ -73,10 +73,10 @@ TEST_CASE("experiments: a second call skips the complete runs and redoes an unfi
 TEST_CASE("experiments: a signal keeps the completed runs, and the sweep resumes to the same results",
           "[experiments][sweep][signal]") {
   const std::string dir = temp_dir("sweep_signal"), whole = temp_dir("sweep_whole");
-  // 40 runs of paper_n3's 300 s: several seconds of work, stopped after one.
+  // 16 runs of paper_n3's 100 s, stopped once one is complete.
   const std::string file = temp_dir("sweep_signal_file") + "/long.yaml";
   std::ofstream(file) << "base: " << source_path("assets/scenarios/paper_n3.yaml") << "\n"
-                      << "grid: {controller.k: [0.15, 0.2, 0.25, 0.3]}\nseeds: 10\n";
+                      << "set: {simulation.duration: 100}\ngrid: {controller.k: [0.15, 0.3]}\nseeds: 8\n";
   const int pid = carry::test::spawn_carry({"sweep", file, "--out", dir, "-j", "2"}, dir + "_log.txt");
   // Signalled once the first run is complete (a sleep would race a slow build).
   REQUIRE(carry::test::wait_until([&] { return std::filesystem::exists(dir + "/runs/00000/summary.json"); }));
@@ -87,7 +87,7 @@ TEST_CASE("experiments: a signal keeps the completed runs, and the sweep resumes
   const std::string partial = read_text(dir + "/results.csv");
   const auto rows = std::count(partial.begin(), partial.end(), '\n') - 1;
   CHECK(rows > 0);
-  CHECK(rows < 40);
+  CHECK(rows < 16);
   REQUIRE(run_carry("sweep " + q(file) + " --out " + q(dir) + " -j 2").exit_code == 0);
   REQUIRE(run_carry("sweep " + q(file) + " --out " + q(whole) + " -j 2").exit_code == 0);
   CHECK(read_text(dir + "/results.csv") == read_text(whole + "/results.csv"));

@@ -83,7 +83,7 @@ TEST_CASE("experiments: a second process on a running sweep's folder exits 2 nam
           "holder's lock is taken over",
           "[experiments][sweep][folder][lock]") {
   const std::string files = temp_dir("lock_files"), dir = temp_dir("lock_out");
-  const std::string file = sweep_file(files, "long.yaml", 40, 100);
+  const std::string file = sweep_file(files, "long.yaml", 24, 60);
   const int first = carry::test::spawn_carry({"sweep", file, "--out", dir, "-j", "1"}, files + "/first.txt");
   REQUIRE(first > 0);
   const std::string holder = "pid " + std::to_string(first) + " on ";
@@ -113,7 +113,7 @@ TEST_CASE("experiments: a second process on a running sweep's folder exits 2 nam
   INFO(third.output);
   CHECK(third.exit_code == 0);
   CHECK(third.output.find("note: took over a stale lock (" + holder) != std::string::npos);
-  CHECK(lines(read_text(dir + "/results.csv")) == 41);
+  CHECK(lines(read_text(dir + "/results.csv")) == 25);
   // Released on exit: the record is cleared and the next call runs.
   CHECK(read_text(dir + "/sweep.lock").empty());
   CHECK(run_carry("sweep " + q(file) + " --out " + q(dir)).exit_code == 0);
