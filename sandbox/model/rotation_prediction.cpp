@@ -7,12 +7,10 @@ namespace carry::sandbox {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // Into (-pi, pi].
 double wrap(double a) {
-  a = std::remainder(a, 2.0 * kPi);
-  return a <= -kPi ? a + 2.0 * kPi : a;
+  a = std::remainder(a, 2.0 * EIGEN_PI);
+  return a <= -EIGEN_PI ? a + 2.0 * EIGEN_PI : a;
 }
 
 }  // namespace
@@ -42,7 +40,7 @@ RotationPrediction predict_rotation(const std::vector<double>& arm, const std::v
     p.error_norm = p.theta_ss;
     return p;
   }
-  const double first = wrap(std::atan2(y, x)), second = wrap(first + kPi);
+  const double first = wrap(std::atan2(y, x)), second = wrap(first + EIGEN_PI);
   const auto slope = [&](double t) { return p.b * std::cos(t + p.beta) - p.D * std::cos(t); };
   const bool first_stable = slope(first) > slope(second);
   p.roots = first_stable ? std::vector<double>{first, second} : std::vector<double>{second, first};
