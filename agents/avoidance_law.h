@@ -2,8 +2,9 @@
 // A local avoidance law: what a robot adds to its control law from its own range
 // readings (the paper's proposed extension, its Fig. 9). A law may add a force
 // (FIRAS, vortex), steer the velocity its control law tracks (gap), and say when
-// the integrators should be held (avoidance.windup: freeze). Registered by name like
-// the control laws (control_law.h); `avoidance.law` in a scenario looks it up.
+// the integrators should be held (avoidance.windup: freeze). Registered by name with the
+// table of its parameters, like the control laws (control_law.h); `avoidance.law` in a
+// scenario looks it up and the block `avoidance.<law>` gives its parameters.
 //
 // Input is the robot's own: readings, velocity, odometry and the task. Never the
 // payload's state, the teammates' or anything communicated.
@@ -48,20 +49,32 @@ class AvoidanceLaw {
   virtual ~AvoidanceLaw() = default;
   virtual std::unique_ptr<AvoidanceLaw> clone() const = 0;
   virtual AvoidanceCommand act(const AvoidanceInput& in) = 0;
+  /// New parameter values (the window's sliders), every declared key, checked; the law's
+  /// state (a chosen side) carries on.
+  virtual void set_params(const Params& params) = 0;
   /// The name of a mode returned by act() ("free" for 0), for the window and the videos.
   virtual const char* mode_name(int mode) const { return mode == 0 ? "free" : "avoid"; }
+  /// Whether the law reads the robot's own compass: AvoidanceInput::rotation and the goal-line
+  /// offset of the payload's centre rather than of the robot (gap with heading_hold > 0).
+  virtual bool uses_compass() const { return false; }
 };
 
-using AvoidanceLawFactory = std::function<std::unique_ptr<AvoidanceLaw>(const AvoidanceGains&)>;
+using AvoidanceLawFactory = std::function<std::unique_ptr<AvoidanceLaw>(const Params&)>;
 
-void register_avoidance_law(const std::string& name, AvoidanceLawFactory factory);
-/// The law registered under gains.law. Throws std::invalid_argument for an unknown name.
+/// Registers (or replaces) a law under `name`, with the parameters it takes.
+void register_avoidance_law(const std::string& name, ParamTable table, AvoidanceLawFactory factory);
+/// The parameters the law `name` takes. Throws std::invalid_argument for an unknown name.
+const ParamTable& avoidance_law_table(const std::string& name);
+/// The chosen law's block, gains.laws[gains.law], completed with its defaults and checked.
+/// Throws std::invalid_argument "avoidance law NAME: ..." for an unknown key or a bad value.
+Params avoidance_law_params(const AvoidanceGains& gains);
+/// The law registered under gains.law, made with avoidance_law_params(gains).
 std::unique_ptr<AvoidanceLaw> make_avoidance_law(const AvoidanceGains& gains);
 std::vector<std::string> avoidance_law_names();
 
 struct AvoidanceLawRegistrar {
-  AvoidanceLawRegistrar(const std::string& name, AvoidanceLawFactory factory) {
-    register_avoidance_law(name, std::move(factory));
+  AvoidanceLawRegistrar(const std::string& name, ParamTable table, AvoidanceLawFactory factory) {
+    register_avoidance_law(name, std::move(table), std::move(factory));
   }
 };
 

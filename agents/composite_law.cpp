@@ -3,29 +3,25 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "agents/checks.h"
-
 namespace carry::agents {
 
-namespace {
-
-inline void require(bool ok, const char* what, double value) { detail::require(ok, "control law", what, value); }
-
-void check(const ControllerGains& g) {
-  require(std::isfinite(g.k) && g.k > 0.0, "k must be finite and > 0", g.k);
-  require(std::isfinite(g.k_i) && g.k_i >= 0.0, "k_i must be finite and >= 0", g.k_i);
-  for (int j = 0; j < 4; ++j) {
-    require(std::isfinite(g.gamma(j)) && g.gamma(j) > 0.0, "gamma entries must be finite and > 0", g.gamma(j));
-    require(std::isfinite(g.theta0(j)), "theta0 entries must be finite", g.theta0(j));
-  }
+const ParamTable& composite_law_table() {
+  static const ParamTable t = {
+      {"k", "N s/m", ParamRange::positive(), {0.2}, "proportional gain K = k I of eq. (3)"},
+      {"k_i", "N/m", ParamRange::non_negative(), {0.01}, "integral gain K_I = k_I I of eq. (3)"},
+      {"gamma", "", ParamRange::positive(), {0.6, 0.6, 0.6, 0.6},
+       "adaptation gains Gamma = diag(gamma) for [m, a_fx, a_fy, a_v] of eq. (21)"},
+      {"lambda", "1/s", ParamRange::positive(), {1.0}, "pole of the 1/(s + lambda) regressor filter, eqs. (17)-(19)"},
+      {"theta0", "kg, N, N, N s/m", ParamRange::any(), {0.0, 0.0, 0.0, 0.0},
+       "initial estimates Theta_i(0) = [m_i, a_ifx, a_ify, a_iv]", false, false},
+  };
+  return t;
 }
-
-}  // namespace
 
 std::vector<std::pair<std::string, ControlLawFactory>> composite_laws() {
   std::vector<std::pair<std::string, ControlLawFactory>> laws;
   for (Adaptation a : {Adaptation::Composite, Adaptation::TrackingError, Adaptation::PredictionError, Adaptation::None})
-    laws.emplace_back(adaptation_name(a), [a](const ControllerGains& g) { return std::make_unique<CompositeLaw>(a, g); });
+    laws.emplace_back(adaptation_name(a), [a](const Params& p) { return std::make_unique<CompositeLaw>(a, p); });
   return laws;
 }
 
@@ -39,21 +35,29 @@ std::string adaptation_name(Adaptation a) {
   return "?";
 }
 
-CompositeLaw::CompositeLaw(Adaptation adaptation, const ControllerGains& gains)
-    : adaptation_(adaptation), gains_(gains), regressor_(gains.lambda), theta_(gains.theta0) {
-  check(gains);
+CompositeLaw::CompositeLaw(Adaptation adaptation, const Params& params)
+    : adaptation_(adaptation),
+      k_(params.number("k")),
+      k_i_(params.number("k_i")),
+      lambda_(params.number("lambda")),
+      gamma_(params.vec4("gamma")),
+      regressor_(lambda_),
+      theta_(params.vec4("theta0")) {
   tracking_term_ = adaptation == Adaptation::TrackingError || adaptation == Adaptation::Composite;
   prediction_term_ = adaptation == Adaptation::PredictionError || adaptation == Adaptation::Composite;
   adapts_ = tracking_term_ || prediction_term_;
 }
 
-void CompositeLaw::set_gains(const ControllerGains& gains) {
-  check(gains);
-  if (gains.lambda != gains_.lambda) {
-    regressor_ = PowerRegressor(gains.lambda);  // a new filter starts from the next sample
+void CompositeLaw::set_params(const Params& params) {
+  const double lambda = params.number("lambda");
+  if (lambda != lambda_) {
+    regressor_ = PowerRegressor(lambda);  // a new filter starts from the next sample
     started_ = false;
   }
-  gains_ = gains;
+  lambda_ = lambda;
+  k_ = params.number("k");
+  k_i_ = params.number("k_i");
+  gamma_ = params.vec4("gamma");
 }
 
 void CompositeLaw::corner(CornerIntegral rule, const Eigen::Matrix2d& turn, const Eigen::Vector2d& target) {
@@ -95,8 +99,7 @@ Eigen::Vector2d CompositeLaw::act(const Measurement& m, const Eigen::Vector2d& t
   v_prev_ = v;
 
   // eq. (3)
-  const auto& g = gains_;
-  const Eigen::Vector2d u = -g.k * s - g.k_i * integral_ + theta_.segment<2>(1) + theta_(3) * v;
+  const Eigen::Vector2d u = -k_ * s - k_i_ * integral_ + theta_.segment<2>(1) + theta_(3) * v;
   if (!adapts_) return u;
 
   // eq. (20)
@@ -107,7 +110,7 @@ Eigen::Vector2d CompositeLaw::act(const Measurement& m, const Eigen::Vector2d& t
   // eq. (21)-(22): Y_i^T s_i = [0, s_x, s_y, x_i'^T s_i]. Written out element by
   // element: Eigen's temporaries here cost a third of the controller's time.
   const double t = tracking_term_ ? 1.0 : 0.0, p = prediction_term_ ? e : 0.0;
-  const auto& gm = g.gamma;
+  const auto& gm = gamma_;
   theta_rate_(0) = -gm(0) * (p * w(0));
   theta_rate_(1) = -gm(1) * (t * s.x() + p * w(1));
   theta_rate_(2) = -gm(2) * (t * s.y() + p * w(2));

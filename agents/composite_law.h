@@ -25,15 +25,20 @@ namespace carry::agents {
 /// The four laws as (name, factory): the registry holds them before any other.
 std::vector<std::pair<std::string, ControlLawFactory>> composite_laws();
 
+/// The parameters of the four laws: the paper's Section V values by default. They share
+/// one table because they are one law, eq. (3), with the adaptation of eq. (21) in part or
+/// off ("pi" reads k, k_i and theta0 alone), so that a sweep over the law keeps the gains.
+const ParamTable& composite_law_table();
+
 class CompositeLaw : public ControlLaw {
  public:
-  /// Throws std::invalid_argument naming the offending value.
-  CompositeLaw(Adaptation adaptation, const ControllerGains& gains);
+  /// `params` holds every key of composite_law_table(), checked (the registry's).
+  CompositeLaw(Adaptation adaptation, const Params& params);
 
   std::unique_ptr<ControlLaw> clone() const override { return std::make_unique<CompositeLaw>(*this); }
   Eigen::Vector2d act(const Measurement& m, const Eigen::Vector2d& target, bool hold) override;
   void corner(CornerIntegral rule, const Eigen::Matrix2d& turn, const Eigen::Vector2d& target) override;
-  void set_gains(const ControllerGains& gains) override;
+  void set_params(const Params& params) override;
 
   Eigen::Vector4d estimates() const override { return theta_; }
   Eigen::Vector2d error_integral() const override { return integral_; }
@@ -42,7 +47,8 @@ class CompositeLaw : public ControlLaw {
 
  private:
   Adaptation adaptation_;
-  ControllerGains gains_;
+  double k_, k_i_, lambda_;
+  Eigen::Vector4d gamma_;
   PowerRegressor regressor_;
   Eigen::Vector4d theta_;
   Eigen::Vector4d theta_rate_ = Eigen::Vector4d::Zero();

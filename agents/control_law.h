@@ -4,15 +4,18 @@
 // asks of it now, keeps its own state, and returns its force u_i. It never sees the
 // payload, the team or the floor (agents/ includes Eigen only).
 //
-// Laws are registered by name; `controller.kind` in a scenario file looks the name
-// up. Adding a law is one file: a class derived from ControlLaw and a registration,
+// Laws are registered by name with the table of parameters they take (parameters.h);
+// `controller.kind` in a scenario file looks the name up and the controller block's other
+// keys are the law's. Adding a law is one file: a class derived from ControlLaw and a
+// registration,
 //
-//   static const carry::agents::ControlLawRegistrar my_law("my_law",
-//       [](const carry::agents::ControllerGains& g) { return std::make_unique<MyLaw>(g); });
+//   static const carry::agents::ControlLawRegistrar my_law("my_law", my_table(),
+//       [](const carry::agents::Params& p) { return std::make_unique<MyLaw>(p); });
 //
 // in a source file linked into the program (or register_control_law() before the
 // scenario is loaded). The built-in laws are "composite", "teb", "peb" and "pi"
-// (composite_law.h).
+// (composite_law.h). A factory and set_params() receive every declared key, checked
+// against the table.
 
 #include <Eigen/Core>
 #include <functional>
@@ -41,8 +44,9 @@ class ControlLaw {
   /// the new one, `target` is the new v_des d (zero past the last line).
   virtual void corner(CornerIntegral /*rule*/, const Eigen::Matrix2d& /*turn*/, const Eigen::Vector2d& /*target*/) {}
 
-  /// New gains (the window's sliders); the state carries on. Throws std::invalid_argument.
-  virtual void set_gains(const ControllerGains& gains) = 0;
+  /// New parameter values (the window's sliders), every declared key, checked; the state
+  /// carries on.
+  virtual void set_params(const Params& params) = 0;
 
   /// What the law exposes for telemetry, the summary and the tests; zeros where it
   /// has no such thing. Theta_i^ = [m_i^ kg, a_ifx^ N, a_ify^ N, a_iv^ N s/m].
@@ -55,20 +59,25 @@ class ControlLaw {
   virtual double prediction_error() const { return 0.0; }
 };
 
-using ControlLawFactory = std::function<std::unique_ptr<ControlLaw>(const ControllerGains&)>;
+using ControlLawFactory = std::function<std::unique_ptr<ControlLaw>(const Params&)>;
 
-/// Registers (or replaces) a law under `name`.
-void register_control_law(const std::string& name, ControlLawFactory factory);
-/// The law registered under gains.law, made with gains. Throws std::invalid_argument
-/// for an unknown name (listing the known ones) or bad gains.
+/// Registers (or replaces) a law under `name`, with the parameters it takes.
+void register_control_law(const std::string& name, ParamTable table, ControlLawFactory factory);
+/// The parameters the law `name` takes. Throws std::invalid_argument for an unknown name
+/// (listing the known ones).
+const ParamTable& control_law_table(const std::string& name);
+/// gains.params completed with the law's defaults and checked against its table. Throws
+/// std::invalid_argument "control law NAME: ..." for an unknown key or a bad value.
+Params control_law_params(const ControllerGains& gains);
+/// The law registered under gains.law, made with control_law_params(gains).
 std::unique_ptr<ControlLaw> make_control_law(const ControllerGains& gains);
 /// Every registered name, sorted.
 std::vector<std::string> control_law_names();
 
 /// Registers a law when a static object of this type is constructed.
 struct ControlLawRegistrar {
-  ControlLawRegistrar(const std::string& name, ControlLawFactory factory) {
-    register_control_law(name, std::move(factory));
+  ControlLawRegistrar(const std::string& name, ParamTable table, ControlLawFactory factory) {
+    register_control_law(name, std::move(table), std::move(factory));
   }
 };
 

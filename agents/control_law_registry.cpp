@@ -1,6 +1,6 @@
-// The registries of control and avoidance laws, by name. The built-in laws are
-// entered when a registry is first used, so that no static-initialization order
-// or linker pruning of static libraries can lose them.
+// The registries of control and avoidance laws, by name, each with the table of its
+// parameters. The built-in laws are entered when a registry is first used, so that no
+// static-initialization order or linker pruning of static libraries can lose them.
 
 #include <map>
 #include <stdexcept>
@@ -16,62 +16,105 @@ namespace carry::agents {
 
 namespace {
 
-// One registry of factories by name, for laws of one kind.
+// One registry of laws of one kind: by name, a factory and the parameters it takes.
 template <class Factory>
 class Registry {
  public:
-  Registry(const char* what, std::map<std::string, Factory> builtins) : what_(what), table_(std::move(builtins)) {}
+  struct Entry {
+    ParamTable table;
+    Factory make;
+  };
 
-  void add(const std::string& name, Factory f) {
+  Registry(const char* what, std::map<std::string, Entry> builtins) : what_(what), table_(std::move(builtins)) {}
+
+  void add(const std::string& name, ParamTable table, Factory f) {
     if (name.empty() || !f) throw std::invalid_argument(std::string("registering a ") + what_ + " needs a name and a factory");
-    table_[name] = std::move(f);
+    for (std::size_t i = 0; i < table.size(); ++i) {
+      const auto& spec = table[i];
+      if (spec.key.empty() || spec.value.empty())
+        throw std::invalid_argument(std::string(what_) + " " + name + ": a parameter needs a key and a default");
+      if (!check_param(spec, spec.value).empty())
+        throw std::invalid_argument(std::string(what_) + " " + name + ": the default of " + spec.key + " " +
+                                    check_param(spec, spec.value));
+      for (std::size_t j = 0; j < i; ++j)
+        if (table[j].key == spec.key)
+          throw std::invalid_argument(std::string(what_) + " " + name + ": parameter " + spec.key + " declared twice");
+    }
+    table_[name] = {std::move(table), std::move(f)};
   }
-  template <class Gains>
-  auto make(const Gains& gains) const {
-    const auto it = table_.find(gains.law);
+  const Entry& at(const std::string& name) const {
+    const auto it = table_.find(name);
     if (it == table_.end()) {
       std::string known;
-      for (const auto& [n, f] : table_) known += (known.empty() ? "" : ", ") + n;
-      throw std::invalid_argument(std::string("unknown ") + what_ + " '" + gains.law + "' (known: " + known + ")");
+      for (const auto& [n, e] : table_) known += (known.empty() ? "" : ", ") + n;
+      throw std::invalid_argument(std::string("unknown ") + what_ + " '" + name + "' (known: " + known + ")");
     }
-    return it->second(gains);
+    return it->second;
+  }
+  // `given` over the law's defaults, checked.
+  Params complete(const std::string& name, const Params& given) const {
+    const ParamTable& table = at(name).table;
+    Params p(table);
+    for (const auto& [key, v] : given.entries()) p.set(key, v);
+    check_params(table, p, std::string(what_) + " " + name);
+    return p;
   }
   std::vector<std::string> names() const {
     std::vector<std::string> n;
-    for (const auto& [name, f] : table_) n.push_back(name);
+    for (const auto& [name, e] : table_) n.push_back(name);
     return n;  // a std::map is sorted
   }
 
  private:
   const char* what_;
-  std::map<std::string, Factory> table_;
+  std::map<std::string, Entry> table_;
 };
 
-Registry<ControlLawFactory>& control_laws() {
-  static Registry<ControlLawFactory> r("control law", [] {
-    std::map<std::string, ControlLawFactory> t;
-    for (auto& [name, factory] : composite_laws()) t[name] = factory;
+using ControlLaws = Registry<ControlLawFactory>;
+using AvoidanceLaws = Registry<AvoidanceLawFactory>;
+
+ControlLaws& control_laws() {
+  static ControlLaws r("control law", [] {
+    std::map<std::string, ControlLaws::Entry> t;
+    for (auto& [name, factory] : composite_laws()) t[name] = {composite_law_table(), factory};
     return t;
   }());
   return r;
 }
 
-Registry<AvoidanceLawFactory>& avoidance_laws() {
-  static Registry<AvoidanceLawFactory> r(
-      "avoidance law", {{"firas", [](const AvoidanceGains& g) { return std::make_unique<FirasLaw>(g); }},
-                        {"vortex", [](const AvoidanceGains& g) { return std::make_unique<VortexLaw>(g); }},
-                        {"gap", [](const AvoidanceGains& g) { return std::make_unique<GapLaw>(g); }}});
+AvoidanceLaws& avoidance_laws() {
+  static AvoidanceLaws r(
+      "avoidance law",
+      {{"firas", {FirasLaw::table(), [](const Params& p) { return std::make_unique<FirasLaw>(p); }}},
+       {"vortex", {VortexLaw::table(), [](const Params& p) { return std::make_unique<VortexLaw>(p); }}},
+       {"gap", {GapLaw::table(), [](const Params& p) { return std::make_unique<GapLaw>(p); }}}});
   return r;
 }
 
 }  // namespace
 
-void register_control_law(const std::string& name, ControlLawFactory f) { control_laws().add(name, std::move(f)); }
-std::unique_ptr<ControlLaw> make_control_law(const ControllerGains& gains) { return control_laws().make(gains); }
+void register_control_law(const std::string& name, ParamTable table, ControlLawFactory f) {
+  control_laws().add(name, std::move(table), std::move(f));
+}
+const ParamTable& control_law_table(const std::string& name) { return control_laws().at(name).table; }
+Params control_law_params(const ControllerGains& g) { return control_laws().complete(g.law, g.params); }
+std::unique_ptr<ControlLaw> make_control_law(const ControllerGains& g) {
+  return control_laws().at(g.law).make(control_law_params(g));
+}
 std::vector<std::string> control_law_names() { return control_laws().names(); }
 
-void register_avoidance_law(const std::string& name, AvoidanceLawFactory f) { avoidance_laws().add(name, std::move(f)); }
-std::unique_ptr<AvoidanceLaw> make_avoidance_law(const AvoidanceGains& gains) { return avoidance_laws().make(gains); }
+void register_avoidance_law(const std::string& name, ParamTable table, AvoidanceLawFactory f) {
+  avoidance_laws().add(name, std::move(table), std::move(f));
+}
+const ParamTable& avoidance_law_table(const std::string& name) { return avoidance_laws().at(name).table; }
+Params avoidance_law_params(const AvoidanceGains& g) {
+  static const Params none;
+  const auto it = g.laws.find(g.law);
+  return avoidance_laws().complete(g.law, it == g.laws.end() ? none : it->second);
+}
+std::unique_ptr<AvoidanceLaw> make_avoidance_law(const AvoidanceGains& g) {
+  return avoidance_laws().at(g.law).make(avoidance_law_params(g));
+}
 std::vector<std::string> avoidance_law_names() { return avoidance_laws().names(); }
 
 }  // namespace carry::agents

@@ -3,9 +3,11 @@
 // Defaults are the paper's Section V values.
 
 #include <Eigen/Core>
+#include <map>
 #include <string>
 #include <vector>
 
+#include "agents/parameters.h"
 #include "agents/speed_profile.h"
 
 namespace carry::agents {
@@ -21,17 +23,13 @@ enum class Adaptation {
 /// Scenario-file name of each law: "pi", "teb", "peb", "composite".
 std::string adaptation_name(Adaptation a);
 
+/// The control law and its parameters. The keys are the law's own (its ParamTable,
+/// control_law.h); keys not given take the law's defaults when it is made.
 struct ControllerGains {
   /// The control law by its registered name (control_law.h): "composite" (the paper's
   /// law), "teb", "peb", "pi", or a law registered by the user.
   std::string law = "composite";
-  double k = 0.2;     ///< proportional gain K = k I [N s/m], > 0
-  double k_i = 0.01;  ///< integral gain K_I = k_I I [N/m], >= 0
-  /// Adaptation gains, Gamma = diag(gamma) for [m, a_fx, a_fy, a_v]; each > 0.
-  Eigen::Vector4d gamma = Eigen::Vector4d::Constant(0.6);
-  double lambda = 1.0;  ///< pole of the 1/(s + lambda) regressor filter [1/s], > 0
-  /// Initial estimates Theta_i(0) = [m_i kg, a_ifx N, a_ify N, a_iv N s/m].
-  Eigen::Vector4d theta0 = Eigen::Vector4d::Zero();
+  Params params;  ///< composite: k, k_i, gamma, lambda, theta0 (composite_law.h)
 };
 
 /// What the integral and adaptive terms do while the repulsive term acts.
@@ -40,25 +38,13 @@ enum class Windup {
   Freeze,  ///< hold int s_i and Theta_i^ while any obstacle is within the influence distance
 };
 
-/// The local obstacle avoidance added to eq. (3) (the paper's future work, Fig. 9).
-/// "firas": Khatib's FIRAS potential of the sensed points, averaged over the ray ring;
-/// "vortex": FIRAS plus a tangential part that turns every robot to the same side;
-/// "gap": steers the tracked velocity onto the nearest heading whose corridor is free.
+/// The local obstacle avoidance added to eq. (3) (the paper's future work, Fig. 9): which
+/// law, and each law's parameters by its name (a scenario file's `avoidance.<law>` blocks, so
+/// that a sweep over the law keeps each one's values). Keys not given take the law's defaults.
 struct AvoidanceGains {
   bool enabled = false;
   std::string law = "firas";  ///< the avoidance law by its registered name (avoidance_law.h)
-  double gain = 0.02;        ///< firas, vortex: eta [N m^2], > 0
-  double influence = 0.8;    ///< firas, vortex: rho_0, no force from points farther than this [m], > 0
-  double max_force = 0.0;    ///< firas, vortex: cap on |u_rep| [N]; 0 for none
-  double tangential = 1.0;   ///< vortex: tangential over radial magnitude, >= 0
-  double clearance = 0.15;   ///< gap: margin kept around the team's footprint [m], > 0
-  double lookahead = 3.0;    ///< gap: free length a heading needs ahead [m], > 0
-  double max_turn_deg = 80.0;  ///< gap: the farthest heading from the task's [deg], in (0, 90)
-  double return_gain = 0.05;   ///< vortex, gap: back to the goal line when clear [1/s], >= 0
-  /// gap: from each robot's own compass, turn the team back to its starting angle at this
-  /// rate [1/s], place the footprint at the angle it has, and take the goal-line offset of
-  /// the payload's centre rather than of the robot; >= 0, 0: off (the fixed-angle law).
-  double heading_hold = 0.0;
+  std::map<std::string, Params> laws;  ///< parameters by law name; the chosen law's is `laws[law]`
   Windup windup = Windup::None;
 };
 

@@ -4,22 +4,20 @@
 #include <cmath>
 #include <limits>
 
-#include "agents/checks.h"
 
 namespace carry::agents {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kStep = 5.0 * kPi / 180.0;    // candidate spacing
+constexpr double kStep = 5.0 * M_PI / 180.0;    // candidate spacing
 constexpr double kStopFraction = 0.25;         // blocked: speed falls to zero at this fraction of lookahead
 constexpr double kNone = 1e9;                  // no free heading on a side
-constexpr double kTie = 30.0 * kPi / 180.0;    // turns closer than this: the fixed rule decides
+constexpr double kTie = 30.0 * M_PI / 180.0;    // turns closer than this: the fixed rule decides
 constexpr double kYield = 0.1;                 // sideways speed, over v_des, that shows the team's way
 constexpr double kLateralTau = 1.0;            // [s] low-pass of the own sideways velocity
 constexpr double kBand = 0.2;                  // [m] on the goal line for the side rule
 constexpr double kRelease = 2.0;               // [s] free this long: the side is forgotten
-constexpr double kTurnRate = 20.0 * kPi / 180.0;  // [rad/s] the tracked heading's turn rate
+constexpr double kTurnRate = 20.0 * M_PI / 180.0;  // [rad/s] the tracked heading's turn rate
 
 Eigen::Vector2d rotated(const Eigen::Vector2d& d, double a) {
   const double c = std::cos(a), s = std::sin(a);
@@ -28,18 +26,24 @@ Eigen::Vector2d rotated(const Eigen::Vector2d& d, double a) {
 
 }  // namespace
 
-GapLaw::GapLaw(const AvoidanceGains& g) : gains_(g) {
-  const char* who = "avoidance law gap";
-  detail::require(std::isfinite(g.clearance) && g.clearance > 0.0, who, "clearance must be finite and > 0", g.clearance);
-  detail::require(std::isfinite(g.lookahead) && g.lookahead > 0.0, who, "lookahead must be finite and > 0", g.lookahead);
-  detail::require(g.max_turn_deg > 0.0 && g.max_turn_deg < 90.0, who, "max_turn_deg must be in (0, 90)",
-                  g.max_turn_deg);
-  detail::require(std::isfinite(g.return_gain) && g.return_gain >= 0.0, who, "return_gain must be finite and >= 0",
-                  g.return_gain);
-  detail::require(std::isfinite(g.heading_hold) && g.heading_hold >= 0.0, who, "heading_hold must be finite and >= 0",
-                  g.heading_hold);
-  candidates_ = std::max(1, static_cast<int>(std::floor(g.max_turn_deg * kPi / 180.0 / kStep + 1e-9)));
-  step_ = g.max_turn_deg * kPi / 180.0 / candidates_;
+const ParamTable& GapLaw::table() {
+  static const ParamTable t = {
+      {"clearance", "m", ParamRange::positive(), {0.15}, "margin kept around the team's footprint"},
+      {"lookahead", "m", ParamRange::positive(), {3.0}, "free length a heading needs ahead"},
+      {"max_turn_deg", "deg", {0.0, 90.0, true, true}, {80.0}, "the farthest heading from the task's"},
+      {"return_gain", "1/s", ParamRange::non_negative(), {0.05}, "back to the goal line when clear"},
+      {"heading_hold", "1/s", ParamRange::non_negative(), {0.0},
+       "with the robot's own compass: turn the team back to its starting angle at this rate, footprint at the "
+       "angle it has, the centre's goal-line offset, the other side when blocked; 0: off"},
+  };
+  return t;
+}
+
+void GapLaw::set_params(const Params& p) {
+  gains_ = {p.number("clearance"), p.number("lookahead"), p.number("max_turn_deg"), p.number("return_gain"),
+            p.number("heading_hold")};
+  candidates_ = std::max(1, static_cast<int>(std::floor(gains_.max_turn_deg * M_PI / 180.0 / kStep + 1e-9)));
+  step_ = gains_.max_turn_deg * M_PI / 180.0 / candidates_;
 }
 
 const char* GapLaw::mode_name(int mode) const {

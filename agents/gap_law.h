@@ -6,7 +6,9 @@
 // without meeting a point the robot senses; when none can, the freest one at a speed
 // that falls to zero at the obstacle. The footprint is placed from the robot's grasp
 // (where it holds the payload and the payload's size, known at the start; Grasp), so
-// it assumes the payload keeps its starting angle: nothing of the payload is sensed.
+// it assumes the payload keeps its starting angle, unless heading_hold > 0: then the robot
+// reads its own compass, turns the footprint by the angle it shows and steers the team back
+// to its starting angle (the payload's position and velocity are never sensed).
 // The agent turns the control law's Coulomb estimate and integral with the heading
 // (transport_agent.h), as at a goal line's corner with corner: rotate.
 //
@@ -22,15 +24,30 @@
 
 namespace carry::agents {
 
+/// The gap law's parameters (its table's keys).
+struct GapGains {
+  double clearance = 0.15;     ///< margin kept around the team's footprint [m], > 0
+  double lookahead = 3.0;      ///< free length a heading needs ahead [m], > 0
+  double max_turn_deg = 80.0;  ///< the farthest heading from the task's [deg], in (0, 90)
+  double return_gain = 0.05;   ///< back to the goal line when clear [1/s], >= 0
+  /// From each robot's own compass, turn the team back to its starting angle at this rate
+  /// [1/s], place the footprint at the angle it has, and take the goal-line offset of the
+  /// payload's centre rather than of the robot; >= 0, 0: off (the fixed-angle law).
+  double heading_hold = 0.0;
+};
+
 class GapLaw : public AvoidanceLaw {
  public:
   enum Mode { Free = 0, Left = 1, Right = 2, Blocked = 3 };
 
-  /// Throws std::invalid_argument for clearance, lookahead, max_turn_deg or return_gain out of range.
-  explicit GapLaw(const AvoidanceGains& gains);
+  static const ParamTable& table();
+  /// `params` holds every key of table(), checked (the registry's).
+  explicit GapLaw(const Params& params) { set_params(params); }
   std::unique_ptr<AvoidanceLaw> clone() const override { return std::make_unique<GapLaw>(*this); }
   AvoidanceCommand act(const AvoidanceInput& in) override;
+  void set_params(const Params& params) override;
   const char* mode_name(int mode) const override;
+  bool uses_compass() const override { return gains_.heading_hold > 0.0; }
 
   /// How far the footprint (the payload's at its start pose, grown by `clearance`, or the
   /// robot's own square of half-size `clearance` when the grasp is unknown) can move along
@@ -40,9 +57,9 @@ class GapLaw : public AvoidanceLaw {
                             const Grasp& grasp, double clearance);
 
  private:
-  AvoidanceGains gains_;
-  double step_;          // between candidate headings [rad]
-  int candidates_;       // on each side of d
+  GapGains gains_;
+  double step_ = 0.0;    // between candidate headings [rad]
+  int candidates_ = 1;   // on each side of d
   double chosen_ = 0.0;   // the heading tracked, relative to d [rad]
   int side_ = 0;          // +1 passing obstacles to the left, -1 to the right, 0 not chosen
   double lateral_ = 0.0;  // own sideways velocity, low-passed [m/s]

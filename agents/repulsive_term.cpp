@@ -2,9 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
-
-#include "agents/checks.h"
 
 namespace carry::agents {
 
@@ -12,14 +9,29 @@ namespace {
 constexpr double kMinDistance = 1e-3;  // [m] FIRAS is singular at 0; a robot touching sees 1 mm
 }
 
-double firas_magnitude(double distance, const AvoidanceGains& g) {
+ParamTable FirasGains::table() {
+  return {{"gain", "N m^2", ParamRange::positive(), {0.02}, "eta of the FIRAS potential"},
+          {"influence", "m", ParamRange::positive(), {0.8}, "rho_0: points farther than this push nothing", true},
+          {"max_force", "N", ParamRange::non_negative(), {0.0}, "cap on the avoidance force; 0 for none"}};
+}
+
+FirasGains FirasGains::from(const Params& p) {
+  return {p.number("gain"), p.number("influence"), p.number("max_force")};
+}
+
+const ParamTable& FirasLaw::table() {
+  static const ParamTable t = FirasGains::table();
+  return t;
+}
+
+double firas_magnitude(double distance, const FirasGains& g) {
   const double rho = std::max(distance, kMinDistance);
   return g.gain * (1.0 / rho - 1.0 / g.influence) / (rho * rho);
 }
 
-Eigen::Vector2d repulsive_force(const std::vector<RangeReading>& readings, const AvoidanceGains& g) {
+Eigen::Vector2d repulsive_force(const std::vector<RangeReading>& readings, const FirasGains& g) {
   Eigen::Vector2d f = Eigen::Vector2d::Zero();
-  if (!g.enabled || readings.empty()) return f;
+  if (readings.empty()) return f;
   for (const auto& r : readings) {
     if (!r.hit || r.distance > g.influence) continue;
     f -= firas_magnitude(r.distance, g) * r.direction;
@@ -28,17 +40,6 @@ Eigen::Vector2d repulsive_force(const std::vector<RangeReading>& readings, const
   if (g.max_force > 0.0 && f.norm() > g.max_force) f *= g.max_force / f.norm();
   return f;
 }
-
-void check_firas_gains(const AvoidanceGains& g) {
-  const std::string who = "avoidance law " + g.law;
-  detail::require(std::isfinite(g.gain) && g.gain > 0.0, who.c_str(), "gain must be finite and > 0", g.gain);
-  detail::require(std::isfinite(g.influence) && g.influence > 0.0, who.c_str(), "influence must be finite and > 0",
-                  g.influence);
-  detail::require(std::isfinite(g.max_force) && g.max_force >= 0.0, who.c_str(), "max_force must be >= 0",
-                  g.max_force);
-}
-
-FirasLaw::FirasLaw(const AvoidanceGains& g) : gains_(g) { check_firas_gains(g); }
 
 AvoidanceCommand FirasLaw::act(const AvoidanceInput& in) {
   AvoidanceCommand c;
@@ -49,7 +50,7 @@ AvoidanceCommand FirasLaw::act(const AvoidanceInput& in) {
   return c;
 }
 
-bool obstacle_within_influence(const std::vector<RangeReading>& readings, const AvoidanceGains& g) {
+bool obstacle_within_influence(const std::vector<RangeReading>& readings, const FirasGains& g) {
   for (const auto& r : readings)
     if (r.hit && r.distance <= g.influence) return true;
   return false;

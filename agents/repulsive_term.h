@@ -16,31 +16,41 @@
 
 namespace carry::agents {
 
+/// The FIRAS potential's parameters (the keys gain, influence and max_force of firas and vortex).
+struct FirasGains {
+  double gain = 0.02;      ///< eta [N m^2], > 0
+  double influence = 0.8;  ///< rho_0, no force from points farther than this [m], > 0
+  double max_force = 0.0;  ///< cap on |u_rep| [N]; 0 for none
+
+  /// The FIRAS keys, for the tables of the laws built on it.
+  static ParamTable table();
+  /// From the keys gain, influence and max_force of `p`.
+  static FirasGains from(const Params& p);
+};
+
 /// The FIRAS term as the avoidance law "firas".
 class FirasLaw : public AvoidanceLaw {
  public:
-  /// Throws std::invalid_argument for a gain or influence that is not finite and > 0.
-  explicit FirasLaw(const AvoidanceGains& gains);
+  static const ParamTable& table();
+  /// `params` holds every key of table(), checked (the registry's).
+  explicit FirasLaw(const Params& params) : gains_(FirasGains::from(params)) {}
   std::unique_ptr<AvoidanceLaw> clone() const override { return std::make_unique<FirasLaw>(*this); }
   /// The task's target velocity, the FIRAS force, near = a point within rho_0.
   AvoidanceCommand act(const AvoidanceInput& in) override;
+  void set_params(const Params& params) override { gains_ = FirasGains::from(params); }
   const char* mode_name(int mode) const override { return mode == 0 ? "free" : "repel"; }
 
  private:
-  AvoidanceGains gains_;
+  FirasGains gains_;
 };
 
 /// eta (1/rho - 1/rho_0) / rho^2 of one point at `distance` within rho_0 (rho >= 1 mm) [N].
-double firas_magnitude(double distance, const AvoidanceGains& g);
+double firas_magnitude(double distance, const FirasGains& g);
 
-/// u_rep [N] from the readings; zero when avoidance is off or nothing is within rho_0.
-Eigen::Vector2d repulsive_force(const std::vector<RangeReading>& readings, const AvoidanceGains& g);
+/// u_rep [N] from the readings; zero when nothing is within rho_0.
+Eigen::Vector2d repulsive_force(const std::vector<RangeReading>& readings, const FirasGains& g);
 
 /// Whether any reading lies within the influence distance.
-bool obstacle_within_influence(const std::vector<RangeReading>& readings, const AvoidanceGains& g);
-
-/// Throws std::invalid_argument "avoidance law <law>: ..." unless gain and influence are
-/// finite and > 0 and max_force is finite and >= 0 (the FIRAS part of firas and vortex).
-void check_firas_gains(const AvoidanceGains& g);
+bool obstacle_within_influence(const std::vector<RangeReading>& readings, const FirasGains& g);
 
 }  // namespace carry::agents

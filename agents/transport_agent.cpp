@@ -11,7 +11,6 @@ namespace carry::agents {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 inline void require(bool ok, const char* what, double value) { detail::require(ok, "TransportAgent", what, value); }
 
@@ -77,9 +76,11 @@ void TransportAgent::set_config(const AgentConfig& config) {
   if (config.gains.law != config_.gains.law)
     law_ = make_control_law(config.gains);
   else
-    law_->set_gains(config.gains);
+    law_->set_params(control_law_params(config.gains));
+  const bool same_avoidance = avoidance_ && config.avoidance.enabled && config.avoidance.law == config_.avoidance.law;
+  if (same_avoidance) avoidance_->set_params(avoidance_law_params(config.avoidance));  // its state carries on
   config_ = config;
-  set_avoidance();
+  if (!same_avoidance) set_avoidance();
   const auto& route = config_.task.route;
   direction_ = route.empty() ? config_.task.heading
                : segment_ < route.size() ? route[segment_].heading
@@ -163,9 +164,9 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
     in.target_velocity = target_velocity_;
     in.line_offset = line_offset();
     in.t = m.t;
-    if (config_.avoidance.heading_hold > 0.0 && m.has_heading) {
+    if (avoidance_->uses_compass() && m.has_heading) {
       if (!heading_known_) heading_start_ = m.heading, heading_known_ = true;
-      in.rotation = std::remainder(m.heading - heading_start_, 2.0 * kPi);
+      in.rotation = std::remainder(m.heading - heading_start_, 2.0 * M_PI);
       in.has_rotation = true;
       // The payload centre's offset from the goal line, the same for every robot of the
       // team whatever it turned: own odometry less the turn of own grasp arm.

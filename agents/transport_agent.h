@@ -40,8 +40,8 @@ class TransportAgent {
   ~TransportAgent();
 
   /// New gains, task or avoidance (the interactive window's sliders); the state
-  /// (integral, estimates, filters, odometry, goal line) carries on, unless the law's
-  /// name changes, which starts a new law.
+  /// (integral, estimates, filters, odometry, goal line, the avoidance law's side) carries
+  /// on, unless a law's name changes, which starts that law anew.
   void set_config(const AgentConfig& config);
 
   /// One control tick: integrates the state over m.dt and returns u_i [N].
@@ -99,7 +99,7 @@ class TransportAgent {
   double steer_ = 0.0;  // the tracked heading's angle from the task's, last tick [rad]
   bool frozen_ = false;  // decided at a tick, applies to the integration over the next interval
   bool started_ = false;
-  double heading_start_ = 0.0;  // own compass at the first tick (avoidance.heading_hold)
+  double heading_start_ = 0.0;  // own compass at the first tick (a law that uses_compass())
   bool heading_known_ = false;
 };
 

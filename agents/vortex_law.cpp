@@ -3,15 +3,21 @@
 #include <algorithm>
 #include <cmath>
 
-#include "agents/checks.h"
-#include "agents/repulsive_term.h"
 
 namespace carry::agents {
 
-VortexLaw::VortexLaw(const AvoidanceGains& g) : gains_(g) {
-  check_firas_gains(g);
-  detail::require(std::isfinite(g.tangential) && g.tangential >= 0.0, "avoidance law vortex",
-                  "tangential must be finite and >= 0", g.tangential);
+const ParamTable& VortexLaw::table() {
+  static const ParamTable t = [] {
+    ParamTable t = FirasGains::table();
+    t.push_back({"tangential", "", ParamRange::non_negative(), {1.0}, "tangential over radial magnitude"});
+    return t;
+  }();
+  return t;
+}
+
+void VortexLaw::set_params(const Params& params) {
+  firas_ = FirasGains::from(params);
+  tangential_ = params.number("tangential");
 }
 
 const char* VortexLaw::mode_name(int mode) const {
@@ -29,15 +35,15 @@ AvoidanceCommand VortexLaw::act(const AvoidanceInput& in) {
   const Eigen::Vector2d d = v > 0.0 ? Eigen::Vector2d(in.target_velocity / v) : Eigen::Vector2d::Zero();
   Eigen::Vector2d tangent = Eigen::Vector2d::Zero();
   for (const auto& r : readings) {
-    if (!r.hit || r.distance > gains_.influence) continue;
-    const double magnitude = firas_magnitude(r.distance, gains_);
+    if (!r.hit || r.distance > firas_.influence) continue;
+    const double magnitude = firas_magnitude(r.distance, firas_);
     const double ahead = std::max(0.0, r.direction.dot(d));
     tangent += magnitude * ahead * Eigen::Vector2d(-r.direction.y(), r.direction.x());
   }
-  tangent *= side_ * gains_.tangential / static_cast<double>(readings.size());
-  c.force = repulsive_force(readings, gains_) + tangent;
-  if (gains_.max_force > 0.0 && c.force.norm() > gains_.max_force) c.force *= gains_.max_force / c.force.norm();
-  c.near = obstacle_within_influence(readings, gains_);
+  tangent *= side_ * tangential_ / static_cast<double>(readings.size());
+  c.force = repulsive_force(readings, firas_) + tangent;
+  if (firas_.max_force > 0.0 && c.force.norm() > firas_.max_force) c.force *= firas_.max_force / c.force.norm();
+  c.near = obstacle_within_influence(readings, firas_);
   c.mode = !c.near ? Free : side_ > 0.0 ? Left : Right;
   return c;
 }

@@ -12,6 +12,7 @@
 // obstacle at another bearing.
 
 #include "agents/avoidance_law.h"
+#include "agents/repulsive_term.h"
 
 namespace carry::agents {
 
@@ -20,14 +21,18 @@ class VortexLaw : public AvoidanceLaw {
   enum Mode { Free = 0, Left = 1, Right = 2 };
   static constexpr double kBand = 0.1;  // [m] around the goal line
 
-  /// Throws std::invalid_argument for FIRAS gains out of range or tangential < 0.
-  explicit VortexLaw(const AvoidanceGains& gains);
+  /// FIRAS's keys (repulsive_term.h) and tangential.
+  static const ParamTable& table();
+  /// `params` holds every key of table(), checked (the registry's).
+  explicit VortexLaw(const Params& params) { set_params(params); }
   std::unique_ptr<AvoidanceLaw> clone() const override { return std::make_unique<VortexLaw>(*this); }
   AvoidanceCommand act(const AvoidanceInput& in) override;
+  void set_params(const Params& params) override;
   const char* mode_name(int mode) const override;
 
  private:
-  AvoidanceGains gains_;
+  FirasGains firas_;
+  double tangential_ = 1.0;
   double side_ = -1.0;  // S: +1 passes obstacles to the left, -1 to the right
 };
 

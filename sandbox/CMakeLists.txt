@@ -8,6 +8,8 @@ configure_file(model/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sandbox/
 add_library(carry_model
   model/atomic_file.cpp
   model/course_loader.cpp
+  model/law_blocks.cpp
+  model/law_docs.cpp
   model/perimeter.cpp
   model/polyline.cpp
   model/robot_hardware.cpp

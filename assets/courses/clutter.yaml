@@ -24,6 +24,10 @@ course:
       shapes: [box, circle]
 
 sensing: {rays: 24, range: 2.0, noise: 0.0}
-avoidance: {enabled: true, gain: 1.0, influence: 1.5, max_force: 0, windup: freeze}
+avoidance:
+  enabled: true
+  windup: freeze
+  firas: {gain: 1.0, influence: 1.5, max_force: 0}
+  vortex: {gain: 1.0, influence: 1.5, max_force: 0}  # for sweeps over avoidance.law
 
 simulation: {dt: 0.002, duration: 400, seed: 9}

@@ -25,6 +25,6 @@ course:
     - {type: box, center: [15.0, 0.85], size: [0.7, 0.7], angle_deg: 20}
 
 sensing: {rays: 24, range: 2.0, noise: 0.0}
-avoidance: {enabled: true, gain: 1.0, influence: 1.5, max_force: 0, windup: none}
+avoidance: {enabled: true, windup: none, firas: {gain: 1.0, influence: 1.5, max_force: 0}}
 
 simulation: {dt: 0.002, duration: 300, seed: 1}

@@ -22,6 +22,6 @@ course:
     - {type: box, center: [12.0, 3.65], size: [0.4, 5.6]}   # from y = 0.85 to 6.45
 
 sensing: {rays: 24, range: 2.0, noise: 0.0}
-avoidance: {enabled: true, gain: 1.0, influence: 1.5, max_force: 0, windup: freeze}
+avoidance: {enabled: true, windup: freeze, firas: {gain: 1.0, influence: 1.5, max_force: 0}}
 
 simulation: {dt: 0.002, duration: 400, seed: 1}

@@ -1,6 +1,6 @@
 # The narrow-gap course (gap.yaml: a wall across the path, 5.6 m each side of a 1.3 m
 # opening 0.2 m off the line) with the gap law, each robot's compass
-# (avoidance.heading_hold) and a 144-ray, 8 m range sensor. No map, no plan, no message:
+# (avoidance.gap.heading_hold) and a 144-ray, 8 m range sensor. No map, no plan, no message:
 # each robot steers from its own rays, velocity, odometry and compass. The team does not
 # take the opening (0.97 m wide, with 0.15 m clearance each side it needs 1.27 m): it
 # slides along the wall, sees its end and goes round it, 6.5 m off the line, and back.
@@ -26,6 +26,6 @@ course:
 
 sensing: {rays: 144, range: 8.0, noise: 0.0}
 # The hold rate and lookahead picked on the clutter tuning seeds 1-40 (docs/obstacles.md).
-avoidance: {enabled: true, law: gap, lookahead: 4.5, heading_hold: 0.3}
+avoidance: {enabled: true, law: gap, gap: {lookahead: 4.5, heading_hold: 0.3}}
 
 simulation: {dt: 0.002, duration: 400, seed: 1}

@@ -28,6 +28,6 @@ course:
 
 planner: {kind: rrtconnect, time: 5.0, clearance: 0.3, corner: rotate}
 sensing: {rays: 24, range: 2.0, noise: 0.0}
-avoidance: {enabled: true, gain: 1.0, influence: 1.0, max_force: 0, windup: none}
+avoidance: {enabled: true, windup: none, firas: {gain: 1.0, influence: 1.0, max_force: 0}}
 
 simulation: {dt: 0.002, duration: 500, seed: 8}

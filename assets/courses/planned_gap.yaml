@@ -29,6 +29,6 @@ planner:
   corner: rotate
   bounds: {min: [-3.0, -5.5], max: [23.0, 5.5]}   # the wall spans the map: only the gap is open
 sensing: {rays: 24, range: 2.0, noise: 0.0}
-avoidance: {enabled: true, gain: 1.0, influence: 1.0, max_force: 0, windup: none}
+avoidance: {enabled: true, windup: none, firas: {gain: 1.0, influence: 1.0, max_force: 0}}
 
 simulation: {dt: 0.002, duration: 500, seed: 1}

@@ -20,6 +20,6 @@ course:
     - {type: slalom, from: [0.0, 0.0], to: [25.0, 0.0], posts: 4, offset: 0.8, radius: 0.4}
 
 sensing: {rays: 24, range: 2.0, noise: 0.0}
-avoidance: {enabled: true, gain: 1.0, influence: 1.5, max_force: 0, windup: none}
+avoidance: {enabled: true, windup: none, firas: {gain: 1.0, influence: 1.5, max_force: 0}}
 
 simulation: {dt: 0.002, duration: 400, seed: 1}

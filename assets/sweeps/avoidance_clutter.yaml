@@ -4,8 +4,8 @@
 #   carry sweep assets/sweeps/avoidance_clutter.yaml --out out/avoidance_clutter
 base: ../courses/clutter.yaml
 grid:
-  avoidance.gain: [0.5, 1.0, 2.0]
-  avoidance.influence: [1.0, 1.5, 2.0]
+  avoidance.firas.gain: [0.5, 1.0, 2.0]
+  avoidance.firas.influence: [1.0, 1.5, 2.0]
 seeds: 10
 metrics: [obstacles.contacts, obstacles.min_clearance, goal.time, max_drift, max_rotation]
 success: ["goal.reached == true", "obstacles.contacts == 0"]

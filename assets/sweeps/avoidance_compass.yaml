@@ -1,4 +1,4 @@
-# Local avoidance benchmark, the gap law with each robot's compass (avoidance.heading_hold:
+# Local avoidance benchmark, the gap law with each robot's compass (avoidance.gap.heading_hold:
 # the team held at its starting angle, the footprint placed at the angle it has, the
 # centre's goal-line offset, the other side when blocked), on seeded clutter at the
 # shipped density (12 obstacles) and the dense one (25). Two sensors: 72 rays over 4 m
@@ -9,13 +9,13 @@
 base: ../courses/clutter.yaml
 set:
   avoidance.law: gap
-  avoidance.lookahead: 4.5
+  avoidance.gap.lookahead: 4.5
 grid:
   course.generators.0.count: [12, 25]
 zip:
   sensing.range: [4.0, 8.0]
   sensing.rays: [72, 144]
-  avoidance.heading_hold: [0.6, 0.3]
+  avoidance.gap.heading_hold: [0.6, 0.3]
 seeds: {from: 2001, count: 100}
 metrics: [obstacles.contacts, obstacles.min_clearance, goal.time, max_drift, max_rotation]
 success: ["goal.reached == true", "obstacles.contacts == 0"]

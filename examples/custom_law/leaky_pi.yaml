@@ -6,6 +6,6 @@ controller:
   kind: leaky_pi
   k: 0.5
   k_i: 2.0
-  lambda: 0.01     # the integral's leak [1/s]
+  leak_rate: 0.01  # the integral's leak [1/s], a key the law declares
 task: {v_des: 0.1, heading_deg: 30}
 simulation: {dt: 0.002, duration: 120}

@@ -126,6 +126,9 @@ int main(int argc, char** argv) {
   validate->add_option("--set", overrides, "Override a scenario value before checking (repeatable)")
       ->allow_extra_args(false);
 
+  auto* laws = app.add_subcommand(
+      "laws", "List every registered control and avoidance law with its parameters (key, default, range, unit, meaning) as Markdown tables");
+
   // "carry bogus" would otherwise read "A subcommand is required".
   if (argc > 1 && argv[1][0] != '-') {
     std::string names;
@@ -148,6 +151,7 @@ int main(int argc, char** argv) {
 
   try {
     if (validate->parsed()) return validate_command(args);
+    if (laws->parsed()) return laws_command();
     if (view->parsed()) return view_command(args, view_args);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);

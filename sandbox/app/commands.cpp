@@ -17,6 +17,7 @@
 #include "sandbox/model/atomic_file.h"
 #include "sandbox/model/engine_limits.h"
 #include "sandbox/model/input_error.h"
+#include "sandbox/model/law_docs.h"
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/run/route.h"
 #include "sandbox/run/run.h"
@@ -56,6 +57,11 @@ int validate_command(const CommandArgs& c) {
   const Scenario s = load_scenario(c.scenario_path, c.overrides);
   std::cout << c.scenario_path << ": ok (" << s.robots.attach.size() << " robots, " << s.controller.gains.law
             << " controller, " << s.simulation.duration << " s)\n";
+  return 0;
+}
+
+int laws_command() {
+  std::cout << law_tables_markdown();
   return 0;
 }
 

@@ -53,5 +53,7 @@ int sweep_command(const SweepArgs& a, StopFlag& stop);
 int plan_command(const CommandArgs& c, StopFlag& stop);
 int view_command(const CommandArgs& c, ViewArgs v);
 int validate_command(const CommandArgs& c);
+/// `carry laws`: every registered law's parameters, as the tables of docs/scenarios.md.
+int laws_command();
 
 }  // namespace carry::sandbox

@@ -27,8 +27,8 @@ const std::vector<std::pair<std::string, std::string>>& viewer_help() {
     {"left-drag obstacle", "move it"},     {"d  Del  right-click", "delete the obstacle there"},
     {"left-drag green goal", "move it, plan again"}, {"m", "start / stop recording MP4"},
     {"s", "save the edited course"},       {"h", "this help"},
-    {"q  Esc", "quit"},                    {"controls window", "sliders: k, k_I, Gamma, v_des,"},
-    {"", "mu_f, mu_v, repulsive gain, range"},
+    {"q  Esc", "quit"},                    {"controls window", "sliders: v_des, mu_f, mu_v and"},
+    {"", "every live parameter of the laws"},
     {"e", "type an exact value: k=0.35 Enter"},
 };
   return help;

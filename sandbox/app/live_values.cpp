@@ -1,67 +1,96 @@
 #include "sandbox/app/live_values.h"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
+
+#include "agents/avoidance_law.h"
+#include "agents/control_law.h"
+#include "sandbox/model/number_text.h"
 
 namespace carry::sandbox {
 
 namespace {
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
+// A slider spans the allowed range around the value: a twentieth of it to five times it
+// (0 to 1 around a zero), cut to the range.
+void span(const agents::ParamRange& r, double v, double& lo, double& hi) {
+  lo = v > 0.0 ? v / 20.0 : v < 0.0 ? 5.0 * v : 0.0;
+  hi = v > 0.0 ? 5.0 * v : v < 0.0 ? v / 20.0 : 1.0;
+  if (std::isfinite(r.lo)) lo = std::max(lo, r.lo);
+  if (std::isfinite(r.hi)) hi = std::min(hi, r.hi);
 }
 
-// Where each live value lives in a scenario, by name.
-double* field(Scenario& s, const std::string& name) {
-  auto& g = s.controller.gains;
-  if (name == "k") return &g.k;
-  if (name == "k_i") return &g.k_i;
-  if (name == "v_des") return &s.task.v_des;
-  if (name == "mu_f") return &s.floor.mu_f;
-  if (name == "mu_v") return &s.floor.mu_v;
-  if (name == "gain") return &s.avoidance.gain;
-  if (name == "influence") return &s.avoidance.influence;
-  return nullptr;  // gamma: four entries
+// One parameter of a law, where it lives in the scenario.
+struct LawValue {
+  std::string path;
+  const agents::ParamSpec* spec;
+  agents::Params* params;
+};
+
+std::vector<LawValue> law_values(Scenario& s) {
+  std::vector<LawValue> out;
+  for (const auto& spec : agents::control_law_table(s.controller.gains.law))
+    if (spec.live) out.push_back({"controller." + spec.key, &spec, &s.controller.gains.params});
+  const std::string& law = s.avoidance.law;
+  auto& block = s.avoidance.laws[law];
+  for (const auto& spec : agents::avoidance_law_table(law))
+    if (spec.live) out.push_back({"avoidance." + law + "." + spec.key, &spec, &block});
+  for (auto& v : out)
+    if (!v.params->has(v.spec->key)) v.params->set(v.spec->key, v.spec->value);
+  return out;
 }
+
+std::string last_part(const std::string& path) { return path.substr(path.rfind('.') + 1); }
 
 }  // namespace
 
-const std::vector<LiveValue>& live_values() {
-  static const std::vector<LiveValue> values = {
-      {"k", "k", 0.01, 1.0, false, [](const Scenario& s) { return s.controller.gains.k; }},
-      {"k_i", "k_I", 0.0, 0.1, true, [](const Scenario& s) { return s.controller.gains.k_i; }},
-      {"gamma", "Gamma", 0.03, 3.0, false, [](const Scenario& s) { return s.controller.gains.gamma(1); }},
-      {"v_des", "v_des", 0.01, 0.5, false, [](const Scenario& s) { return s.task.v_des; }},
-      {"mu_f", "mu_f", 0.0, 0.5, true, [](const Scenario& s) { return s.floor.mu_f; }},
-      {"mu_v", "mu_v", 0.0, 1.0, true, [](const Scenario& s) { return s.floor.mu_v; }},
-      {"gain", "rep. gain", 0.01, 5.0, false, [](const Scenario& s) { return s.avoidance.gain; }},
-      {"influence", "rep. range", 0.1, 3.1, false, [](const Scenario& s) { return s.avoidance.influence; }},
-  };
-  return values;
+std::vector<LiveValue> live_values(const Scenario& scenario) {
+  Scenario s = scenario;  // law_values fills in defaults
+  std::vector<LiveValue> out = {{"task.v_des", "", "m/s", 0.01, 0.5, s.task.v_des},
+                                {"floor.mu_f", "", "", 0.0, 0.5, s.floor.mu_f},
+                                {"floor.mu_v", "", "N s/m", 0.0, 1.0, s.floor.mu_v}};
+  for (auto& lv : out) lv.lo = std::min(lv.lo, lv.value), lv.hi = std::max(lv.hi, lv.value);
+  for (const auto& v : law_values(s)) {
+    LiveValue lv{v.path, "", v.spec->unit, 0.0, 1.0, v.params->values(v.spec->key).front()};
+    span(v.spec->range, lv.value, lv.lo, lv.hi);
+    out.push_back(lv);
+  }
+  for (auto& lv : out) {
+    const std::string key = last_part(lv.path);
+    const bool unique = std::count_if(out.begin(), out.end(), [&](const LiveValue& o) { return last_part(o.path) == key; }) == 1;
+    lv.name = unique ? key : lv.path;
+  }
+  return out;
 }
 
-const std::vector<std::string>& live_value_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const auto& v : live_values()) n.emplace_back(v.name);
-    return n;
-  }();
+std::string live_value_names(const Scenario& s) {
+  std::string names;
+  for (const auto& lv : live_values(s)) names += (names.empty() ? "" : ", ") + lv.name;
   return names;
 }
 
 std::string set_live_value(Scenario& s, const std::string& name, double v) {
-  for (const auto& lv : live_values()) {
-    if (name != lv.name) continue;
-    if (!std::isfinite(v) || v < 0.0 || (!lv.zero_ok && v == 0.0)) return name + (lv.zero_ok ? " must be >= 0" : " must be > 0");
-    if (name == "gamma") s.controller.gains.gamma.setConstant(v);
-    else *field(s, name) = v;
-    if (name == "influence" && s.sensing.sensor.range < v) s.sensing.sensor.range = v;
+  const auto values = live_values(s);
+  const auto it = std::find_if(values.begin(), values.end(), [&](const LiveValue& lv) { return lv.name == name || lv.path == name; });
+  if (it == values.end()) return "no live value '" + name + "' (" + live_value_names(s) + ")";
+  if (!std::isfinite(v)) return name + " must be a finite number";
+  if (it->path == "task.v_des" || it->path == "floor.mu_f" || it->path == "floor.mu_v") {
+    const bool zero_ok = it->path != "task.v_des";
+    if (v < 0.0 || (!zero_ok && v == 0.0)) return name + (zero_ok ? " must be >= 0" : " must be > 0");
+    (it->path == "task.v_des" ? s.task.v_des : it->path == "floor.mu_f" ? s.floor.mu_f : s.floor.mu_v) = v;
     return "";
   }
-  return "no live value '" + name + "' (k, k_i, gamma, v_des, mu_f, mu_v, gain, influence)";
+  Scenario edited = s;
+  for (const auto& lv : law_values(edited)) {
+    if (lv.path != it->path) continue;
+    const std::vector<double> entries(lv.spec->size(), v);
+    if (const std::string why = agents::check_param(*lv.spec, entries); !why.empty()) return name + " " + why;
+    lv.params->set(lv.spec->key, entries);
+    if (lv.spec->within_sensing) edited.sensing.sensor.range = std::max(edited.sensing.sensor.range, v);
+  }
+  s = edited;
+  return "";
 }
 
 std::string set_live_value(Scenario& s, const std::string& text) {
@@ -75,12 +104,25 @@ std::string set_live_value(Scenario& s, const std::string& text) {
 }
 
 std::vector<std::string> live_values_text(const Scenario& s) {
-  const auto& g = s.controller.gains;
-  return {"values (the run's); e types one exactly:",
-          "k = " + number(g.k) + " N s/m,  k_I = " + number(g.k_i) + " N/m",
-          "Gamma = " + number(g.gamma(1)) + " I,  v_des = " + number(s.task.v_des) + " m/s",
-          "mu_f = " + number(s.floor.mu_f) + ",  mu_v = " + number(s.floor.mu_v) + " N s/m",
-          "rep. gain " + number(s.avoidance.gain) + " N m^2, range " + number(s.avoidance.influence) + " m"};
+  // A heading per group, then its values, as many to a line as fit the controls panel.
+  constexpr std::size_t kWidth = 38;  // characters in the 300 px panel
+  std::vector<std::string> lines = {"values (the run's); e types one exactly:"};
+  std::string group, line;
+  for (const auto& lv : live_values(s)) {
+    const std::string g = lv.path.substr(0, lv.path.find('.'));
+    if (g != group) {
+      if (!line.empty()) lines.push_back(line), line.clear();
+      lines.push_back(g + (g == "controller" ? " " + s.controller.gains.law
+                           : g == "avoidance"  ? " " + s.avoidance.law + (s.avoidance.enabled ? "" : " (off)")
+                                               : std::string()) + ":");
+      group = g;
+    }
+    const std::string item = lv.name + " = " + number_text(lv.value) + (lv.unit.empty() ? "" : " " + lv.unit);
+    if (!line.empty() && line.size() + 3 + item.size() > kWidth) lines.push_back(line), line.clear();
+    line += (line.empty() ? "  " : ",  ") + item;
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
 }
 
 }  // namespace carry::sandbox

@@ -1,6 +1,8 @@
 #pragma once
 // The values the window changes while a run goes on (its sliders, and `e` NAME=VALUE):
-// which they are, their slider ranges, how they are listed, and the checked change of one.
+// the task's speed, the floor's coefficients, and every live parameter the chosen control
+// and avoidance laws declare (agents/parameters.h), with their units and the checked change
+// of one. Made from the scenario, so that another law brings its own.
 
 #include <string>
 #include <vector>
@@ -10,25 +12,25 @@
 namespace carry::sandbox {
 
 struct LiveValue {
-  const char* name;    ///< as typed after e: k, k_i, gamma, v_des, mu_f, mu_v, gain, influence
-  const char* label;   ///< the slider's
-  double lo, hi;       ///< the slider's range (a file's value outside it widens it)
-  bool zero_ok;        ///< >= 0 rather than > 0
-  double (*get)(const Scenario&);
+  std::string path;   ///< the scenario key: task.v_des, controller.k, avoidance.firas.gain
+  std::string name;   ///< what `e` takes and the status line says: the key alone when no other has it
+  std::string unit;   ///< "m/s"; "" for a pure number
+  double lo, hi;      ///< the slider's range: the allowed range around the scenario's value
+  double value;       ///< in the scenario (a vector parameter: its first entry; a slider sets all)
 };
 
-/// Every live value, in the controls window's order.
-const std::vector<LiveValue>& live_values();
+/// Every live value of `s`, in the controls window's order: task, floor, controller, avoidance.
+std::vector<LiveValue> live_values(const Scenario& s);
 
-/// The names `e` accepts: k, k_i, gamma, v_des, mu_f, mu_v, gain, influence.
-const std::vector<std::string>& live_value_names();
-
-/// Sets the live value `name` to v in `s` (gamma sets all four entries; influence widens
-/// the sensor's range to hold it). Returns "" when set, else why not (unknown name, out of
-/// range), leaving `s` as it was.
+/// Sets the live value `name` (its name or path) to v in `s` (a vector parameter: every entry;
+/// a distance the sensor must reach widens the sensor's range to hold it). Returns "" when
+/// set, else why not (unknown name, out of range), leaving `s` as it was.
 std::string set_live_value(Scenario& s, const std::string& name, double v);
 /// The same from the text NAME=VALUE (also "not a finite number").
 std::string set_live_value(Scenario& s, const std::string& assignment);
+
+/// The names `e` takes, joined by ", ", for prompts and messages.
+std::string live_value_names(const Scenario& s);
 
 /// Each live value of `s` in its units, for the controls window.
 std::vector<std::string> live_values_text(const Scenario& s);

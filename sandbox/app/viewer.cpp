@@ -17,6 +17,7 @@
 
 #include "planning/planning_problem.h"
 #include "sandbox/run/route.h"
+#include "sandbox/model/number_text.h"
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/model/scenario_writer.h"
 #include "sandbox/recording/scene_capture.h"
@@ -256,7 +257,7 @@ class Viewer {
     scenario_.avoidance.enabled = !scenario_.avoidance.enabled;
     if (scenario_.avoidance.enabled && !scenario_.sensing.enabled) {
       scenario_.sensing.enabled = true;
-      scenario_.sensing.sensor.range = std::max(scenario_.sensing.sensor.range, scenario_.avoidance.influence);
+      scenario_.sensing.sensor.range = std::max(scenario_.sensing.sensor.range, avoidance_reach(scenario_));
     }
     apply_agents();
     status(scenario_.avoidance.enabled ? "repulsive term on" : "repulsive term off");
@@ -337,13 +338,17 @@ class Viewer {
   // A slider over each live value's range in 100 steps. A file's value outside the range
   // widens it (a value is never clamped); the controls window lists every value in its units.
   void add_sliders() {
-    for (const LiveValue& lv : live_values()) {
-      const double value = lv.get(scenario_);
-      const double lo = std::isfinite(value) ? std::min(lv.lo, value) : lv.lo;
-      const double hi = std::isfinite(value) ? std::max(lv.hi, value) : lv.hi;
-      const int pos = static_cast<int>(std::lround(100.0 * (value - lo) / (hi - lo)));
+    const auto values = live_values(scenario_);
+    if (o_.report_state) {
+      std::cout << "controls: " << values.size() << " sliders (";
+      for (const auto& lv : values) std::cout << (&lv == &values.front() ? "" : " ") << lv.name;
+      std::cout << "), " << live_values_text(scenario_).size() << " text lines" << std::endl;
+    }
+    for (const LiveValue& lv : values) {
+      const double lo = lv.lo, hi = lv.hi;
+      const int pos = static_cast<int>(std::lround(100.0 * (lv.value - lo) / (hi - lo)));
       const std::string name = lv.name;
-      window_.add_slider(std::string(lv.label) + " " + number(lo) + ".." + number(hi), 100, std::clamp(pos, 0, 100),
+      window_.add_slider(lv.name + " " + number(lo) + ".." + number(hi), 100, std::clamp(pos, 0, 100),
                          [this, name, lo, hi](int p) {
                            Scenario edited = scenario_;
                            const double v = lo + (hi - lo) * p / 100.0;
@@ -374,11 +379,7 @@ class Viewer {
   }
   double goal_grab_radius() const { return std::max(scenario_.task.goal.tolerance, 12.0 / renderer_->camera().scale()); }
 
-  static std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", v);
-    return buf;
-  }
+  static std::string number(double v) { return number_text(v); }
   void status(const std::string& s) { status_ = s; }
 
   // Unless the user panned or follows, the camera re-centres on the payload near the
@@ -412,8 +413,8 @@ class Viewer {
     const cv::Rect v = renderer_->camera().viewport();
     if (!broken_ || frame_.empty()) draw_world();  // a broken state is not drawn: the last frame stays
     window_.set_controls_text(live_values_text(sim_->scenario()));
-    const std::string line = entering_ ? "type NAME=VALUE, Enter applies, Esc cancels (k, k_i, gamma, v_des, mu_f, "
-                                         "mu_v, gain, influence):  " + entry_ + "_"
+    const std::string line = entering_ ? "type NAME=VALUE, Enter applies, Esc cancels (" + live_value_names(scenario_) +
+                                             "):  " + entry_ + "_"
                                        : std::string(paused_ ? "PAUSED" : "running") + "  x" + number(time_scale_) +
                              "  repulsive " + (scenario_.avoidance.enabled ? "on" : "off") + "  click adds " +
                              (add_box_ ? "box" : "circle") + "  |  " + status_ + "   (h: help)";

@@ -1,6 +1,9 @@
 #include "sandbox/model/scenario.h"
 
 #include <cmath>
+#include <sstream>
+
+#include "agents/avoidance_law.h"
 
 #include "sandbox/model/perimeter.h"
 
@@ -39,6 +42,22 @@ agents::AgentConfig agent_config(const Scenario& s, int robot) {
   }
   c.task.corner = s.planner.corner;
   return c;
+}
+
+double avoidance_reach(const Scenario& s) {
+  if (!s.avoidance.enabled) return 0.0;
+  const auto it = s.avoidance.laws.find(s.avoidance.law);
+  const auto& table = agents::avoidance_law_table(s.avoidance.law);
+  return agents::sensing_reach(table, it == s.avoidance.laws.end() ? agents::Params(table) : it->second);
+}
+
+std::string sensing_reach_error(const Scenario& s) {
+  const double reach = avoidance_reach(s);
+  if (reach <= s.sensing.sensor.range) return "";
+  std::ostringstream msg;
+  msg << "the avoidance law " << s.avoidance.law << " reaches " << reach << " m, beyond sensing.range ("
+      << s.sensing.sensor.range << " m): farther points are never sensed";
+  return msg.str();
 }
 
 }  // namespace carry::sandbox

@@ -105,6 +105,11 @@ inline Eigen::Vector2d system_com_local(const Scenario& s) { return system_com_l
 /// The agent configuration of robot `robot` (its own gains in a heterogeneous team);
 /// robot < 0: the team's, from the controller block.
 agents::AgentConfig agent_config(const Scenario& s, int robot = -1);
+/// How far the chosen avoidance law needs the range sensor to reach: the largest of its
+/// distances declared within_sensing (FIRAS's influence) [m]; 0 with avoidance off.
+double avoidance_reach(const Scenario& s);
+/// "" when sensing.range reaches avoidance_reach(s), else why not (for the loader and the window).
+std::string sensing_reach_error(const Scenario& s);
 /// v_des(t) of the task [m/s].
 inline double desired_speed(const Scenario& s, double t) { return s.task.profile.at(s.task.v_des, t); }
 /// The speed that sets scales and bands when v_des varies [m/s].

@@ -10,6 +10,7 @@
 
 #include "sandbox/model/course_loader.h"
 #include "sandbox/model/input_error.h"
+#include "sandbox/model/law_blocks.h"
 #include "sandbox/model/engine_limits.h"
 #include "sandbox/model/names.h"
 #include "sandbox/model/perimeter.h"
@@ -20,7 +21,6 @@ namespace carry::sandbox {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kPerimeterTolerance = 1e-3;  // [m] how far an explicit point may be off the edge
 constexpr int kMaxRobots = 10000;
 
@@ -32,19 +32,10 @@ void read_payload(Section sec, PayloadDef& p) {
   if (sec.has("angle") && sec.has("angle_deg")) sec.fail("angle_deg", "give angle or angle_deg, not both");
   p.angle = sec.number("angle", p.angle, limits::kAngle);
   if (sec.has("angle_deg"))
-    p.angle = sec.number("angle_deg", 0.0, limits::between(-1e4 * 180.0 / kPi, 1e4 * 180.0 / kPi)) * kPi / 180.0;
+    p.angle = sec.number("angle_deg", 0.0, limits::between(-1e4 * 180.0 / M_PI, 1e4 * 180.0 / M_PI)) * M_PI / 180.0;
   p.velocity = sec.vec2("velocity", p.velocity, limits::kSpeed);
   p.angular_velocity = sec.number("angular_velocity", p.angular_velocity, limits::kSpeed);
   sec.finish();
-}
-
-void read_gains(Section& sec, agents::ControllerGains& g) {
-  g.law = sec.choice("kind", g.law, agents::control_law_names());  // the registered laws
-  g.k = sec.number("k", g.k, Range::positive());
-  g.k_i = sec.number("k_i", g.k_i, Range::non_negative());
-  g.gamma = sec.vec4("gamma", g.gamma, Range::positive());
-  g.lambda = sec.number("lambda", g.lambda, Range::positive());
-  g.theta0 = sec.vec4("theta0", g.theta0, Range::any());
 }
 
 void read_robots(Section& sec, const Eigen::Vector2d& payload_size, std::uint64_t seed,
@@ -193,8 +184,8 @@ void read_team(Section& sec, const Scenario& s, RobotsDef& r, TeamDef& team) {
     if (o.has("controller")) {
       Section c = o.section("controller");
       agents::ControllerGains g = s.controller.gains;
-      read_gains(c, g);
-      c.finish();
+      read_control_law(c, g);
+      c.finish(control_law_context(g));
       def.gains = g;
     }
     o.finish();
@@ -224,7 +215,7 @@ void read_floor(Section sec, FloorDef& f) {
 }
 
 void read_controller(Section sec, double dt, ControllerDef& c) {
-  read_gains(sec, c.gains);
+  read_control_law(sec, c.gains);
   c.control_dt = sec.number("control_dt", c.control_dt, limits::between(0.0, 1e4));
   if (c.control_dt > 0.0) {
     const double ratio = c.control_dt / dt;
@@ -235,7 +226,7 @@ void read_controller(Section sec, double dt, ControllerDef& c) {
       sec.fail("control_dt", msg.str());
     }
   }
-  sec.finish();
+  sec.finish(control_law_context(c.gains));
 }
 
 void read_task(Section sec, TaskDef& t) {
@@ -243,7 +234,7 @@ void read_task(Section sec, TaskDef& t) {
   if (sec.has("heading") && sec.has("heading_deg"))
     sec.fail("heading_deg", "give heading or heading_deg, not both");
   t.heading = sec.number("heading", t.heading, Range::any());
-  if (sec.has("heading_deg")) t.heading = sec.number("heading_deg", 0.0, Range::any()) * kPi / 180.0;
+  if (sec.has("heading_deg")) t.heading = sec.number("heading_deg", 0.0, Range::any()) * M_PI / 180.0;
   if (sec.has("speed_profile")) {
     Section p = sec.section("speed_profile");
     using Kind = agents::SpeedProfile::Kind;
@@ -292,22 +283,6 @@ void read_sensing(Section sec, bool present, SensingDef& d) {
   d.sensor.rays = sec.integer("rays", d.sensor.rays, 1, 360);
   d.sensor.range = sec.number("range", d.sensor.range, Range::positive());
   d.sensor.noise = sec.number("noise", d.sensor.noise, Range::non_negative());
-  sec.finish();
-}
-
-void read_avoidance(Section sec, agents::AvoidanceGains& a) {
-  a.enabled = sec.boolean("enabled", sec.yaml().IsDefined() && !sec.yaml().IsNull());
-  a.gain = sec.number("gain", a.gain, Range::positive());
-  a.influence = sec.number("influence", a.influence, Range::positive());
-  a.max_force = sec.number("max_force", a.max_force, Range::non_negative());
-  a.tangential = sec.number("tangential", a.tangential, Range::non_negative());
-  a.clearance = sec.number("clearance", a.clearance, Range::positive());
-  a.lookahead = sec.number("lookahead", a.lookahead, Range::positive());
-  a.max_turn_deg = sec.number("max_turn_deg", a.max_turn_deg, {0.0, 90.0, true, true});
-  a.return_gain = sec.number("return_gain", a.return_gain, Range::non_negative());
-  a.heading_hold = sec.number("heading_hold", a.heading_hold, Range::non_negative());
-  a.law = sec.choice("law", a.law, agents::avoidance_law_names());  // the registered laws
-  a.windup = value_of(sec.choice("windup", name_of(a.windup, windup_names()), names(windup_names())), windup_names());
   sec.finish();
 }
 
@@ -385,12 +360,7 @@ Scenario build(const YAML::Node& root, std::shared_ptr<const Origin> origin) {
   read_avoidance(top.section("avoidance"), s.avoidance);
   const bool sensing = top.has("sensing");
   read_sensing(top.section("sensing"), sensing || s.avoidance.enabled, s.sensing);
-  if (s.avoidance.enabled && s.avoidance.influence > s.sensing.sensor.range) {
-    std::ostringstream msg;
-    msg << "avoidance.influence must not exceed sensing.range (" << s.sensing.sensor.range
-        << " m): farther points are never sensed";
-    top.fail("avoidance", msg.str());
-  }
+  if (const std::string why = sensing_reach_error(s); !why.empty()) top.fail("avoidance", why);
   read_outputs(top.section("outputs"), s.simulation.dt, s.outputs);
   s.name = top.text("name", "");
   s.description = top.text("description", "");

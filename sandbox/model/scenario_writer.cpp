@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "sandbox/model/atomic_file.h"
+#include "sandbox/model/law_blocks.h"
 #include "sandbox/model/names.h"
 #include "sandbox/model/yaml_comments.h"
 
@@ -20,11 +21,6 @@ namespace {
 
 YAML::Emitter& vec(YAML::Emitter& e, const Eigen::Vector2d& v) {
   return e << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << YAML::EndSeq;
-}
-YAML::Emitter& vec4(YAML::Emitter& e, const Eigen::Vector4d& v) {
-  e << YAML::Flow << YAML::BeginSeq;
-  for (int i = 0; i < 4; ++i) e << v(i);
-  return e << YAML::EndSeq;
 }
 YAML::Emitter& points(YAML::Emitter& e, const std::vector<Eigen::Vector2d>& pts) {
   e << YAML::Flow << YAML::BeginSeq;
@@ -119,15 +115,6 @@ void velocity_sensor(YAML::Emitter& e, const VelocitySensorDef& d) {
     << YAML::EndMap;
 }
 
-void gains(YAML::Emitter& e, const agents::ControllerGains& g) {
-  e << YAML::Key << "kind" << YAML::Value << g.law;
-  e << YAML::Key << "k" << YAML::Value << g.k << YAML::Key << "k_i" << YAML::Value << g.k_i;
-  e << YAML::Key << "gamma" << YAML::Value;
-  vec4(e, g.gamma);
-  e << YAML::Key << "lambda" << YAML::Value << g.lambda << YAML::Key << "theta0" << YAML::Value;
-  vec4(e, g.theta0);
-}
-
 // The robots block's keys beyond the bodies, where they differ from the paper's team.
 void team(YAML::Emitter& e, const Scenario& s) {
   const TeamDef& t = s.team;
@@ -166,7 +153,7 @@ void team(YAML::Emitter& e, const Scenario& s) {
     if (o && o->velocity_sensor) velocity_sensor(e, *o->velocity_sensor);
     if (o && o->gains) {
       e << YAML::Key << "controller" << YAML::Value << YAML::Flow << YAML::BeginMap;
-      gains(e, *o->gains);
+      write_control_law(e, *o->gains);
       e << YAML::EndMap;
     }
     e << YAML::EndMap;
@@ -234,7 +221,7 @@ std::string scenario_yaml(const Scenario& s) {
   e << YAML::EndMap;
 
   e << YAML::Key << "controller" << YAML::Value << YAML::BeginMap;
-  gains(e, s.controller.gains);
+  write_control_law(e, s.controller.gains);
   e << YAML::Key << "control_dt" << YAML::Value << s.controller.control_dt << YAML::EndMap;
 
   e << YAML::Key << "task" << YAML::Value << YAML::BeginMap;
@@ -260,16 +247,9 @@ std::string scenario_yaml(const Scenario& s) {
     e << YAML::Key << "rays" << YAML::Value << s.sensing.sensor.rays << YAML::Key << "range" << YAML::Value
       << s.sensing.sensor.range << YAML::Key << "noise" << YAML::Value << s.sensing.sensor.noise << YAML::EndMap;
   }
-  const auto& a = s.avoidance;
   e << YAML::Key << "avoidance" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "enabled" << YAML::Value << a.enabled << YAML::Key << "law" << YAML::Value << a.law;
-  e << YAML::Key << "gain" << YAML::Value << a.gain;
-  e << YAML::Key << "influence" << YAML::Value << a.influence << YAML::Key << "max_force" << YAML::Value << a.max_force;
-  e << YAML::Key << "tangential" << YAML::Value << a.tangential << YAML::Key << "clearance" << YAML::Value << a.clearance;
-  e << YAML::Key << "lookahead" << YAML::Value << a.lookahead << YAML::Key << "max_turn_deg" << YAML::Value
-    << a.max_turn_deg << YAML::Key << "return_gain" << YAML::Value << a.return_gain << YAML::Key
-    << "heading_hold" << YAML::Value << a.heading_hold;
-  e << YAML::Key << "windup" << YAML::Value << name_of(a.windup, windup_names()) << YAML::EndMap;
+  write_avoidance(e, s.avoidance);
+  e << YAML::EndMap;
   if (s.planner.enabled) {
     const auto& p = s.planner;
     e << YAML::Key << "planner" << YAML::Value << YAML::BeginMap;

@@ -27,22 +27,6 @@ std::string shown(const YAML::Node& n) {
 
 }  // namespace
 
-bool Range::contains(double x) const {
-  if (lo_open ? !(x > lo) : !(x >= lo)) return false;
-  if (hi_open ? !(x < hi) : !(x <= hi)) return false;
-  return true;
-}
-
-std::string Range::describe() const {
-  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
-  if (has_lo && has_hi)
-    return std::string("in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " +
-           format_number(hi) + (hi_open ? ")" : "]");
-  if (has_lo) return std::string(lo_open ? "> " : ">= ") + format_number(lo);
-  if (has_hi) return std::string(hi_open ? "< " : "<= ") + format_number(hi);
-  return "finite";
-}
-
 void Origin::fail(const YAML::Node& at, const std::string& path,
                   const std::string& message) const {
   // A value from --set has no line in the file: name the option instead.
@@ -213,14 +197,19 @@ std::vector<Eigen::Vector2d> Section::vec2_list(const std::string& key, const Ra
 
 Eigen::Vector4d Section::vec4(const std::string& key, const Eigen::Vector4d& fallback,
                               const Range& each) {
+  const auto v = numbers(key, {fallback(0), fallback(1), fallback(2), fallback(3)}, each);
+  return {v[0], v[1], v[2], v[3]};
+}
+
+std::vector<double> Section::numbers(const std::string& key, const std::vector<double>& fallback, const Range& each) {
   if (!has(key)) return fallback;
   const YAML::Node n = node_[key];
-  if (n.IsScalar()) return Eigen::Vector4d::Constant(to_number(n, key_path(key), each));
-  if (!n.IsSequence() || n.size() != 4)
-    fail(key, "expected a number or a list of 4 numbers, got " + shown(n));
-  Eigen::Vector4d v;
-  for (int i = 0; i < 4; ++i)
-    v(i) = to_number(n[i], key_path(key) + "[" + std::to_string(i) + "]", each);
+  const std::size_t size = fallback.size();
+  if (n.IsScalar()) return std::vector<double>(size, to_number(n, key_path(key), each));
+  if (!n.IsSequence() || n.size() != size)
+    fail(key, "expected a number or a list of " + std::to_string(size) + " numbers, got " + shown(n));
+  std::vector<double> v(size);
+  for (std::size_t i = 0; i < size; ++i) v[i] = to_number(n[i], key_path(key) + "[" + std::to_string(i) + "]", each);
   return v;
 }
 
@@ -242,7 +231,7 @@ std::vector<Section> Section::list(const std::string& key) {
   return out;
 }
 
-void Section::finish() const {
+void Section::finish(const std::string& context) const {
   if (!node_.IsMap()) return;
   std::set<std::string> seen;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
@@ -251,7 +240,8 @@ void Section::finish() const {
     if (!known_.count(k)) {
       std::string list;
       for (const auto& o : known_) list += (list.empty() ? "" : ", ") + o;
-      origin_->fail(it->first, key_path(k), "unknown key (expected one of: " + list + ")");
+      origin_->fail(it->first, key_path(k),
+                    context.empty() ? "unknown key (expected one of: " + list + ")" : "unknown key: " + context);
     }
   }
 }

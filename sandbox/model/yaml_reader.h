@@ -1,5 +1,5 @@
 #pragma once
-// Typed, located access to a YAML map for the scenario (and later course)
+// Typed, located access to a YAML map for the scenario, course and sweep
 // loaders. Every key a loader asks for is remembered, so finish() can reject
 // the keys nobody asked for with their line and column.
 
@@ -13,22 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "agents/parameters.h"
+
 namespace carry::sandbox {
 
-/// An interval for a number, open or closed at either end.
-struct Range {
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool lo_open = false;
-  bool hi_open = false;
-
-  bool contains(double x) const;
-  std::string describe() const;  ///< e.g. "> 0", "in [0, 1]"
-
-  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
-  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity()}; }
-  static Range any() { return {}; }
-};
+/// An interval for a number, open or closed at either end: the one the laws declare theirs with.
+using Range = agents::ParamRange;
 
 /// Where values came from: the file name and the paths set on the command line.
 struct Origin {
@@ -64,6 +54,8 @@ class Section {
   /// A scalar (all four entries equal) or a list of four numbers.
   Eigen::Vector4d vec4(const std::string& key, const Eigen::Vector4d& fallback,
                        const Range& each);
+  /// `fallback.size()` numbers: one number for all of them, or a list of that many.
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback, const Range& each);
   Section section(const std::string& key);
   /// The elements of a list of maps, each as a Section named "key[i]"; empty when absent.
   std::vector<Section> list(const std::string& key);
@@ -79,8 +71,9 @@ class Section {
   /// For a node inside one of this section's values (a list element).
   [[noreturn]] void fail_at(const YAML::Node& at, const std::string& path,
                             const std::string& message) const;
-  /// Rejects keys that were never asked for (and duplicated keys).
-  void finish() const;
+  /// Rejects keys that were never asked for (and duplicated keys); `context`, when given,
+  /// says which keys there are instead of the list, e.g. "the avoidance law 'gap' takes ...".
+  void finish(const std::string& context = "") const;
 
  private:
   double to_number(const YAML::Node& n, const std::string& path, const Range& range) const;

@@ -17,12 +17,11 @@ using Catch::Matchers::WithinAbs;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // A ring of `rays` missed rays, the first along +x, with the readings of `hits` put in.
 std::vector<RangeReading> ring(int rays, std::vector<std::pair<double, double>> hits = {}) {
   std::vector<RangeReading> r(rays);
-  for (int j = 0; j < rays; ++j) r[j].direction = {std::cos(2 * kPi * j / rays), std::sin(2 * kPi * j / rays)};
+  for (int j = 0; j < rays; ++j) r[j].direction = {std::cos(2 * M_PI * j / rays), std::sin(2 * M_PI * j / rays)};
   for (std::size_t k = 0; k < hits.size(); ++k)
     r[k] = {Eigen::Vector2d(std::cos(hits[k].first), std::sin(hits[k].first)), hits[k].second, true};
   return r;
@@ -42,8 +41,10 @@ AvoidanceGains gains(const std::string& law) {
   AvoidanceGains g;
   g.enabled = true;
   g.law = law;
-  g.gain = 0.5;
-  g.influence = 1.2;
+  if (law != "gap") {  // FIRAS's keys, of firas and vortex
+    g.laws[law].set("gain", 0.5);
+    g.laws[law].set("influence", 1.2);
+  }
   return g;
 }
 
@@ -69,11 +70,11 @@ AvoidanceInput input(const std::vector<RangeReading>& r, const Grasp& grasp, dou
 
 TEST_CASE("agents: the vortex force of one sensed point, worked by hand", "[agents][vortex]") {
   AvoidanceGains g = gains("vortex");
-  g.tangential = 2.0;
-  VortexLaw law(g);
+  g.laws[g.law].set("tangential", 2.0);
+  VortexLaw law(avoidance_law_params(g));
   const Grasp grasp;
   // A point 0.6 m away at 30 degrees left of the heading +x, one of 8 rays.
-  const double a = kPi / 6, rho = 0.6;
+  const double a = M_PI / 6, rho = 0.6;
   const auto r = ring(8, {{a, rho}});
   const double m = 0.5 * (1 / rho - 1 / 1.2) / (rho * rho);  // FIRAS magnitude, eta (1/rho - 1/rho0)/rho^2
   const Eigen::Vector2d dir(std::cos(a), std::sin(a)), perp(-dir.y(), dir.x());
@@ -92,7 +93,7 @@ TEST_CASE("agents: the vortex force of one sensed point, worked by hand", "[agen
   CHECK_THAT(left.force.y(), WithinAbs((-m * dir + 2.0 * m * std::cos(a) * perp).y() / 8.0, 1e-15));
   CHECK(left.mode == VortexLaw::Left);
   // A point beside the robot (90 degrees) adds no tangential part.
-  const auto beside = ring(8, {{kPi / 2, rho}});
+  const auto beside = ring(8, {{M_PI / 2, rho}});
   CHECK_THAT(law.act(input(beside, grasp)).force.x(), WithinAbs(0.0, 1e-15));
 }
 
@@ -108,17 +109,17 @@ TEST_CASE("agents: the gap law's free length, worked by hand", "[agents][gap]") 
   CHECK(std::isinf(GapLaw::free_length(r, diag, grasp, 0.1)));
   // At +20 degrees q - s h stays within y in [-0.6, 0.6] until s = 1.1 / sin 20 and
   // enters x <= 1.1 at s = 1.9 / cos 20, before: blocked there.
-  const Eigen::Vector2d up(std::cos(kPi / 9), std::sin(kPi / 9));
-  const double s_x = 1.9 / std::cos(kPi / 9), s_y = (0.5 + 0.6) / std::sin(kPi / 9);
+  const Eigen::Vector2d up(std::cos(M_PI / 9), std::sin(M_PI / 9));
+  const double s_x = 1.9 / std::cos(M_PI / 9), s_y = (0.5 + 0.6) / std::sin(M_PI / 9);
   REQUIRE(s_x < s_y);
   CHECK_THAT(GapLaw::free_length(r, up, grasp, 0.1), WithinAbs(s_x, 1e-12));
   // At -20 degrees the point leaves y <= 0.6 at s = 0.1 / sin 20, long before x: free.
-  CHECK(std::isinf(GapLaw::free_length(r, {std::cos(kPi / 9), -std::sin(kPi / 9)}, grasp, 0.1)));
+  CHECK(std::isinf(GapLaw::free_length(r, {std::cos(M_PI / 9), -std::sin(M_PI / 9)}, grasp, 0.1)));
   // A robot that does not know its grasp is its own 0.1 m square: the point is 1.9 m on.
   CHECK_THAT(GapLaw::free_length(r, {1.0, 0.0}, Grasp{}, 0.1), WithinAbs(1.9, 1e-12));
   // A point within the clearance, beside the payload's left side: moving on is allowed,
   // moving towards it is not.
-  const auto beside = ring(24, {{kPi / 2, 0.05}});  // q = (1, 0.55)
+  const auto beside = ring(24, {{M_PI / 2, 0.05}});  // q = (1, 0.55)
   CHECK(std::isinf(GapLaw::free_length(beside, {1.0, 0.0}, grasp, 0.1)));
   CHECK(GapLaw::free_length(beside, {0.0, 1.0}, grasp, 0.1) == 0.0);
   // Missed rays never block.
@@ -136,7 +137,7 @@ TEST_CASE("agents: robots holding the payload at different points steer the same
   const double offset = GENERATE(0.0, 0.15, -0.15);  // on the line, within the band
   for (const Eigen::Vector2d& robot : {Eigen::Vector2d(1.0, 0.5), Eigen::Vector2d(1.0, -0.5), Eigen::Vector2d(0.0, 0.5)}) {
     INFO("robot at " << robot.transpose() << ", line offset " << offset);
-    GapLaw law(gains("gap"));
+    GapLaw law(avoidance_law_params(gains("gap")));
     const Grasp grasp = grasp_at(robot - centre);
     const auto r = seen_from(robot, obstacle);
     AvoidanceCommand c;
@@ -153,8 +154,8 @@ TEST_CASE("agents: robots holding the payload at different points steer the same
 
 TEST_CASE("agents: with nothing sensed the gap law tracks the way home", "[agents][gap]") {
   AvoidanceGains g = gains("gap");
-  g.return_gain = 0.05;
-  GapLaw law(g);
+  g.laws[g.law].set("return_gain", 0.05);
+  GapLaw law(avoidance_law_params(g));
   const Grasp grasp = grasp_at({1.0, 0.5});
   const auto r = ring(24);
   AvoidanceInput in = input(r, grasp);
@@ -177,15 +178,15 @@ TEST_CASE("agents: with nothing sensed the gap law tracks the way home", "[agent
 
 TEST_CASE("agents: avoidance laws over random readings", "[agents][vortex][gap][property]") {
   std::mt19937_64 rng(GENERATE(1u, 2u, 3u, 4u, 5u));
-  std::uniform_real_distribution<double> dist(0.0, 4.0), coin(0.0, 1.0), angle(-kPi, kPi);
+  std::uniform_real_distribution<double> dist(0.0, 4.0), coin(0.0, 1.0), angle(-M_PI, M_PI);
   const Grasp grasp = grasp_at({1.0, -0.5});
   AvoidanceGains vg = gains("vortex");
-  vg.max_force = 0.3;
-  VortexLaw vortex(vg);
-  GapLaw gap(gains("gap"));
+  vg.laws[vg.law].set("max_force", 0.3);
+  VortexLaw vortex(avoidance_law_params(vg));
+  GapLaw gap(avoidance_law_params(gains("gap")));
   AvoidanceGains hg = gains("gap");
-  hg.heading_hold = 0.2;
-  GapLaw held(hg);  // with a compass: a random turn each tick
+  hg.laws[hg.law].set("heading_hold", 0.2);
+  GapLaw held(avoidance_law_params(hg));  // with a compass: a random turn each tick
   double heading = 0.0;
   int seen = 0;
   for (int k = 0; k < 400; ++k) {
@@ -206,14 +207,14 @@ TEST_CASE("agents: avoidance laws over random readings", "[agents][vortex][gap][
     // (|omega| |r| = 0.2 |theta| |(1, -0.5)|).
     AvoidanceInput turned = in;
     turned.has_rotation = true;
-    turned.rotation = 0.5 * angle(rng) / kPi;
+    turned.rotation = 0.5 * angle(rng) / M_PI;
     const AvoidanceCommand h = held.act(turned);
     CHECK(h.force.isZero());
     CHECK(h.target_velocity.allFinite());
     CHECK(h.target_velocity.norm() <= 0.1 + 0.2 * std::abs(turned.rotation) * std::sqrt(1.25) + 1e-12);
     if (g.target_velocity.norm() > 0.0) {  // stopped (blocked), the heading turns unseen
       const double a = std::atan2(g.target_velocity.y(), g.target_velocity.x());
-      CHECK(std::abs(a - heading) <= 20.0 * kPi / 180.0 * 0.01 * (k - seen) + 1e-12);
+      CHECK(std::abs(a - heading) <= 20.0 * M_PI / 180.0 * 0.01 * (k - seen) + 1e-12);
       heading = a;
       seen = k;
     }
@@ -229,12 +230,13 @@ TEST_CASE("agents: avoidance laws over random readings", "[agents][vortex][gap][
       if (reading.hit) nearest = std::min(nearest, reading.distance);
       reading.distance += 1e-6;
     }
-    VortexLaw a(vg), b(vg);
+    VortexLaw a(avoidance_law_params(vg)), b(avoidance_law_params(vg));
     const Eigen::Vector2d fa = a.act(input(r, grasp)).force, fb = b.act(input(moved, grasp)).force;
     // Each ray adds (radial + tangential) <= (1 + tangential) m(rho) / rays, and
     // |m'(rho)| <= 3 eta / rho^4 within the influence: the sum over rays bounds the change.
     const double rho = std::max(nearest, 1e-3);
-    const double bound = (1.0 + vg.tangential) * 3.0 * vg.gain / std::pow(rho, 4) * 1e-6;
+    const Params p = avoidance_law_params(vg);
+    const double bound = (1.0 + p.number("tangential")) * 3.0 * p.number("gain") / std::pow(rho, 4) * 1e-6;
     CHECK((fa - fb).norm() <= bound * (1 + 1e-6) + 1e-15);
   }
 }
@@ -244,7 +246,7 @@ TEST_CASE("agents: a steering law turns the Coulomb estimate with the heading", 
   // ahead makes the gap law steer; a_if^ must point along the tracked heading.
   AgentConfig c;
   c.gains.law = "pi";
-  c.gains.theta0 = {0.0, 0.2, 0.0, 0.0};
+  c.gains.params.set("theta0", std::vector<double>{0.0, 0.2, 0.0, 0.0});
   c.avoidance = gains("gap");
   TransportAgent agent(c, grasp_at({1.0, 0.5}));
   Measurement m;
@@ -264,22 +266,51 @@ TEST_CASE("agents: a steering law turns the Coulomb estimate with the heading", 
   CHECK(std::string(agent.avoidance_mode_name()) == "right");
 }
 
+TEST_CASE("agents: new parameter values reach the laws without rebuilding them", "[agents][gap][registry]") {
+  // Two robots in the same situation; one is given new values half-way, as a slider does.
+  // The same values again change nothing at all (the gap law keeps its chosen side, filter
+  // and timers); a new lookahead is the law's from the next tick on, its state kept.
+  AgentConfig c;
+  c.avoidance = gains("gap");
+  const Grasp grasp = grasp_at({1.0, 0.5});
+  TransportAgent a(c, grasp), b(c, grasp);
+  Measurement m;
+  m.velocity = {0.1, 0.0};
+  m.dt = 0.01;
+  m.ranges = seen_from({1.0, 0.5}, {{3.0, 0.0}, {2.9, 0.15}, {2.9, -0.15}});
+  for (int k = 0; k < 400; ++k) {
+    m.t = 0.01 * k;
+    m.velocity.y() = k >= 200 ? 0.03 : 0.0;  // the team moves left: a rebuilt law would weigh it afresh
+    if (k == 100) b.set_config(c);
+    CHECK(a.act(m) == b.act(m));
+  }
+  const std::string side = b.avoidance_mode_name();
+  REQUIRE(side == "left");  // it followed the team
+  AgentConfig longer = c;
+  longer.avoidance.laws["gap"].set("lookahead", 4.0);
+  b.set_config(longer);
+  m.t += 0.01;
+  b.act(m);
+  CHECK(b.avoidance_mode_name() == side);  // the side is kept
+  CHECK(b.config().avoidance.laws.at("gap").number("lookahead") == 4.0);
+}
+
 TEST_CASE("agents: the new laws refuse parameters out of range", "[agents][gap][vortex]") {
   AvoidanceGains g = gains("gap");
-  g.max_turn_deg = 95.0;
-  CHECK_THROWS_AS(GapLaw(g), std::invalid_argument);
+  g.laws[g.law].set("max_turn_deg", 95.0);
+  CHECK_THROWS_AS(make_avoidance_law(g), std::invalid_argument);
   g = gains("gap");
-  g.clearance = 0.0;
-  CHECK_THROWS_AS(GapLaw(g), std::invalid_argument);
+  g.laws[g.law].set("clearance", 0.0);
+  CHECK_THROWS_AS(make_avoidance_law(g), std::invalid_argument);
   g = gains("gap");
-  g.heading_hold = -0.1;
-  CHECK_THROWS_AS(GapLaw(g), std::invalid_argument);
+  g.laws[g.law].set("heading_hold", -0.1);
+  CHECK_THROWS_AS(make_avoidance_law(g), std::invalid_argument);
   g = gains("vortex");
-  g.tangential = -1.0;
-  CHECK_THROWS_AS(VortexLaw(g), std::invalid_argument);
-  g.tangential = 1.0;
-  g.gain = std::nan("");
-  CHECK_THROWS_AS(VortexLaw(g), std::invalid_argument);
+  g.laws[g.law].set("tangential", -1.0);
+  CHECK_THROWS_AS(make_avoidance_law(g), std::invalid_argument);
+  g.laws[g.law].set("tangential", 1.0);
+  g.laws[g.law].set("gain", std::nan(""));
+  CHECK_THROWS_AS(make_avoidance_law(g), std::invalid_argument);
 }
 
 TEST_CASE("agents: the gap law's heading hold, worked by hand", "[agents][gap][heading]") {
@@ -288,8 +319,8 @@ TEST_CASE("agents: the gap law's heading hold, worked by hand", "[agents][gap][h
   // about the payload's centre, its arm now R(0.1) (1, 0.5) = (0.945087, 0.597335) m:
   // omega (-0.597335, 0.945087) = (0.0119467, -0.0189017) m/s.
   AvoidanceGains g = gains("gap");
-  g.heading_hold = 0.2;
-  GapLaw law(g);
+  g.laws[g.law].set("heading_hold", 0.2);
+  GapLaw law(avoidance_law_params(g));
   const Grasp grasp = grasp_at({1.0, 0.5});
   const auto r = ring(24);
   AvoidanceInput in = input(r, grasp);
@@ -301,7 +332,7 @@ TEST_CASE("agents: the gap law's heading hold, worked by hand", "[agents][gap][h
   CHECK_THAT(c.target_velocity.y(), WithinAbs(-0.0189017, 1e-7));
   // Without a compass reading (or with heading_hold 0) the fixed-angle law, untouched.
   in.has_rotation = false;
-  CHECK(GapLaw(g).act(in).target_velocity == in.target_velocity);
+  CHECK(GapLaw(avoidance_law_params(g)).act(in).target_velocity == in.target_velocity);
 }
 
 TEST_CASE("agents: robots holding the heading ask for one rigid motion of the payload", "[agents][gap][heading]") {
@@ -309,12 +340,12 @@ TEST_CASE("agents: robots holding the heading ask for one rigid motion of the pa
   // of one rigid body turning at omega do, v_i - v_j = omega z x (r_i - r_j), so the
   // hold turns the team without robots pulling against each other.
   AvoidanceGains g = gains("gap");
-  g.heading_hold = 0.3;
+  g.laws[g.law].set("heading_hold", 0.3);
   const double theta = -0.7, omega = -0.3 * theta;
   const Eigen::Vector2d arms[] = {{1.0, 0.5}, {-1.0, 0.5}, {0.2, -0.5}, {-0.6, -0.5}};
   std::vector<Eigen::Vector2d> v, now;
   for (const auto& arm : arms) {
-    GapLaw law(g);
+    GapLaw law(avoidance_law_params(g));
     const Grasp grasp = grasp_at(arm);
     const auto r = ring(24);
     AvoidanceInput in = input(r, grasp);
@@ -335,19 +366,19 @@ TEST_CASE("agents: with a compass the gap law places the footprint where the pay
   // 0.8 m to the left. At the starting angle the footprint (half width 0.65 m) passes it;
   // turned by 90 degrees (half width 1.15 m) it would hit it 2 - 0.65 = 1.35 m ahead.
   AvoidanceGains g = gains("gap");
-  g.heading_hold = 0.2;
+  g.laws[g.law].set("heading_hold", 0.2);
   const Grasp grasp = grasp_at({0.0, 0.0});
   const auto r = seen_from({0.0, 0.0}, {{2.0, 0.8}});
   CHECK(GapLaw::free_length(r, {1.0, 0.0}, grasp, 0.15) == std::numeric_limits<double>::infinity());
   Grasp turned = grasp;
-  turned.angle = kPi / 2;
+  turned.angle = M_PI / 2;
   CHECK_THAT(GapLaw::free_length(r, {1.0, 0.0}, turned, 0.15), WithinAbs(1.35, 1e-9));
   // Through act(): not free at 90 degrees (3 m of lookahead), free at the start.
   AvoidanceInput in = input(r, grasp);
   in.has_rotation = true;
-  CHECK(GapLaw(g).act(in).mode == GapLaw::Free);
-  in.rotation = kPi / 2;
-  CHECK(GapLaw(g).act(in).mode != GapLaw::Free);
+  CHECK(GapLaw(avoidance_law_params(g)).act(in).mode == GapLaw::Free);
+  in.rotation = M_PI / 2;
+  CHECK(GapLaw(avoidance_law_params(g)).act(in).mode != GapLaw::Free);
 }
 
 TEST_CASE("agents: with a compass the goal-line offset is the payload centre's", "[agents][gap][heading]") {
@@ -358,8 +389,8 @@ TEST_CASE("agents: with a compass the goal-line offset is the payload centre's",
   AgentConfig c;
   c.task.heading = {1.0, 0.0};
   c.avoidance = gains("gap");
-  c.avoidance.heading_hold = 0.2;
-  c.avoidance.return_gain = 0.5;  // a large pull home: an offset would show at once
+  c.avoidance.laws[c.avoidance.law].set("heading_hold", 0.2);
+  c.avoidance.laws[c.avoidance.law].set("return_gain", 0.5);  // a large pull home: an offset would show at once
   const Eigen::Vector2d arm(1.0, 0.5);
   TransportAgent agent(c, grasp_at(arm));
   const double w = 0.1, dt = 0.01;
@@ -397,8 +428,8 @@ TEST_CASE("agents: with a compass a gap-law robot blocked on its side goes round
   const auto ahead = seen_from({0.0, 0.0}, {{2.0, 0.0}}), boxed = seen_from({0.0, 0.0}, wall);
   for (const double hold : {0.0, 0.2}) {
     AvoidanceGains g = gains("gap");
-    g.heading_hold = hold;
-    GapLaw law(g);
+    g.laws[g.law].set("heading_hold", hold);
+    GapLaw law(avoidance_law_params(g));
     AvoidanceInput in = input(ahead, grasp, 0.0);
     in.has_rotation = true;
     CHECK(law.act(in).mode == GapLaw::Right);

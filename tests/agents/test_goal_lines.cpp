@@ -10,7 +10,7 @@ using Catch::Matchers::WithinAbs;
 TEST_CASE("agents: a robot turns onto the next goal line when its odometry reaches the corner", "[agents][route]") {
   AgentConfig c;
   c.gains.law = "pi";
-  c.gains.k_i = 0.0;
+  c.gains.params.set("k_i", 0.0);
   c.task.route = {{Eigen::Vector2d::UnitX(), 1.0}, {Eigen::Vector2d::UnitY(), 0.5}};
   TransportAgent a(c);
   Measurement m;

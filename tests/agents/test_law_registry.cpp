@@ -25,7 +25,7 @@ std::vector<Measurement> readings(std::uint32_t seed, int ticks) {
     m.last_force = {v(rng), v(rng)};
     m.t = 0.01 * k;
     m.dt = 0.01;
-    m.heading = angle(rng);  // the robot's compass (read with avoidance.heading_hold)
+    m.heading = angle(rng);  // the robot's compass (read by a law that uses_compass(): gap with heading_hold)
     m.has_heading = true;
     for (int r = 0; r < 8; ++r) {
       const double a = angle(rng);
@@ -36,14 +36,34 @@ std::vector<Measurement> readings(std::uint32_t seed, int ticks) {
   return out;
 }
 
-AgentConfig config_with(const std::string& law, const std::string& avoidance, double heading_hold) {
+// A law's parameters at their defaults (variant 0), or each moved off its default within its
+// range (variant 1: zero to 0.2, others by half again, or by a quarter less at the range's end),
+// so that every declared key, such as gap's heading_hold, is run at a value of its own.
+Params variant(const ParamTable& table, int which) {
+  Params p(table);
+  if (which == 0) return p;
+  for (const auto& spec : table) {
+    std::vector<double> v = spec.value;
+    for (double& x : v) {
+      const double up = x == 0.0 ? 0.2 : 1.5 * x;
+      x = spec.range.contains(up) ? up : 0.75 * x;
+    }
+    p.set(spec.key, v);
+  }
+  return p;
+}
+
+AgentConfig config_with(const std::string& law, const std::string& avoidance, int which) {
   AgentConfig c;
   c.gains.law = law;
+  c.gains.params = variant(control_law_table(law), which);
   c.task.heading = Eigen::Vector2d(std::cos(0.5), std::sin(0.5));
   c.avoidance.enabled = !avoidance.empty();
-  if (!avoidance.empty()) c.avoidance.law = avoidance;
+  if (!avoidance.empty()) {
+    c.avoidance.law = avoidance;
+    c.avoidance.laws[avoidance] = variant(avoidance_law_table(avoidance), which);
+  }
   c.avoidance.windup = Windup::Freeze;
-  c.avoidance.heading_hold = heading_hold;
   return c;
 }
 
@@ -59,9 +79,9 @@ TEST_CASE("agents: every registered law depends on its own measurements alone", 
            all.insert(all.end(), avoidance.begin(), avoidance.end());
            return all;
          }())
-      for (const double hold : {0.0, 0.2}) {
-      INFO("law " << law << ", avoidance '" << av << "', heading_hold " << hold);
-      const AgentConfig c = config_with(law, av, hold);
+      for (const int which : {0, 1}) {
+      INFO("law " << law << ", avoidance '" << av << "', parameters " << (which ? "off their defaults" : "at their defaults"));
+      const AgentConfig c = config_with(law, av, which);
       const auto mine = readings(1, 200), other = readings(2, 200);
       // Robot A alone; robots A and B ticked in turn, as a team is; a copy of A made
       // half-way. A's forces must not depend on B, nor the copy's on the original.
@@ -98,9 +118,9 @@ TEST_CASE("agents: a law registered by the user is found by name", "[agents][reg
   struct Constant : ControlLaw {
     std::unique_ptr<ControlLaw> clone() const override { return std::make_unique<Constant>(*this); }
     Eigen::Vector2d act(const Measurement&, const Eigen::Vector2d& target, bool) override { return 2.0 * target; }
-    void set_gains(const ControllerGains&) override {}
+    void set_params(const Params&) override {}
   };
-  register_control_law("test_constant", [](const ControllerGains&) { return std::make_unique<Constant>(); });
+  register_control_law("test_constant", {}, [](const Params&) { return std::make_unique<Constant>(); });
   const auto names = control_law_names();
   CHECK(std::find(names.begin(), names.end(), "test_constant") != names.end());
   AgentConfig c;

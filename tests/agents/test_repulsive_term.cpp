@@ -12,11 +12,15 @@ using Catch::Matchers::WithinAbs;
 
 namespace {
 
-AvoidanceGains gains() {
+FirasGains gains() { return {0.5, 1.2, 0.0}; }
+
+// The same FIRAS term as a robot's avoidance law.
+AvoidanceGains avoidance() {
   AvoidanceGains g;
   g.enabled = true;
-  g.gain = 0.5;
-  g.influence = 1.2;
+  g.law = "firas";
+  g.laws["firas"].set("gain", 0.5);
+  g.laws["firas"].set("influence", 1.2);
   return g;
 }
 
@@ -64,13 +68,22 @@ TEST_CASE("agents: the cap bounds the repulsion and switching it off removes it"
   auto g = gains();
   g.max_force = 0.3;
   CHECK_THAT(repulsive_force(one_point(0.4, 0.01, 4), g).norm(), WithinAbs(0.3, 1e-12));
-  g.enabled = false;
-  CHECK(repulsive_force(one_point(0.4, 0.01, 4), g).norm() == 0.0);
+  // Avoidance off: the agent adds nothing, however near the point.
+  AgentConfig c;
+  c.avoidance = avoidance();
+  c.avoidance.enabled = false;
+  TransportAgent off(c), none(AgentConfig{});
+  Measurement m;
+  m.velocity = {0.05, 0.01};
+  m.dt = 0.01;
+  Measurement seen = m;
+  seen.ranges = one_point(0.4, 0.01, 4);
+  CHECK(off.act(seen) == none.act(m));
 }
 
 TEST_CASE("agents: an agent adds exactly the repulsion of its own readings", "[agents][repulsion]") {
   AgentConfig c;
-  c.avoidance = gains();
+  c.avoidance = avoidance();
   TransportAgent sensing(c), blind(c);
   Measurement m;
   m.velocity = {0.05, 0.01};
@@ -78,14 +91,14 @@ TEST_CASE("agents: an agent adds exactly the repulsion of its own readings", "[a
   Measurement seen = m;
   seen.ranges = one_point(1.0, 0.4, 12);
   const Eigen::Vector2d diff = sensing.act(seen) - blind.act(m);
-  const Eigen::Vector2d expected = repulsive_force(seen.ranges, c.avoidance);
+  const Eigen::Vector2d expected = repulsive_force(seen.ranges, gains());
   CHECK_THAT(diff.x(), WithinAbs(expected.x(), 1e-15));
   CHECK_THAT(diff.y(), WithinAbs(expected.y(), 1e-15));
 }
 
 TEST_CASE("agents: windup freeze holds the integral and the estimates near obstacles", "[agents][repulsion]") {
   AgentConfig c;
-  c.avoidance = gains();
+  c.avoidance = avoidance();
   c.avoidance.windup = Windup::Freeze;
   TransportAgent a(c);
   Measurement m;

@@ -15,11 +15,11 @@ namespace {
 AgentConfig config(Adaptation a, const Eigen::Vector4d& theta0 = Eigen::Vector4d::Zero()) {
   AgentConfig c;
   c.gains.law = adaptation_name(a);
-  c.gains.k = 0.2;
-  c.gains.k_i = 0.01;
-  c.gains.gamma = Eigen::Vector4d::Constant(0.6);
-  c.gains.lambda = 1.0;
-  c.gains.theta0 = theta0;
+  c.gains.params.set("k", 0.2);
+  c.gains.params.set("k_i", 0.01);
+  c.gains.params.set("gamma", Eigen::Vector4d::Constant(0.6));
+  c.gains.params.set("lambda", 1.0);
+  c.gains.params.set("theta0", theta0);
   c.task.v_des = 0.1;
   c.task.heading = Eigen::Vector2d::UnitX();
   return c;
@@ -130,10 +130,10 @@ TEST_CASE("agents: every law gives zero force at the target with zero estimates"
 
 TEST_CASE("agents: bad configuration and measurements are rejected", "[agents][law]") {
   AgentConfig c = config(Adaptation::Composite);
-  c.gains.k = 0.0;
+  c.gains.params.set("k", 0.0);
   CHECK_THROWS_AS(TransportAgent(c), std::invalid_argument);
   c = config(Adaptation::Composite);
-  c.gains.gamma(2) = -1.0;
+  c.gains.params.set("gamma", std::vector<double>{0.6, 0.6, -1.0, 0.6});
   CHECK_THROWS_AS(TransportAgent(c), std::invalid_argument);
   c = config(Adaptation::Composite);
   c.task.heading = {1.0, 1.0};
@@ -168,7 +168,7 @@ struct PointMass {
 TEST_CASE("agents: adaptation drives the Coulomb estimate to the true resistance", "[agents][adaptation]") {
   const Adaptation a = GENERATE(Adaptation::TrackingError, Adaptation::Composite);
   AgentConfig c = config(a);
-  c.gains.k_i = 0.0;  // so the steady force is carried by the estimates alone
+  c.gains.params.set("k_i", 0.0);  // so the steady force is carried by the estimates alone
   c.task.heading = Eigen::Vector2d(std::cos(M_PI / 6), std::sin(M_PI / 6));
   TransportAgent agent(c);
   PointMass body;

@@ -132,7 +132,7 @@ TEST_CASE("experiments: grid, zip and seeds expand to their product, the seeds f
   CHECK(sweep.points[4].values[1].second == "0.4");
   CHECK(sweep.points[4].values[2].second == "0.02");
   CHECK(sweep.points[4].values[3].second == "2");
-  CHECK(sweep.points[4].scenario.controller.gains.k == 0.4);
+  CHECK(sweep.points[4].scenario.controller.gains.params.number("k") == 0.4);
   CHECK(sweep.points[4].scenario.simulation.seed == 2);
   CHECK(sweep.points[7].scenario.robots.attach.size() == 6);
   // Seeds through the placement: two seeds of one cell, two teams.

@@ -105,8 +105,8 @@ TEST_CASE("sandbox: a robot that pushes a constant force and heavier robots with
                                               "{robot: 3, mass: 0.1, controller: {gamma: 0.3}}]"});
   REQUIRE(sc.robots.masses.size() == 6);
   CHECK(sc.robots.masses[0] == 0.2);
-  CHECK(agent_config(sc, 0).gains.k == 0.4);
-  CHECK(agent_config(sc, 1).gains.k == 0.2);
+  CHECK(agent_config(sc, 0).gains.params.number("k") == 0.4);
+  CHECK(agent_config(sc, 1).gains.params.number("k") == 0.2);
   const Trace tr = run(sc);
   check_reduced_model(sc, tr, 0.01, 1e-4, 1e-5);
 }
@@ -364,7 +364,7 @@ TEST_CASE("sandbox: a saved scenario keeps its sensors, caps, failures, override
   CHECK(b.robots.masses == a.robots.masses);
   for (int i = 0; i < 6; ++i) {
     const auto ha = robot_hardware(a.team, a.controller.gains, i), hb = robot_hardware(b.team, b.controller.gains, i);
-    CHECK(hb.gains.k == ha.gains.k);
+    CHECK(hb.gains.params.number("k") == ha.gains.params.number("k"));
     CHECK(hb.max_force == ha.max_force);
     CHECK(hb.velocity_sensor.noise == ha.velocity_sensor.noise);
   }

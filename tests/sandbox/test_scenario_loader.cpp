@@ -24,9 +24,9 @@ TEST_CASE("sandbox: the paper scenarios hold the Section V parameters", "[sandbo
   CHECK(s.robots.mass == 0.05);
   CHECK(s.robots.attach.size() == (name == "paper_n3" ? 3u : 6u));
   for (const auto& a : s.robots.attach) CHECK(distance_to_perimeter(s.payload.size, a) < 1e-3);
-  CHECK(s.controller.gains.k == 0.2);
-  CHECK(s.controller.gains.k_i == 0.01);
-  CHECK(s.controller.gains.gamma == Eigen::Vector4d::Constant(0.6));
+  CHECK(s.controller.gains.params.number("k") == 0.2);
+  CHECK(s.controller.gains.params.number("k_i") == 0.01);
+  CHECK(s.controller.gains.params.vec4("gamma") == Eigen::Vector4d::Constant(0.6));
   CHECK(s.controller.gains.law == "composite");
   CHECK(s.task.v_des == 0.1);
   CHECK_THAT(s.task.heading, WithinAbs(M_PI / 6, 1e-12));
@@ -42,7 +42,7 @@ TEST_CASE("sandbox: --set overrides any value and errors name the option", "[san
   const std::string file = source_path("assets/scenarios/paper_n6.yaml");
   const Scenario s = load_scenario(file, {"controller.k=0.35", "task.heading_deg=45",
                                           "simulation.attachment=rigid", "floor={mu_f: 0.2}"});
-  CHECK(s.controller.gains.k == 0.35);
+  CHECK(s.controller.gains.params.number("k") == 0.35);
   CHECK_THAT(s.task.heading, WithinAbs(M_PI / 4, 1e-12));
   CHECK(s.simulation.attachment == Attachment::Rigid);
   CHECK(s.floor.mu_f == 0.2);
@@ -92,7 +92,7 @@ TEST_CASE("sandbox: a saved scenario reads back to the same scenario", "[sandbox
   CHECK(b.name == a.name);
   CHECK(b.payload.size == a.payload.size);
   CHECK(b.robots.attach == a.robots.attach);
-  CHECK(b.controller.gains.gamma == a.controller.gains.gamma);
+  CHECK(b.controller.gains.params.vec4("gamma") == a.controller.gains.params.vec4("gamma"));
   CHECK(b.controller.gains.law == a.controller.gains.law);
   CHECK(b.task.heading == a.task.heading);
   CHECK(b.task.goal.position == a.task.goal.position);
@@ -104,7 +104,7 @@ TEST_CASE("sandbox: a saved scenario reads back to the same scenario", "[sandbox
     CHECK(b.course.obstacles[i].angle == a.course.obstacles[i].angle);
     CHECK(b.course.obstacles[i].points == a.course.obstacles[i].points);
   }
-  CHECK(b.avoidance.gain == a.avoidance.gain);
+  CHECK(b.avoidance.laws.at("firas").number("gain") == a.avoidance.laws.at("firas").number("gain"));
   CHECK(b.planner.enabled == a.planner.enabled);
   CHECK(b.planner.config.bounds_max == a.planner.config.bounds_max);
   CHECK(b.simulation.seed == a.simulation.seed);
@@ -114,9 +114,9 @@ TEST_CASE("sandbox: the window's typed values are checked like the file's and se
   carry::sandbox::Scenario s = load_scenario(source_path("assets/scenarios/paper_n6.yaml"));
   using carry::sandbox::set_live_value;
   CHECK(set_live_value(s, "k=0.35") == "");
-  CHECK(s.controller.gains.k == 0.35);
+  CHECK(s.controller.gains.params.number("k") == 0.35);
   CHECK(set_live_value(s, "gamma=0.25") == "");
-  CHECK(s.controller.gains.gamma == Eigen::Vector4d::Constant(0.25));
+  CHECK(s.controller.gains.params.vec4("gamma") == Eigen::Vector4d::Constant(0.25));
   CHECK(set_live_value(s, "v_des=0.123456789") == "");
   CHECK(s.task.v_des == 0.123456789);  // exactly, not a slider's 1-in-100 step
   CHECK(set_live_value(s, "influence=2.5") == "");
@@ -128,6 +128,6 @@ TEST_CASE("sandbox: the window's typed values are checked like the file's and se
   CHECK_THAT(set_live_value(s, "k=inf"), Catch::Matchers::Contains("not a finite number"));
   CHECK_THAT(set_live_value(s, "mass=2"), Catch::Matchers::Contains("no live value 'mass'"));
   CHECK_THAT(set_live_value(s, "k"), Catch::Matchers::Contains("not NAME=NUMBER"));
-  CHECK(s.controller.gains.k == before.controller.gains.k);
+  CHECK(s.controller.gains.params.number("k") == before.controller.gains.params.number("k"));
   CHECK(set_live_value(s, "mu_f=0") == "");  // zero is a floor without Coulomb friction
 }

@@ -97,7 +97,7 @@ TEST_CASE("paper: at steady state the forces balance the floor, with no moment, 
     Eigen::Vector2d sum_r = Eigen::Vector2d::Zero();
     for (const auto& r : r0) sum_r += r;
     const Eigen::Matrix2d turn = rotation(w.payload_angle() - sim.initial_angle()) - Eigen::Matrix2d::Identity();
-    const double k_i = sc.controller.gains.k_i;
+    const double k_i = sc.controller.gains.params.number("k_i");
     const Eigen::Vector2d expected = ((carried - resistance * sim.heading()) / k_i - turn * sum_r) / n;
     const Eigen::Vector2d sigma = sigma_world(sim);
     INFO("sigma " << sigma.transpose() << ", expected " << expected.transpose());

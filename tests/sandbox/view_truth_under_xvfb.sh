@@ -68,9 +68,17 @@ awk -v w="$window_error" -v r="$run_error" 'BEGIN { d = w - 100 * r; if (d < 0) 
 open_view "$src/assets/scenarios/paper_n6.yaml" --paused --report-state
 controls=$(xdotool search --name '^carry view - controls$' | head -1)
 eval "$(xdotool getwindowgeometry --shell "$controls")"  # X, Y, WIDTH, HEIGHT
-rows=8; panel=$((12 + 18 * 5))  # the values panel above the sliders (live_values_text's 5 lines)
+# The window says which sliders it made, in order, and how many lines the values panel above
+# them has (12 + 18 px per line, video/window.cpp).
+wait_log '^controls: '
+controls_line=$(grep -m1 '^controls: ' "$work/view.log")
+rows=$(printf '%s' "$controls_line" | sed -n 's/^controls: \([0-9]*\) sliders.*/\1/p')
+lines=$(printf '%s' "$controls_line" | sed -n 's/.*, \([0-9]*\) text lines$/\1/p')
+index=$(printf '%s' "$controls_line" | sed -n 's/.*(\(.*\)).*/\1/p' | tr ' ' '\n' | grep -n -x 'v_des' | cut -d: -f1)
+[ -n "$rows" ] && [ -n "$lines" ] && [ -n "$index" ] || fail "no v_des slider reported: $controls_line"
+panel=$((12 + 18 * lines))
 row_h=$(( (HEIGHT - panel) / rows ))
-xdotool mousemove $((X + WIDTH - 8)) $((Y + panel + 3 * row_h + row_h / 2)) click 1  # v_des: the 4th
+xdotool mousemove $((X + WIDTH - 8)) $((Y + panel + (index - 1) * row_h + row_h / 2)) click 1
 sleep 0.5
 quit_view
 change=$(grep -m1 'status: v_des = .* (slider)' "$work/view.log") || fail "the slider click changed nothing: $(grep status "$work/view.log")"

@@ -1,3 +1,3 @@
-# expect: avoidance.max_turn_deg 3
+# expect: avoidance.gap.max_turn_deg 3
 name: bad_turn
-avoidance: {enabled: true, law: gap, max_turn_deg: 90}
+avoidance: {enabled: true, law: gap, gap: {max_turn_deg: 90}}

@@ -1,3 +1,3 @@
 # expect: avoidance 3
 sensing: {range: 1.0}
-avoidance: {enabled: true, influence: 1.5}
+avoidance: {enabled: true, firas: {influence: 1.5}}

@@ -1,0 +1,63 @@
+#include "sandbox/model/law_docs.h"
+
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "agents/avoidance_law.h"
+#include "agents/control_law.h"
+
+namespace carry::sandbox {
+
+namespace {
+
+std::string number(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+std::string value_text(const std::vector<double>& v) {
+  bool same = true;
+  for (double x : v) same = same && x == v.front();
+  if (same) return number(v.front());
+  std::string t = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) t += (i ? ", " : "") + number(v[i]);
+  return t + "]";
+}
+
+std::string rows(const std::string& prefix, const agents::ParamTable& table) {
+  std::ostringstream s;
+  s << "| key | default | range | unit | meaning |\n| --- | --- | --- | --- | --- |\n";
+  for (const auto& p : table) {
+    std::string range = p.range.describe();
+    if (p.size() > 1) range = "each " + range + ", one number or " + std::to_string(p.size());
+    if (p.within_sensing) range += ", at most `sensing.range`";
+    s << "| `" << prefix << p.key << "` | " << value_text(p.value) << " | " << range << " | " << p.unit << " | "
+      << p.doc << (p.live ? "" : " (not live in the window)") << " |\n";
+  }
+  return s.str();
+}
+
+}  // namespace
+
+std::string law_tables_markdown() {
+  std::ostringstream out;
+  // Control laws: those with the same table (the composite law and its ablations) share one.
+  std::vector<std::pair<std::string, std::string>> groups;  // names, rows
+  for (const auto& name : agents::control_law_names()) {
+    const std::string r = rows("controller.", agents::control_law_table(name));
+    bool joined = false;
+    for (auto& [names, other] : groups)
+      if (other == r) names += ", " + name, joined = true;
+    if (!joined) groups.emplace_back(name, r);
+  }
+  for (const auto& [names, r] : groups)
+    out << "Control law `controller.kind`: " << names << "\n\n" << r << "\n";
+  for (const auto& name : agents::avoidance_law_names())
+    out << "Avoidance law `avoidance.law: " << name << "`, its block `avoidance." << name << "`\n\n"
+        << rows("avoidance." + name + ".", agents::avoidance_law_table(name)) << "\n";
+  return out.str();
+}
+
+}  // namespace carry::sandbox

@@ -1,0 +1,100 @@
+// The parameters every law declares: the docs hold exactly the declared tables, every key of
+// every law survives a save and a load at a value off its default, and the window's live
+// values come from the same tables.
+
+#include <catch2/catch.hpp>
+
+#include "agents/avoidance_law.h"
+#include "agents/control_law.h"
+#include "sandbox/app/live_values.h"
+#include "sandbox/model/law_docs.h"
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/model/scenario_writer.h"
+#include "test_support.h"
+
+using namespace carry::sandbox;
+using carry::agents::Params;
+using carry::agents::ParamTable;
+using carry::test::source_path;
+
+namespace {
+
+// Every key moved off its default within its range, each by a different factor, so that
+// a writer or loader that swaps two keys fails too.
+Params off_defaults(const ParamTable& table) {
+  Params p(table);
+  double factor = 1.25;
+  for (const auto& spec : table) {
+    std::vector<double> v = spec.value;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const double up = v[i] == 0.0 ? 0.1 * factor + 0.01 * i : factor * v[i] + 0.001 * i;
+      v[i] = spec.range.contains(up) ? up : v[i] / factor;
+    }
+    p.set(spec.key, v);
+    factor += 0.25;
+  }
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("sandbox: docs/scenarios.md holds the law tables the laws declare", "[sandbox][scenario][laws]") {
+  const std::string doc = carry::test::read_text(source_path("docs/scenarios.md"));
+  const std::string begin = "<!-- law tables: begin (carry laws) -->\n", end = "<!-- law tables: end -->";
+  const auto a = doc.find(begin), b = doc.find(end);
+  REQUIRE(a != std::string::npos);
+  REQUIRE(b != std::string::npos);
+  // On a difference: regenerate the section from `carry laws`.
+  CHECK(doc.substr(a + begin.size(), b - a - begin.size()) == law_tables_markdown());
+}
+
+TEST_CASE("sandbox: every key of every law round-trips through save and load", "[sandbox][scenario][laws]") {
+  const Scenario base = load_scenario(source_path("assets/courses/clutter.yaml"));
+  const std::string dir = carry::test::temp_dir("law_round_trip");
+  for (const auto& control : carry::agents::control_law_names())
+    for (const auto& avoidance : carry::agents::avoidance_law_names()) {
+      INFO("control law " << control << ", avoidance law " << avoidance);
+      Scenario s = base;
+      s.controller.gains.law = control;
+      s.controller.gains.params = off_defaults(carry::agents::control_law_table(control));
+      s.avoidance.law = avoidance;
+      for (const auto& name : carry::agents::avoidance_law_names())
+        s.avoidance.laws[name] = off_defaults(carry::agents::avoidance_law_table(name));
+      s.sensing.sensor.range = std::max(s.sensing.sensor.range, avoidance_reach(s));
+      save_scenario(s, dir + "/saved.yaml");
+      const Scenario back = load_scenario(dir + "/saved.yaml");
+      CHECK(back.controller.gains.law == control);
+      CHECK(back.avoidance.law == avoidance);
+      for (const auto& [key, v] : s.controller.gains.params.entries()) {
+        INFO("controller." << key);
+        CHECK(back.controller.gains.params.values(key) == v);
+      }
+      for (const auto& [name, params] : s.avoidance.laws)
+        for (const auto& [key, v] : params.entries()) {
+          INFO("avoidance." << name << "." << key);
+          REQUIRE(back.avoidance.laws.count(name));
+          CHECK(back.avoidance.laws.at(name).values(key) == v);
+        }
+    }
+}
+
+TEST_CASE("sandbox: the window's live values are the chosen laws' declared parameters", "[sandbox][viewer][laws]") {
+  Scenario s = load_scenario(source_path("assets/courses/gap_compass.yaml"));
+  std::vector<std::string> names;
+  for (const auto& lv : live_values(s)) names.push_back(lv.name);
+  for (const char* key : {"v_des", "mu_f", "mu_v", "k", "k_i", "gamma", "lambda", "clearance", "lookahead",
+                          "max_turn_deg", "return_gain", "heading_hold"})
+    CHECK(std::find(names.begin(), names.end(), key) != names.end());
+  CHECK(std::find(names.begin(), names.end(), "theta0") == names.end());  // an initial value
+  CHECK(std::find(names.begin(), names.end(), "gain") == names.end());    // firas's, not the gap law's
+  CHECK(set_live_value(s, "heading_hold=0.45") == "");
+  CHECK(s.avoidance.laws.at("gap").number("heading_hold") == 0.45);
+  CHECK(set_live_value(s, "avoidance.gap.lookahead=5") == "");  // the full path works too
+  CHECK(s.avoidance.laws.at("gap").number("lookahead") == 5.0);
+  CHECK_THAT(set_live_value(s, "max_turn_deg=90"), Catch::Matchers::Contains("must be in (0, 90)"));
+  // FIRAS's influence is a distance the sensor must reach: setting it widens the range.
+  Scenario f = load_scenario(source_path("assets/courses/clutter.yaml"));
+  REQUIRE(f.sensing.sensor.range == 2.0);
+  CHECK(set_live_value(f, "influence=2.5") == "");
+  CHECK(f.sensing.sensor.range == 2.5);
+}
