@@ -18,7 +18,7 @@ std::vector<ObstacleDef> random_clutter(const ClutterDef& d, std::uint64_t seed)
     o.center = d.region_min + Eigen::Vector2d(uniform01(rng) * span.x(), uniform01(rng) * span.y());
     const double size = uniform(rng, d.size_min, d.size_max);
     const bool box = d.boxes && (!d.circles || uniform01(rng) < 0.5);
-    const double angle = uniform(rng, 0.0, 3.14159265358979323846);  // drawn either way: same stream
+    const double angle = uniform(rng, 0.0, M_PI);  // drawn either way: same stream
     double reach = 0.5 * size;
     if (box) {
       o.shape = Shape::Box;

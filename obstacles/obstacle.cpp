@@ -8,7 +8,6 @@ namespace carry::obstacles {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 b2Vec2 to_b2(const Eigen::Vector2d& v) { return b2Vec2(float(v.x()), float(v.y())); }
 
@@ -164,7 +163,7 @@ std::vector<Eigen::Vector2d> outline(const ObstacleDef& o, int segments) {
     }
     case Shape::Circle:
       for (int k = 0; k < segments; ++k) {
-        const double a = 2 * kPi * k / segments;
+        const double a = 2 * M_PI * k / segments;
         pts.push_back(o.center + o.radius * Eigen::Vector2d(std::cos(a), std::sin(a)));
       }
       break;

@@ -30,7 +30,7 @@ RangeSensor::RangeSensor(const RangeSensorDef& def, std::uint64_t seed) : def_(d
   if (def.rays < 1 || def.rays > 360 || !(def.range > 0.0) || !(def.noise >= 0.0))
     throw std::invalid_argument("RangeSensor: needs 1..360 rays, range > 0 and noise >= 0");
   for (int j = 0; j < def.rays; ++j) {
-    const double a = 2.0 * 3.14159265358979323846 * j / def.rays;
+    const double a = 2.0 * M_PI * j / def.rays;
     directions_.emplace_back(std::cos(a), std::sin(a));
   }
 }

@@ -17,7 +17,6 @@ namespace carry::video {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
 cv::Point ipt(const cv::Point2d& p) { return {int(std::lround(p.x)), int(std::lround(p.y))}; }
@@ -172,7 +171,7 @@ cv::Mat timeseries(const FigureData& d) {
              {per_line ? "across" : "s_y", palette::kSeriesY, t, column(d, [](const FigureSample& s) { return s.s.y(); }), 2}});
   spec.title = "payload rotation theta [deg]";
   draw_plot(img, cell(1, 0), spec,
-            {{"", palette::kText, t, column(d, [](const FigureSample& s) { return s.rotation * 180.0 / kPi; }), 2}});
+            {{"", palette::kText, t, column(d, [](const FigureSample& s) { return s.rotation * 180.0 / M_PI; }), 2}});
   spec.title = "angular velocity omega [rad/s]";
   draw_plot(img, cell(1, 1), spec, {{"", palette::kText, t, column(d, [](const FigureSample& s) { return s.omega; }), 2}});
   return img;

@@ -15,7 +15,6 @@ namespace carry::video {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 constexpr double kForceArrowPx = 35.0;     // typical_force drawn this long
 constexpr double kVelocityArrowPx = 60.0;  // v_des drawn this long
@@ -92,7 +91,7 @@ void Renderer::record(const SceneView& sc) {
   sy_.push_back(sc.sigma.y());
   vx_.push_back(sc.s.x());
   vy_.push_back(sc.s.y());
-  theta_deg_.push_back(sc.rotation * 180.0 / kPi);
+  theta_deg_.push_back(sc.rotation * 180.0 / M_PI);
   omega_.push_back(sc.omega);
   Eigen::Vector2d total = Eigen::Vector2d::Zero();
   for (int i = 0; i < robots_ && i < static_cast<int>(sc.robots.size()); ++i) {
@@ -335,7 +334,7 @@ std::vector<std::string> hud_lines(const SceneView& sc) {
                 " (goal line " + std::to_string(std::min<int>(sc.active_segment + 1, int(sc.route.size()) - 1)) + "/" +
                 std::to_string(sc.route.size() - 1) + ")"
           : format("drift sigma_y %+.1f mm", 1000.0 * sc.sigma.y()),
-      format("rotation theta %+.2f deg", sc.rotation * 180.0 / kPi),
+      format("rotation theta %+.2f deg", sc.rotation * 180.0 / M_PI),
   };
   if (!sc.avoidance.empty()) lines.push_back("avoidance " + sc.avoidance + ": " + mode_counts(sc.robots));
   int failed = 0;

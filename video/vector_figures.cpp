@@ -16,7 +16,6 @@ namespace carry::video {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kPageW = 900, kPageH = 560;  // [pt]
 
 struct Rgb {
@@ -162,7 +161,7 @@ void timeseries(const FigureData& d, const std::string& stem, std::vector<std::s
           {{per_line ? "along" : "sx", kBlue, &t, column(d, [](const FigureSample& s) { return s.s.x(); })},
            {per_line ? "across" : "sy", kRed, &t, column(d, [](const FigureSample& s) { return s.s.y(); })}});
     chart(cr, 10, 30 + h, w, h, "θ − θ(0) [°]", "t [s]",
-          {{"", kBlack, &t, column(d, [](const FigureSample& s) { return s.rotation * 180.0 / kPi; })}});
+          {{"", kBlack, &t, column(d, [](const FigureSample& s) { return s.rotation * 180.0 / M_PI; })}});
     chart(cr, 20 + w, 30 + h, w, h, "ω [rad/s]", "t [s]",
           {{"", kBlack, &t, column(d, [](const FigureSample& s) { return s.omega; })}});
   }, written);
@@ -235,7 +234,7 @@ void snapshots(const FigureData& d, const std::string& stem, std::vector<std::st
       }
     }
     if (d.has_goal) {  // the goal region, filled once reached
-      cairo_arc(cr, X(d.goal), Y(d.goal), d.goal_tolerance * scale, 0, 2 * kPi);
+      cairo_arc(cr, X(d.goal), Y(d.goal), d.goal_tolerance * scale, 0, 2 * M_PI);
       cairo_set_source_rgba(cr, 0.16, 0.63, 0.24, d.goal_time >= 0.0 ? 0.25 : 0.0);
       cairo_fill_preserve(cr);
       cairo_set_source_rgb(cr, 0.16, 0.63, 0.24);
@@ -269,7 +268,7 @@ void snapshots(const FigureData& d, const std::string& stem, std::vector<std::st
       cairo_stroke(cr);
       for (std::size_t i = 0; i < s.robots.size(); ++i) {
         colour(cr, kRobots[i % 10]);
-        cairo_arc(cr, X(s.robots[i]), Y(s.robots[i]), std::max(1.5, d.robot_radius * scale), 0, 2 * kPi);
+        cairo_arc(cr, X(s.robots[i]), Y(s.robots[i]), std::max(1.5, d.robot_radius * scale), 0, 2 * M_PI);
         cairo_fill(cr);
       }
       colour(cr, kBlack);

@@ -15,13 +15,12 @@ namespace carry::sandbox {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const Range kObstacleSize = {0.0, 1e5, true, false};  // [m] sides, radii, widths
 constexpr double kStartMargin = 0.3;  // [m] generated obstacles keep this far from the start and goal
 
 double angle_of(Section& sec) {
   if (sec.has("angle") && sec.has("angle_deg")) sec.fail("angle_deg", "give angle or angle_deg, not both");
-  if (sec.has("angle_deg")) return sec.number("angle_deg", 0.0, limits::between(-1e4 * 180 / kPi, 1e4 * 180 / kPi)) * kPi / 180.0;
+  if (sec.has("angle_deg")) return sec.number("angle_deg", 0.0, limits::between(-1e4 * 180 / M_PI, 1e4 * 180 / M_PI)) * M_PI / 180.0;
   return sec.number("angle", 0.0, limits::kAngle);
 }
 

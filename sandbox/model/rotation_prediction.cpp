@@ -9,8 +9,8 @@ namespace {
 
 // Into (-pi, pi].
 double wrap(double a) {
-  a = std::remainder(a, 2.0 * EIGEN_PI);
-  return a <= -EIGEN_PI ? a + 2.0 * EIGEN_PI : a;
+  a = std::remainder(a, 2.0 * M_PI);
+  return a <= -M_PI ? a + 2.0 * M_PI : a;
 }
 
 }  // namespace
@@ -40,7 +40,7 @@ RotationPrediction predict_rotation(const std::vector<double>& arm, const std::v
     p.error_norm = p.theta_ss;
     return p;
   }
-  const double first = wrap(std::atan2(y, x)), second = wrap(first + EIGEN_PI);
+  const double first = wrap(std::atan2(y, x)), second = wrap(first + M_PI);
   const auto slope = [&](double t) { return p.b * std::cos(t + p.beta) - p.D * std::cos(t); };
   const bool first_stable = slope(first) > slope(second);
   p.roots = first_stable ? std::vector<double>{first, second} : std::vector<double>{second, first};

@@ -1,7 +1,8 @@
 #pragma once
-// The fixed-step loop: the World, one TransportAgent per robot, and the
-// tracking errors of eq. (6) in the task frame. Each robot's agent gets only
-// its own Measurement; forces are held between control ticks (zero-order hold).
+// One simulation's state and its step: the World, one TransportAgent per robot, and the
+// tracking errors of eq. (6) in the task frame. Each robot's agent gets only its own
+// Measurement; forces are held between control ticks (zero-order hold). The fixed-step
+// loop that drives it, with its observers, is run/step_loop.h.
 
 #include <Eigen/Core>
 #include <cmath>

@@ -1,7 +1,8 @@
 #pragma once
-// What watches a run, in the manner of ARGoS's loop functions: telemetry, the
-// summary, videos, figures, the window, a sweep's collector. Every user of the
-// simulation steps it through the one loop (run/step_loop.h), which calls these.
+// What watches a run, in the manner of ARGoS's loop functions: the telemetry CSV, the
+// summary, the video and its extent, the figures and the progress line (recording/ and
+// run/run.cpp). Every user of the simulation steps it through the one loop
+// (run/step_loop.h), which calls these; the window steps the same loop and draws itself.
 
 #include "sandbox/simulation/simulation.h"
 

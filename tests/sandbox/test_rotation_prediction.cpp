@@ -36,10 +36,10 @@ TEST_CASE("prediction: two robots at (1, 0) and (0, 1) of a 1 kg payload, worked
   CHECK_THAT(p.rho * p.rho, WithinRel(221.0 / 121.0, 1e-12));
   CHECK_THAT(p.D, WithinRel(-21.0 / 121.0, 1e-12));
   CHECK_THAT(p.b, WithinRel(0.15 * std::sqrt(2.0) / 11.0, 1e-12));
-  CHECK_THAT(p.beta, WithinAbs(EIGEN_PI / 4.0, 1e-12));
+  CHECK_THAT(p.beta, WithinAbs(M_PI / 4.0, 1e-12));
   CHECK_THAT(p.theta_ss, WithinAbs(std::atan(-1.65 / 22.65), 1e-12));
   REQUIRE(p.roots.size() == 2);
-  CHECK_THAT(p.roots[1], WithinAbs(std::atan(-1.65 / 22.65) + EIGEN_PI, 1e-12));
+  CHECK_THAT(p.roots[1], WithinAbs(std::atan(-1.65 / 22.65) + M_PI, 1e-12));
   CHECK_THAT(p.error_norm, WithinRel(std::sqrt(2.0 * 221.0 / 121.0 * (1.0 - std::cos(std::atan(-1.65 / 22.65)))), 1e-12));
 }
 
@@ -53,7 +53,7 @@ TEST_CASE("prediction: a team symmetric about its centre of mass does not turn",
   CHECK_THAT(p.theta_ss, WithinAbs(0.0, 1e-12));
   CHECK_THAT(p.error_norm, WithinAbs(0.0, 1e-12));
   REQUIRE(p.roots.size() == 2);
-  CHECK_THAT(std::abs(p.roots[1]), WithinAbs(EIGEN_PI, 1e-12));
+  CHECK_THAT(std::abs(p.roots[1]), WithinAbs(M_PI, 1e-12));
 }
 
 TEST_CASE("prediction: one robot turns the payload until it leads along the heading", "[prediction]") {
@@ -64,13 +64,13 @@ TEST_CASE("prediction: one robot turns the payload until it leads along the head
   const RotationPrediction p = predict_rotation(team("[[1, 0]]", 90.0));
   CHECK(p.D == 0.0);
   CHECK_THAT(p.b, WithinRel(0.3 * 0.1 * (1.0 - 0.05 / 1.05), 1e-12));
-  CHECK_THAT(p.arm_angle[0], WithinAbs(-EIGEN_PI / 2.0, 1e-12));
-  CHECK_THAT(p.theta_ss, WithinAbs(EIGEN_PI / 2.0, 1e-12));
+  CHECK_THAT(p.arm_angle[0], WithinAbs(-M_PI / 2.0, 1e-12));
+  CHECK_THAT(p.theta_ss, WithinAbs(M_PI / 2.0, 1e-12));
 }
 
 TEST_CASE("prediction: without viscous friction two perpendicular arms leave eq. (29) degenerate", "[prediction]") {
   // mu_v = 0 gives b = 0, and perpendicular arms D = 2 r_1.r_2 = 0: every angle solves it.
-  const RotationPrediction p = predict_rotation({1.0, 2.0}, {0.3, 0.3 + EIGEN_PI / 2.0}, 0.0, 0.1);
+  const RotationPrediction p = predict_rotation({1.0, 2.0}, {0.3, 0.3 + M_PI / 2.0}, 0.0, 0.1);
   CHECK(p.roots.empty());
   CHECK(std::isnan(p.theta_ss));
 }
@@ -78,7 +78,7 @@ TEST_CASE("prediction: without viscous friction two perpendicular arms leave eq.
 TEST_CASE("prediction: on random placements both roots solve eq. (29), one is stable, rho^2 + D = |sum r_i|^2",
           "[prediction]") {
   std::mt19937 rng(29);
-  std::uniform_real_distribution<double> length(0.1, 2.0), angle(-EIGEN_PI, EIGEN_PI);
+  std::uniform_real_distribution<double> length(0.1, 2.0), angle(-M_PI, M_PI);
   for (int trial = 0; trial < 200; ++trial) {
     const int n = 1 + trial % 16;
     std::vector<double> r, a;
@@ -109,7 +109,7 @@ TEST_CASE("prediction: carry run's summary holds the prediction beside the simul
   const auto j = nlohmann::json::parse(carry::test::read_text(dir + "/summary.json"));
   const RotationPrediction p = predict_rotation(load_scenario(file));
   const auto& q = j.at("prediction");
-  CHECK_THAT(q.at("theta_ss_deg").get<double>(), WithinRel(p.theta_ss * 180.0 / EIGEN_PI, 1e-12));
+  CHECK_THAT(q.at("theta_ss_deg").get<double>(), WithinRel(p.theta_ss * 180.0 / M_PI, 1e-12));
   CHECK_THAT(q.at("error_norm").get<double>(), WithinRel(p.error_norm, 1e-12));
   CHECK(q.at("simulated_theta_deg").get<double>() == j.at("total_rotation_deg").get<double>());
   CHECK_THAT(q.at("simulated_error_norm").get<double>(),
