@@ -21,7 +21,8 @@ struct Measurement {
   double dt = 0.0;  ///< time since the last tick [s], > 0 (ignored on the first tick)
   /// Own orientation from the robot's compass (the one its range rays are given in), world
   /// frame [rad]; a robot welded to the payload turns with it. Read only by avoidance laws
-  /// that ask for it (avoidance.heading_hold); has_heading false: no compass.
+  /// that ask for it (AvoidanceLaw::uses_compass); has_heading false: no compass
+  /// (sensing.heading.enabled: false).
   double heading = 0.0;
   bool has_heading = false;
   std::vector<RangeReading> ranges;  ///< own range readings; empty without a sensor

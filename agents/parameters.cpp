@@ -82,8 +82,11 @@ void Params::set(const std::string& key, std::vector<double> v) {
 
 std::string check_param(const ParamSpec& spec, const std::vector<double>& v) {
   if (v.size() != spec.size()) return "needs " + std::to_string(spec.size()) + (spec.size() == 1 ? " entry" : " entries");
-  for (double x : v)
+  for (double x : v) {
+    if (spec.kind == ParamKind::Boolean && x != 0.0 && x != 1.0) return "must be true or false";
+    if (spec.kind == ParamKind::Integer && std::isfinite(x) && x != std::round(x)) return "must be a whole number";
     if (!spec.range.contains(x)) return (spec.size() == 1 ? "must be " : "entries must be ") + spec.range.describe();
+  }
   return "";
 }
 

@@ -39,6 +39,9 @@ struct ParamRange {
   static ParamRange any() { return {}; }
 };
 
+/// What a parameter's entries are: numbers, whole numbers, or a switch (0 false, 1 true).
+enum class ParamKind { Number, Integer, Boolean };
+
 /// One declared parameter.
 struct ParamSpec {
   std::string key;   ///< as written in the law's block of a scenario file
@@ -52,6 +55,7 @@ struct ParamSpec {
   bool within_sensing = false;
   /// The window may change it while a run goes on (false: an initial value such as theta0).
   bool live = true;
+  ParamKind kind = ParamKind::Number;  ///< a Boolean's range is [0, 1]; files write true, false
 
   std::size_t size() const { return value.size(); }
 };
@@ -74,6 +78,8 @@ class Params {
   bool has(const std::string& key) const;
   /// The value of a one-entry parameter; throws std::invalid_argument if `key` is not held.
   double number(const std::string& key) const;
+  /// A one-entry Boolean parameter.
+  bool flag(const std::string& key) const { return number(key) != 0.0; }
   /// A four-entry parameter as a vector.
   Eigen::Vector4d vec4(const std::string& key) const;
   const std::vector<double>& values(const std::string& key) const;
@@ -92,8 +98,8 @@ class Params {
   std::vector<std::pair<std::string, std::vector<double>>> entries_;
 };
 
-/// "" when `v` suits `spec` (its size, each entry finite and in range), else why not:
-/// "must be > 0", "needs 4 entries".
+/// "" when `v` suits `spec` (its size, each entry finite, in range and of its kind), else why
+/// not: "must be > 0", "needs 4 entries", "must be a whole number", "must be true or false".
 std::string check_param(const ParamSpec& spec, const std::vector<double>& v);
 
 /// Throws std::invalid_argument "<who>: <key> must be ..., got <value>" unless `params` holds

@@ -8,7 +8,7 @@ configure_file(model/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sandbox/
 add_library(carry_model
   model/atomic_file.cpp
   model/course_loader.cpp
-  model/law_blocks.cpp
+  model/param_blocks.cpp
   model/law_docs.cpp
   model/perimeter.cpp
   model/polyline.cpp
@@ -17,6 +17,7 @@ add_library(carry_model
   model/scenario.cpp
   model/scenario_loader.cpp
   model/scenario_writer.cpp
+  model/sensor_keys.cpp
   model/yaml_comments.cpp
   model/yaml_reader.cpp
 )
@@ -33,6 +34,10 @@ add_library(carry_simulation
   simulation/floor_friction.cpp
   simulation/floor_patches.cpp
   simulation/robot_io.cpp
+  simulation/sensor.cpp
+  simulation/sensors/heading.cpp
+  simulation/sensors/range_scan.cpp
+  simulation/sensors/velocity.cpp
   simulation/simulation.cpp
   simulation/world.cpp
   simulation/world_def.cpp
@@ -41,7 +46,7 @@ add_library(carry_simulation
 add_library(carry::simulation ALIAS carry_simulation)
 target_link_libraries(carry_simulation PUBLIC carry::model carry::agents carry::obstacles box2d::box2d Eigen3::Eigen)
 carry_library(carry_simulation simulation HEADERS
-  simulation/breakdown.h simulation/floor_friction.h simulation/floor_patches.h simulation/robot_io.h simulation/simulation.h simulation/step_observer.h
+  simulation/breakdown.h simulation/floor_friction.h simulation/floor_patches.h simulation/robot_io.h simulation/sensor.h simulation/simulation.h simulation/step_observer.h
   simulation/world.h simulation/world_def.h)
 
 add_library(carry_recording

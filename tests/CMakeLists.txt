@@ -50,6 +50,7 @@ carry_tests(sandbox LIBRARIES carry::sandbox carry_test_support SOURCES
   sandbox/test_rotation_prediction.cpp
   sandbox/test_scenario_loader.cpp
   sandbox/test_law_parameters.cpp
+  sandbox/test_sensors.cpp
   sandbox/test_steady_state.cpp
   sandbox/test_world.cpp
   sandbox/test_yaml_comments.cpp)

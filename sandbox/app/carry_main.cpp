@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
 
   auto* laws = app.add_subcommand(
-      "laws", "List every registered control and avoidance law with its parameters (key, default, range, unit, meaning) as Markdown tables");
+      "laws", "List every registered control law, avoidance law and sensor block with its parameters (key, default, range, unit, meaning) as Markdown tables");
 
   // "carry bogus" would otherwise read "A subcommand is required".
   if (argc > 1 && argv[1][0] != '-') {

@@ -6,6 +6,7 @@
 
 #include "agents/avoidance_law.h"
 #include "agents/control_law.h"
+#include "sandbox/model/sensor_keys.h"
 
 namespace carry::sandbox {
 
@@ -30,10 +31,14 @@ std::string rows(const std::string& prefix, const agents::ParamTable& table) {
   std::ostringstream s;
   s << "| key | default | range | unit | meaning |\n| --- | --- | --- | --- | --- |\n";
   for (const auto& p : table) {
-    std::string range = p.range.describe();
+    std::string range = p.kind == agents::ParamKind::Boolean ? "true, false"
+                        : p.kind == agents::ParamKind::Integer ? "whole, " + p.range.describe()
+                                                               : p.range.describe();
     if (p.size() > 1) range = "each " + range + ", one number or " + std::to_string(p.size());
     if (p.within_sensing) range += ", at most `sensing.range`";
-    s << "| `" << prefix << p.key << "` | " << value_text(p.value) << " | " << range << " | " << p.unit << " | "
+    const std::string value = p.kind == agents::ParamKind::Boolean ? (p.value.front() != 0.0 ? "true" : "false")
+                                                                   : value_text(p.value);
+    s << "| `" << prefix << p.key << "` | " << value << " | " << range << " | " << p.unit << " | "
       << p.doc << (p.live ? "" : " (not live in the window)") << " |\n";
   }
   return s.str();
@@ -57,6 +62,8 @@ std::string law_tables_markdown() {
   for (const auto& name : agents::avoidance_law_names())
     out << "Avoidance law `avoidance.law: " << name << "`, its block `avoidance." << name << "`\n\n"
         << rows("avoidance." + name + ".", agents::avoidance_law_table(name)) << "\n";
+  for (const auto& name : sensor_block_names())
+    out << "Sensor block `sensing." << name << "`\n\n" << rows("sensing." + name + ".", sensor_keys(name)) << "\n";
   return out.str();
 }
 

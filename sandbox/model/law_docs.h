@@ -7,8 +7,8 @@
 
 namespace carry::sandbox {
 
-/// One table per control law (laws with the same parameters share one) and one per
-/// avoidance law: key path, default, range, unit, meaning.
+/// One table per control law (laws with the same parameters share one), one per avoidance
+/// law and one per sensor block (sensor_keys.h): key path, default, range, unit, meaning.
 std::string law_tables_markdown();
 
 }  // namespace carry::sandbox

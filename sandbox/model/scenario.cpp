@@ -6,6 +6,7 @@
 #include "agents/avoidance_law.h"
 
 #include "sandbox/model/perimeter.h"
+#include "sandbox/model/sensor_keys.h"
 
 namespace carry::sandbox {
 
@@ -42,6 +43,11 @@ agents::AgentConfig agent_config(const Scenario& s, int robot) {
   }
   c.task.corner = s.planner.corner;
   return c;
+}
+
+agents::Params SensingDef::block(const std::string& name) const {
+  const auto it = blocks.find(name);
+  return it != blocks.end() ? it->second : agents::Params(sensor_keys(name));
 }
 
 double avoidance_reach(const Scenario& s) {

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -55,8 +56,12 @@ struct CourseDef {
 };
 
 struct SensingDef {
-  bool enabled = false;  ///< on when the scenario has `sensing:` or enables avoidance
+  bool enabled = false;  ///< the range scan: on when `sensing:` has its keys (or none) or avoidance is on
   obstacles::RangeSensorDef sensor;
+  /// The other sensors' blocks `sensing.<name>` (sensor_keys.h), each with every key.
+  std::map<std::string, agents::Params> blocks;
+  /// A sensor's block: as given, else its defaults.
+  agents::Params block(const std::string& name) const;
 };
 
 struct SimulationDef {

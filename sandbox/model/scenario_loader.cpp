@@ -10,10 +10,11 @@
 
 #include "sandbox/model/course_loader.h"
 #include "sandbox/model/input_error.h"
-#include "sandbox/model/law_blocks.h"
+#include "sandbox/model/param_blocks.h"
 #include "sandbox/model/engine_limits.h"
 #include "sandbox/model/names.h"
 #include "sandbox/model/perimeter.h"
+#include "sandbox/model/sensor_keys.h"
 #include "sandbox/model/yaml_reader.h"
 #include "obstacles/random.h"
 
@@ -278,8 +279,21 @@ void read_task(Section sec, TaskDef& t) {
   sec.finish();
 }
 
-void read_sensing(Section sec, bool present, SensingDef& d) {
-  d.enabled = present;
+void read_sensing(Section sec, bool avoidance, SensingDef& d) {
+  // The range scan is on with avoidance, or when the section gives its keys (or none:
+  // `sensing: {}`); a section of other sensors' blocks alone leaves it off.
+  bool scan = avoidance || (sec.yaml().IsDefined() && !sec.yaml().IsScalar() && sec.yaml().size() == 0) ||
+              (sec.yaml().IsDefined() && sec.yaml().IsNull());
+  for (const char* key : {"rays", "range", "noise"}) scan = scan || sec.has(key);
+  d.enabled = scan;
+  for (const auto& name : sensor_block_names()) {
+    const bool given = sec.has(name);
+    Section block = sec.section(name);
+    if (!given) continue;
+    const auto& table = sensor_keys(name);
+    d.blocks[name] = read_params(block, table, d.block(name));
+    block.finish("the sensor '" + name + "' takes " + agents::param_keys(table));
+  }
   d.sensor.rays = sec.integer("rays", d.sensor.rays, 1, 360);
   d.sensor.range = sec.number("range", d.sensor.range, Range::positive());
   d.sensor.noise = sec.number("noise", d.sensor.noise, Range::non_negative());
@@ -358,8 +372,7 @@ Scenario build(const YAML::Node& root, std::shared_ptr<const Origin> origin) {
   read_planner(top.section("planner"), s.task, s.planner);
   s.planner.config.seed = static_cast<std::uint32_t>(s.simulation.seed);
   read_avoidance(top.section("avoidance"), s.avoidance);
-  const bool sensing = top.has("sensing");
-  read_sensing(top.section("sensing"), sensing || s.avoidance.enabled, s.sensing);
+  read_sensing(top.section("sensing"), s.avoidance.enabled, s.sensing);
   if (const std::string why = sensing_reach_error(s); !why.empty()) top.fail("avoidance", why);
   read_outputs(top.section("outputs"), s.simulation.dt, s.outputs);
   s.name = top.text("name", "");

@@ -11,7 +11,8 @@
 #include <string_view>
 
 #include "sandbox/model/atomic_file.h"
-#include "sandbox/model/law_blocks.h"
+#include "sandbox/model/param_blocks.h"
+#include "sandbox/model/sensor_keys.h"
 #include "sandbox/model/names.h"
 #include "sandbox/model/yaml_comments.h"
 
@@ -242,10 +243,17 @@ std::string scenario_yaml(const Scenario& s) {
     for (const auto& o : s.course.obstacles) obstacle(e, o);
     e << YAML::EndSeq << YAML::EndMap;
   }
-  if (s.sensing.enabled) {
+  if (s.sensing.enabled || !s.sensing.blocks.empty()) {
     e << YAML::Key << "sensing" << YAML::Value << YAML::BeginMap;
-    e << YAML::Key << "rays" << YAML::Value << s.sensing.sensor.rays << YAML::Key << "range" << YAML::Value
-      << s.sensing.sensor.range << YAML::Key << "noise" << YAML::Value << s.sensing.sensor.noise << YAML::EndMap;
+    if (s.sensing.enabled)
+      e << YAML::Key << "rays" << YAML::Value << s.sensing.sensor.rays << YAML::Key << "range" << YAML::Value
+        << s.sensing.sensor.range << YAML::Key << "noise" << YAML::Value << s.sensing.sensor.noise;
+    for (const auto& [name, params] : s.sensing.blocks) {
+      e << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginMap;
+      write_params(e, sensor_keys(name), params);
+      e << YAML::EndMap;
+    }
+    e << YAML::EndMap;
   }
   e << YAML::Key << "avoidance" << YAML::Value << YAML::BeginMap;
   write_avoidance(e, s.avoidance);

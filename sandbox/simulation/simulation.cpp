@@ -15,14 +15,11 @@ Simulation::Simulation(const Scenario& scenario) : scenario_(scenario), world_(w
     grasp.half_extents = 0.5 * scenario.payload.size + Eigen::Vector2d::Constant(scenario.robots.radius);
     grasp.angle = world_.payload_angle();
     agents_.emplace_back(agent_config(scenario, i), grasp);
-    const RobotHardwareDef hw = robot_hardware(scenario.team, scenario.controller.gains, i);
-    velocity_sensors_.emplace_back(hw.velocity_sensor, obstacles::substream(scenario.simulation.seed, 2000 + i));
-    actuators_.emplace_back(hw.max_force);
+    actuators_.emplace_back(robot_hardware(scenario.team, scenario.controller.gains, i).max_force);
+    sensors_.push_back(make_sensors(scenario, i));
   }
   for (const auto& f : scenario.team.failures) next_failure_ = std::min(next_failure_, f.time);
-  rays_.resize(world_.robot_count());
   measurements_.resize(world_.robot_count());
-  set_sensing(scenario.sensing);
   heading_ = config.task.heading;
   normal_ = Eigen::Vector2d(-heading_.y(), heading_.x());
   com0_ = world_.com_position();
@@ -74,10 +71,15 @@ long long Simulation::saturated_ticks() const {
   return n;
 }
 
+const std::vector<obstacles::RangeRay>& Simulation::rays(int i) const {
+  static const std::vector<obstacles::RangeRay> none;
+  for (const auto& s : sensors_[i])
+    if (const auto* r = s->rays()) return *r;
+  return none;
+}
+
 void Simulation::set_parameters(const Scenario& edited) {
-  const bool sensing_changed = edited.sensing.enabled != scenario_.sensing.enabled ||
-                               edited.sensing.sensor.range != scenario_.sensing.sensor.range ||
-                               edited.sensing.sensor.rays != scenario_.sensing.sensor.rays;
+  const Scenario before = scenario_;
   scenario_.controller.gains = edited.controller.gains;
   scenario_.task.v_des = edited.task.v_des;
   scenario_.task.profile = edited.task.profile;
@@ -87,16 +89,13 @@ void Simulation::set_parameters(const Scenario& edited) {
   scenario_.floor.mu_v = edited.floor.mu_v;
   world_.set_floor(edited.floor.mu_f, edited.floor.mu_v);
   for (int i = 0; i < static_cast<int>(agents_.size()); ++i) agents_[i].set_config(agent_config(scenario_, i));
-  if (sensing_changed) set_sensing(scenario_.sensing);
-}
-
-void Simulation::set_sensing(const SensingDef& sensing) {
-  sensors_.clear();
-  for (auto& r : rays_) r.clear();
-  for (auto& m : measurements_) m.ranges.clear();
-  if (!sensing.enabled) return;
-  for (int i = 0; i < world_.robot_count(); ++i)
-    sensors_.emplace_back(sensing.sensor, obstacles::substream(scenario().simulation.seed, 1000 + i));
+  // Sensors the change concerns start anew (a ring resized or switched on); the others keep
+  // their state (a velocity sensor's delay line, its noise stream).
+  for (int i = 0; i < world_.robot_count(); ++i) {
+    auto fresh = make_sensors(scenario_, i);  // one per kind, in the same order
+    for (std::size_t k = 0; k < fresh.size(); ++k)
+      if (sensors_[i][k]->changes_with(before, scenario_)) sensors_[i][k] = std::move(fresh[k]);
+  }
 }
 
 void Simulation::control_tick() {
@@ -104,15 +103,7 @@ void Simulation::control_tick() {
   for (int i = 0; i < world_.robot_count(); ++i) {
     if (!world_.attached(i)) continue;          // let go: no longer part of the team
     agents::Measurement& m = measurements_[i];  // robot i's own readings, nothing else
-    if (!sensors_.empty()) {
-      sensors_[i].sense(world_.box2d(), world_.robot_position(i), rays_[i]);
-      m.ranges.resize(rays_[i].size());
-      for (std::size_t j = 0; j < rays_[i].size(); ++j)
-        m.ranges[j] = {rays_[i][j].direction, rays_[i][j].distance, rays_[i][j].hit};
-    }
-    m.velocity = velocity_sensors_[i].read(world_.robot_velocity(i));
-    m.heading = world_.robot_heading(i);
-    m.has_heading = true;
+    for (const auto& s : sensors_[i]) s->read(world_, i, m);
     m.last_force = world_.robot_force(i);  // what its motors applied (capped, or failed)
     m.t = t;
     m.dt = control_period_;  // exact, so the agents' filters keep their coefficients

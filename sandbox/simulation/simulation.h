@@ -6,12 +6,14 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "agents/transport_agent.h"
 #include "obstacles/range_sensor.h"
 #include "sandbox/model/scenario.h"
 #include "sandbox/simulation/robot_io.h"
+#include "sandbox/simulation/sensor.h"
 #include "sandbox/simulation/world.h"
 
 namespace carry::sandbox {
@@ -35,8 +37,8 @@ class Simulation {
   bool finished() const { return steps_ >= total_steps_ || (scenario().task.goal.stop && goal_time_ >= 0.0); }
   /// When the centre of mass first entered the goal region [s]; < 0 if not (yet).
   double goal_time() const { return goal_time_; }
-  /// Robot i's latest range rays (empty without sensing), for drawing.
-  const std::vector<obstacles::RangeRay>& rays(int i) const { return rays_[i]; }
+  /// Robot i's latest range rays (empty without a range scan), for drawing.
+  const std::vector<obstacles::RangeRay>& rays(int i) const;
   long long steps() const { return steps_; }
   /// Robots whose failure (robots.failures) has happened.
   int failed_robots() const;
@@ -64,10 +66,9 @@ class Simulation {
   /// Interactive changes (the window): the controller, task speed, avoidance, sensing and
   /// floor coefficients of `edited` become the run's, so that what the HUD, sigma and a
   /// saved file read is what the agents run with. Each agent keeps its state and gets
-  /// agent_config(edited, i) (a robot's own overrides stay); sensors are made when
-  /// sensing is switched on.
+  /// agent_config(edited, i) (a robot's own overrides stay); the sensors that the change
+  /// concerns are made anew (the range scan when sensing is switched on or resized).
   void set_parameters(const Scenario& edited);
-  void set_sensing(const SensingDef& sensing);
   World& world_mut() { return world_; }
   double initial_angle() const { return angle0_; }
   /// The system's centre of mass at t = 0: the desired line passes through it.
@@ -80,10 +81,8 @@ class Simulation {
   Scenario scenario_;  // the obstacles and floor of the window's edits live in world_'s definition
   World world_;
   std::vector<agents::TransportAgent> agents_;
-  std::vector<obstacles::RangeSensor> sensors_;           // one per robot, when sensing
-  std::vector<std::vector<obstacles::RangeRay>> rays_;    // each robot's latest rays
+  std::vector<std::vector<std::unique_ptr<Sensor>>> sensors_;  // each robot's (sensor.h)
   std::vector<agents::Measurement> measurements_;         // reused each tick
-  std::vector<VelocitySensor> velocity_sensors_;          // one per robot
   std::vector<Actuator> actuators_;                       // one per robot
   double next_failure_ = INFINITY;                        // [s]
   std::vector<Eigen::Vector2d> line_start_;  // each goal line's corner, in the world

@@ -7,7 +7,6 @@
 #include "agents/avoidance_law.h"
 #include "agents/control_law.h"
 #include "sandbox/app/live_values.h"
-#include "sandbox/model/law_docs.h"
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/model/scenario_writer.h"
 #include "test_support.h"
@@ -44,8 +43,14 @@ TEST_CASE("sandbox: docs/scenarios.md holds the law tables the laws declare", "[
   const auto a = doc.find(begin), b = doc.find(end);
   REQUIRE(a != std::string::npos);
   REQUIRE(b != std::string::npos);
+  // What the program prints (this test binary registers a sensor of its own, test_sensors.cpp).
+  const carry::test::Exec laws = carry::test::run_carry("laws");
+  REQUIRE(laws.exit_code == 0);
   // On a difference: regenerate the section from `carry laws`.
-  CHECK(doc.substr(a + begin.size(), b - a - begin.size()) == law_tables_markdown());
+  CHECK(doc.substr(a + begin.size(), b - a - begin.size()) == laws.output);
+  CHECK(laws.output.find("Control law `controller.kind`: composite, peb, pi, teb") != std::string::npos);
+  for (const auto& name : carry::agents::avoidance_law_names())
+    if (name.rfind("test_", 0) != 0) CHECK(laws.output.find("`avoidance.law: " + name + "`") != std::string::npos);
 }
 
 TEST_CASE("sandbox: every key of every law round-trips through save and load", "[sandbox][scenario][laws]") {

@@ -1,4 +1,7 @@
-#include "sandbox/model/law_blocks.h"
+#include "sandbox/model/param_blocks.h"
+
+#include <algorithm>
+#include <cmath>
 
 #include "agents/avoidance_law.h"
 #include "agents/control_law.h"
@@ -8,28 +11,45 @@ namespace carry::sandbox {
 
 namespace {
 
-// Each declared key of `table` from `sec`, over `base` (whose keys the law does not declare
-// are dropped: they belonged to another law).
+std::string takes(const char* what, const std::string& name, const agents::ParamTable& table) {
+  return "the " + std::string(what) + " '" + name + "' takes " + agents::param_keys(table);
+}
+
+}  // namespace
+
 agents::Params read_params(Section& sec, const agents::ParamTable& table, const agents::Params& base) {
   agents::Params p;
   for (const auto& spec : table) {
     const std::vector<double> fallback = base.has(spec.key) && base.values(spec.key).size() == spec.size()
                                              ? base.values(spec.key)
                                              : spec.value;
-    p.set(spec.key, sec.numbers(spec.key, fallback, spec.range));
+    switch (spec.kind) {
+      case agents::ParamKind::Number:
+        p.set(spec.key, sec.numbers(spec.key, fallback, spec.range));
+        break;
+      case agents::ParamKind::Integer: {
+        const auto bound = [](double x) { return static_cast<int>(std::clamp(x, -2e9, 2e9)); };
+        p.set(spec.key, sec.integer(spec.key, bound(fallback.front()), bound(std::ceil(spec.range.lo)),
+                                    bound(std::floor(spec.range.hi))));
+        break;
+      }
+      case agents::ParamKind::Boolean:
+        p.set(spec.key, sec.boolean(spec.key, fallback.front() != 0.0) ? 1.0 : 0.0);
+        break;
+    }
   }
   return p;
-}
-
-std::string takes(const char* what, const std::string& name, const agents::ParamTable& table) {
-  return "the " + std::string(what) + " '" + name + "' takes " + agents::param_keys(table);
 }
 
 void write_params(YAML::Emitter& e, const agents::ParamTable& table, const agents::Params& p) {
   for (const auto& spec : table) {
     const auto& v = p.has(spec.key) ? p.values(spec.key) : spec.value;
     e << YAML::Key << spec.key << YAML::Value;
-    if (v.size() == 1) {
+    if (spec.kind == agents::ParamKind::Boolean) {
+      e << (v.front() != 0.0);
+    } else if (spec.kind == agents::ParamKind::Integer) {
+      e << static_cast<long long>(v.front());
+    } else if (v.size() == 1) {
       e << v.front();
     } else {
       e << YAML::Flow << YAML::BeginSeq;
@@ -38,8 +58,6 @@ void write_params(YAML::Emitter& e, const agents::ParamTable& table, const agent
     }
   }
 }
-
-}  // namespace
 
 void read_control_law(Section& sec, agents::ControllerGains& g) {
   g.law = sec.choice("kind", g.law, agents::control_law_names());  // the registered laws

@@ -1,8 +1,9 @@
 #pragma once
-// The laws' blocks of a scenario file, read and written from the tables the laws declare
-// (agents/parameters.h): the controller block holds `kind`, `control_dt` and the control
-// law's keys; the avoidance block `enabled`, `law`, `windup` and one block per law,
-// `avoidance.<law>: {...}`, of which the chosen law's is used.
+// The blocks of a scenario file that are made from declared tables (agents/parameters.h):
+// the laws' and the sensors'. The controller block holds `kind`, `control_dt` and the
+// control law's keys; the avoidance block `enabled`, `law`, `windup` and one block per law,
+// `avoidance.<law>: {...}`, of which the chosen law's is used; a sensor's block is
+// `sensing.<sensor>: {...}`.
 
 #include <yaml-cpp/yaml.h>
 
@@ -10,6 +11,12 @@
 #include "sandbox/model/yaml_reader.h"
 
 namespace carry::sandbox {
+
+/// Each key of `table` from `sec` (numbers, whole numbers, switches as declared), over
+/// `base`'s values where it has the key, else the default.
+agents::Params read_params(Section& sec, const agents::ParamTable& table, const agents::Params& base);
+/// Every key of `table` at its value in `p` (the default where `p` lacks it).
+void write_params(YAML::Emitter& e, const agents::ParamTable& table, const agents::Params& p);
 
 /// `kind` and the chosen control law's keys into `g` (its other keys stay). A key the law
 /// does not declare is an error naming the law and its keys, when `sec` is finished.

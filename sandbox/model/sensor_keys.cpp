@@ -1,0 +1,41 @@
+#include "sandbox/model/sensor_keys.h"
+
+#include <map>
+#include <stdexcept>
+
+namespace carry::sandbox {
+
+namespace {
+
+std::map<std::string, agents::ParamTable>& tables() {
+  static std::map<std::string, agents::ParamTable> t = {{"heading", heading_sensor_keys()}};
+  return t;
+}
+
+}  // namespace
+
+const agents::ParamTable& heading_sensor_keys() {
+  static const agents::ParamTable t = {
+      {"enabled", "", {0.0, 1.0}, {1.0}, "each robot reads its own body's angle (ideal, no noise)", false, false,
+       agents::ParamKind::Boolean}};
+  return t;
+}
+
+void register_sensor_keys(const std::string& name, agents::ParamTable table) {
+  if (name.empty()) throw std::invalid_argument("registering a sensor's keys needs a name");
+  tables()[name] = std::move(table);
+}
+
+const agents::ParamTable& sensor_keys(const std::string& name) {
+  const auto it = tables().find(name);
+  if (it == tables().end()) throw std::invalid_argument("no sensor '" + name + "'");
+  return it->second;
+}
+
+std::vector<std::string> sensor_block_names() {
+  std::vector<std::string> n;
+  for (const auto& [name, t] : tables()) n.push_back(name);
+  return n;
+}
+
+}  // namespace carry::sandbox

@@ -1,0 +1,27 @@
+#pragma once
+// The keys of the robots' sensors that are read from a block of their own,
+// `sensing.<sensor>: {...}`, declared as a table like a law's (agents/parameters.h). The
+// built-in "heading" (the robot's own compass) is entered when the registry is first used;
+// a sensor defined outside carry registers its table with its implementation
+// (sandbox/simulation/sensor.h, SensorRegistrar). The range scan keeps its keys at the top of
+// `sensing:` and the velocity sensor under `robots.velocity_sensor` (per robot overridable).
+
+#include <string>
+#include <vector>
+
+#include "agents/parameters.h"
+
+namespace carry::sandbox {
+
+/// Registers (or replaces) the block `sensing.<name>` with its keys.
+void register_sensor_keys(const std::string& name, agents::ParamTable table);
+/// The keys of sensor `name`'s block; throws std::invalid_argument for an unknown name.
+const agents::ParamTable& sensor_keys(const std::string& name);
+/// Every sensor with a block, sorted.
+std::vector<std::string> sensor_block_names();
+
+/// The heading sensor's keys: `enabled` (on by default: today's ideal compass, the
+/// reading the gap law's heading_hold needs).
+const agents::ParamTable& heading_sensor_keys();
+
+}  // namespace carry::sandbox

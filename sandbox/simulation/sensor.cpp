@@ -1,0 +1,54 @@
+#include "sandbox/simulation/sensor.h"
+
+#include <stdexcept>
+#include <utility>
+
+#include "sandbox/model/sensor_keys.h"
+#include "sandbox/simulation/sensors/builtin_sensors.h"
+
+namespace carry::sandbox {
+
+namespace {
+
+// By name, in the order of registration; the built-ins are entered on first use so that
+// no static-initialization order or linker pruning can lose them.
+std::vector<std::pair<std::string, SensorFactory>>& kinds() {
+  static std::vector<std::pair<std::string, SensorFactory>> k = {
+      {"velocity", make_velocity_sensor}, {"heading", make_heading_sensor}, {"range_scan", make_range_scan}};
+  return k;
+}
+
+}  // namespace
+
+void register_sensor(const std::string& name, SensorFactory factory) {
+  if (name.empty() || !factory) throw std::invalid_argument("registering a sensor needs a name and a factory");
+  for (auto& [n, f] : kinds())
+    if (n == name) {
+      f = std::move(factory);
+      return;
+    }
+  kinds().emplace_back(name, std::move(factory));
+}
+
+std::vector<std::unique_ptr<Sensor>> make_sensors(const Scenario& scenario, int robot) {
+  std::vector<std::unique_ptr<Sensor>> out;
+  for (const auto& [name, make] : kinds()) {
+    auto s = make(scenario, robot);
+    if (!s) throw std::logic_error("the sensor factory '" + name + "' made nothing");
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::vector<std::string> sensor_names() {
+  std::vector<std::string> n;
+  for (const auto& [name, f] : kinds()) n.push_back(name);
+  return n;
+}
+
+SensorRegistrar::SensorRegistrar(const std::string& name, agents::ParamTable keys, SensorFactory factory) {
+  if (!keys.empty()) register_sensor_keys(name, std::move(keys));
+  register_sensor(name, std::move(factory));
+}
+
+}  // namespace carry::sandbox
