@@ -21,12 +21,12 @@ std::vector<ObstacleDef> random_clutter(const ClutterDef& d, std::uint64_t seed)
     const double angle = uniform(rng, 0.0, M_PI);  // drawn either way: same stream
     double reach = 0.5 * size;
     if (box) {
-      o.shape = Shape::Box;
+      o.shape = "box";
       o.size = Eigen::Vector2d(size, size);
       o.angle = angle;
       reach = 0.5 * size * std::sqrt(2.0);
     } else {
-      o.shape = Shape::Circle;
+      o.shape = "circle";
       o.radius = 0.5 * size;
     }
     bool clear = true;
@@ -46,7 +46,7 @@ std::vector<ObstacleDef> corridor(const CorridorDef& d) {
   std::vector<ObstacleDef> out(2);
   for (int s = 0; s < 2; ++s) {
     const Eigen::Vector2d off = (s == 0 ? 0.5 : -0.5) * d.width * side;
-    out[s].shape = Shape::Wall;
+    out[s].shape = "wall";
     out[s].points = {d.from + off, d.to + off};
   }
   return out;
@@ -58,7 +58,7 @@ std::vector<ObstacleDef> slalom(const SlalomDef& d) {
   std::vector<ObstacleDef> out;
   for (int k = 1; k <= d.posts; ++k) {
     ObstacleDef o;
-    o.shape = Shape::Circle;
+    o.shape = "circle";
     o.radius = d.radius;
     o.center = d.from + (d.to - d.from) * (double(k) / (d.posts + 1)) + (k % 2 ? 1.0 : -1.0) * d.offset * side;
     out.push_back(o);

@@ -5,21 +5,15 @@
 #include <box2d/box2d.h>
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace carry::obstacles {
 
-enum class Shape {
-  Box,       ///< center, size (full width, height), angle
-  Circle,    ///< center, radius
-  Polygon,   ///< convex, counter-clockwise or clockwise vertices (3 to 8, Box2D's limit)
-  Wall,      ///< a segment: points[0] to points[1]
-  Polyline,  ///< connected walls through points (at least 2)
-};
-
+/// One obstacle: its shape's name (shape.h) and the fields its keys fill.
 struct ObstacleDef {
-  Shape shape = Shape::Circle;
+  std::string shape = "circle";      ///< a name from shape_names(): box, circle, polygon, wall, ...
   Eigen::Vector2d center{0.0, 0.0};  ///< box and circle centre [m]
   Eigen::Vector2d size{1.0, 1.0};    ///< box full width and height [m], > 0
   double angle = 0.0;                ///< box rotation, counter-clockwise [rad]
@@ -27,23 +21,26 @@ struct ObstacleDef {
   std::vector<Eigen::Vector2d> points;  ///< polygon vertices, wall or polyline points [m]
 };
 
-/// The name a scenario file uses for the shape: "box", "circle", ...
-const char* shape_name(Shape s);
+/// Nothing thinner than a millimetre: a box side, a radius, a wall [m].
+constexpr double kMinFeature = 1e-3;
 
-/// "" when the geometry is valid, else what is wrong (degenerate polygon, size <= 0, ...).
+/// "" when the geometry is valid, else what is wrong (coordinates, then the shape's check).
 std::string geometry_error(const ObstacleDef& o);
 
-/// The obstacle's outline in world coordinates: a closed polygon for box, circle
-/// (approximated by `segments` vertices) and polygon; the points for walls.
+/// The obstacle's outline in world coordinates: a closed polygon for areas (curves
+/// approximated by `segments` vertices); the points for walls.
 std::vector<Eigen::Vector2d> outline(const ObstacleDef& o, int segments = 32);
-/// Whether the outline is closed (box, circle, polygon) or open (wall, polyline).
-bool is_closed(Shape s);
+/// Whether the shape is an area (box, circle, polygon, ...) or walls (wall, polyline).
+bool is_closed(const std::string& shape);
 
-/// Whether p lies inside (or on) a closed shape (box, circle, convex polygon); false for walls.
+/// Whether p lies inside (or on) an area; false for walls.
 bool contains(const ObstacleDef& o, const Eigen::Vector2d& p);
 
-/// Axis-aligned bounds [lo, hi] of the obstacle.
+/// Axis-aligned bounds [lo, hi] of the obstacle: the shape's own, else its outline's.
 void bounds(const ObstacleDef& o, Eigen::Vector2d& lo, Eigen::Vector2d& hi);
+
+/// Box2D edge shapes along the points (walls and polylines).
+std::vector<std::unique_ptr<b2Shape>> edge_chain(const ObstacleDef& o);
 
 /// Collision categories: the team collides with obstacles, range rays see only obstacles.
 /// The world's extent for obstacle coordinates [m]: Box2D works in float (ulp 8 mm there).

@@ -30,9 +30,9 @@ carry_tests(agents LIBRARIES carry::agents SOURCES
   agents/test_repulsive_term.cpp
   agents/test_transport_agent.cpp)
 
-carry_tests(obstacles LIBRARIES carry::obstacles carry::simulation carry_test_support SOURCES
-  obstacles/test_obstacles.cpp
-  obstacles/test_range_sensor.cpp)
+# Every file here: a shape's own test (obstacles/shapes/) is its file alone.
+file(GLOB carry_obstacle_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/obstacles/test_*.cpp)
+carry_tests(obstacles LIBRARIES carry::obstacles carry::simulation carry_test_support SOURCES ${carry_obstacle_tests})
 
 carry_tests(planning LIBRARIES carry::planning carry::run carry_test_support SOURCES
   planning/test_planning.cpp)

@@ -4,7 +4,7 @@ namespace carry::sandbox {
 
 obstacles::ObstacleDef new_obstacle(const Eigen::Vector2d& at, bool box, double size) {
   obstacles::ObstacleDef o;
-  o.shape = box ? obstacles::Shape::Box : obstacles::Shape::Circle;
+  o.shape = box ? "box" : "circle";
   o.center = at;
   o.size = Eigen::Vector2d::Constant(size);
   o.radius = 0.5 * size;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "obstacles/generators.h"
+#include "obstacles/shape.h"
 #include "sandbox/model/engine_limits.h"
 #include "sandbox/model/input_error.h"
 
@@ -27,38 +28,42 @@ double angle_of(Section& sec) {
 }  // namespace
 
 obstacles::ObstacleDef read_shape(Section& sec, const std::vector<std::string>& types) {
-  using obstacles::Shape;
+  using obstacles::ShapeField;
   obstacles::ObstacleDef o;
-  const std::string type = sec.choice("type", "", types);
-  if (type == "box") {
-    o.shape = Shape::Box;
-    o.center = sec.vec2("center", o.center, limits::kPosition);
-    o.size = sec.vec2("size", {0, 0}, kObstacleSize);
-    if (!sec.has("size")) sec.fail_here("a box needs 'size'");
-    o.angle = angle_of(sec);
-  } else if (type == "circle") {
-    o.shape = Shape::Circle;
-    o.center = sec.vec2("center", o.center, limits::kPosition);
-    o.radius = sec.number("radius", kObstacleSize);
-  } else if (type == "polygon") {
-    o.shape = Shape::Polygon;
-    o.points = sec.vec2_list("vertices", limits::kPosition);
-  } else if (type == "wall") {
-    o.shape = Shape::Wall;
-    if (!sec.has("from") || !sec.has("to")) sec.fail_here("a wall needs 'from' and 'to'");
-    o.points = {sec.vec2("from", {0, 0}, limits::kPosition), sec.vec2("to", {0, 0}, limits::kPosition)};
-  } else if (type == "polyline") {
-    o.shape = Shape::Polyline;
-    o.points = sec.vec2_list("points", limits::kPosition);
+  o.shape = sec.choice("type", "", types);
+  const obstacles::ShapeTraits& t = obstacles::shape_traits(o.shape);
+  for (const auto& k : t.keys) {
+    if (k.required && !sec.has(k.key)) sec.fail_here("a " + t.name + " needs '" + k.key + "'");
+    switch (k.field) {
+      case ShapeField::Center: o.center = sec.vec2(k.key, o.center, limits::kPosition); break;
+      case ShapeField::Size: o.size = sec.vec2(k.key, o.size, kObstacleSize); break;
+      case ShapeField::Angle: o.angle = angle_of(sec); break;
+      case ShapeField::Radius: o.radius = sec.number(k.key, o.radius, kObstacleSize); break;
+      case ShapeField::Points: o.points = sec.vec2_list(k.key, limits::kPosition); break;
+      case ShapeField::From:
+      case ShapeField::To: {
+        const std::size_t at = k.field == ShapeField::From ? 0 : 1;
+        if (o.points.size() <= at) o.points.resize(at + 1, Eigen::Vector2d::Zero());
+        o.points[at] = sec.vec2(k.key, o.points[at], limits::kPosition);
+        break;
+      }
+    }
   }
   if (const std::string e = obstacles::geometry_error(o); !e.empty()) sec.fail_here(e);
   return o;
 }
 
+std::vector<std::string> closed_shape_names() {
+  std::vector<std::string> out;
+  for (const auto& name : obstacles::shape_names())
+    if (obstacles::is_closed(name)) out.push_back(name);
+  return out;
+}
+
 namespace {
 
 obstacles::ObstacleDef read_obstacle(Section sec) {
-  obstacles::ObstacleDef o = read_shape(sec, {"box", "circle", "polygon", "wall", "polyline"});
+  obstacles::ObstacleDef o = read_shape(sec, obstacles::shape_names());
   sec.finish();
   return o;
 }

@@ -16,5 +16,7 @@ CourseDef read_course(Section& top, const Scenario& s);
 /// The `type:` and geometry keys of one shape (an obstacle, a friction patch), checked;
 /// `types` are the shape names allowed. The caller finishes the section.
 obstacles::ObstacleDef read_shape(Section& sec, const std::vector<std::string>& types);
+/// The shapes that are areas (a friction patch must be one).
+std::vector<std::string> closed_shape_names();
 
 }  // namespace carry::sandbox

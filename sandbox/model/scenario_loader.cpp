@@ -201,7 +201,7 @@ void read_floor(Section sec, FloorDef& f) {
   f.coulomb_moment_arm = sec.number("coulomb_moment_arm", f.coulomb_moment_arm, Range::non_negative());
   for (Section p : sec.list("patches")) {
     FrictionPatch patch;
-    patch.region = read_shape(p, {"box", "circle", "polygon"});
+    patch.region = read_shape(p, closed_shape_names());
     patch.mu_f = p.number("mu_f", f.mu_f, Range::non_negative());
     patch.mu_v = p.number("mu_v", f.mu_v, Range::non_negative());
     p.finish();

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "obstacles/shape.h"
 #include "sandbox/model/atomic_file.h"
 #include "sandbox/model/param_blocks.h"
 #include "sandbox/model/sensor_keys.h"
@@ -76,35 +77,19 @@ void obstacle(YAML::Emitter& e, const obstacles::ObstacleDef& o) {
 
 // The shape's keys in an open flow map (obstacles close it, patches add theirs).
 void shape(YAML::Emitter& e, const obstacles::ObstacleDef& o) {
-  using obstacles::Shape;
-  e << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value << obstacles::shape_name(o.shape);
-  switch (o.shape) {
-    case Shape::Box:
-      e << YAML::Key << "center" << YAML::Value;
-      vec(e, o.center);
-      e << YAML::Key << "size" << YAML::Value;
-      vec(e, o.size);
-      e << YAML::Key << "angle" << YAML::Value << o.angle;
-      break;
-    case Shape::Circle:
-      e << YAML::Key << "center" << YAML::Value;
-      vec(e, o.center);
-      e << YAML::Key << "radius" << YAML::Value << o.radius;
-      break;
-    case Shape::Polygon:
-      e << YAML::Key << "vertices" << YAML::Value;
-      points(e, o.points);
-      break;
-    case Shape::Wall:
-      e << YAML::Key << "from" << YAML::Value;
-      vec(e, o.points.at(0));
-      e << YAML::Key << "to" << YAML::Value;
-      vec(e, o.points.at(1));
-      break;
-    case Shape::Polyline:
-      e << YAML::Key << "points" << YAML::Value;
-      points(e, o.points);
-      break;
+  using obstacles::ShapeField;
+  e << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value << o.shape;
+  for (const auto& k : obstacles::shape_traits(o.shape).keys) {
+    e << YAML::Key << k.key << YAML::Value;
+    switch (k.field) {
+      case ShapeField::Center: vec(e, o.center); break;
+      case ShapeField::Size: vec(e, o.size); break;
+      case ShapeField::Angle: e << o.angle; break;
+      case ShapeField::Radius: e << o.radius; break;
+      case ShapeField::Points: points(e, o.points); break;
+      case ShapeField::From: vec(e, o.points.at(0)); break;
+      case ShapeField::To: vec(e, o.points.at(1)); break;
+    }
   }
 }
 

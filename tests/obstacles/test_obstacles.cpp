@@ -9,7 +9,7 @@ using namespace carry::obstacles;
 
 TEST_CASE("obstacles: degenerate shapes are rejected", "[obstacles][geometry]") {
   ObstacleDef p;
-  p.shape = Shape::Polygon;
+  p.shape = "polygon";
   p.points = {{0, 0}, {1, 0}};
   CHECK(geometry_error(p).find("at least 3") != std::string::npos);
   p.points = {{0, 0}, {1, 0}, {2, 0}};
@@ -19,11 +19,11 @@ TEST_CASE("obstacles: degenerate shapes are rejected", "[obstacles][geometry]") 
   p.points = {{0, 0}, {1, 0}, {0, 1}};
   CHECK(geometry_error(p).empty());
   ObstacleDef b;
-  b.shape = Shape::Box;
+  b.shape = "box";
   b.size = {0.5, -1.0};
   CHECK_FALSE(geometry_error(b).empty());
   ObstacleDef w;
-  w.shape = Shape::Wall;
+  w.shape = "wall";
   w.points = {{1, 1}, {1, 1}};
   CHECK_FALSE(geometry_error(w).empty());
 }
@@ -42,7 +42,7 @@ TEST_CASE("obstacles: clutter repeats for a seed and keeps out of the zones", "[
   for (const auto& o : a) {
     // Nothing of the obstacle reaches into a zone: its farthest point from its centre
     // is its radius, or half a box's diagonal.
-    const double reach = o.shape == Shape::Circle ? o.radius : 0.5 * o.size.norm();
+    const double reach = o.shape == "circle" ? o.radius : 0.5 * o.size.norm();
     for (const auto& k : d.keep_out) CHECK((o.center - k.center).norm() >= k.radius + reach - 1e-9);
   }
   d.keep_out = {{{10, 0}, 100.0}};

@@ -59,7 +59,7 @@ double ray_box(const Eigen::Vector2d& o, const Eigen::Vector2d& d, const Eigen::
 
 TEST_CASE("obstacles: rays read the analytic distance to a circle within 1 mm", "[obstacles][sensing]") {
   obstacles::ObstacleDef c;
-  c.shape = obstacles::Shape::Circle;
+  c.shape = "circle";
   c.center = {2.0, 0.7};
   c.radius = 0.6;
   const Eigen::Vector2d at(0.1, -0.2);
@@ -77,7 +77,7 @@ TEST_CASE("obstacles: rays read the analytic distance to a circle within 1 mm", 
 
 TEST_CASE("obstacles: rays read the analytic distance to a rotated box within 1 mm", "[obstacles][sensing]") {
   obstacles::ObstacleDef b;
-  b.shape = obstacles::Shape::Box;
+  b.shape = "box";
   b.center = {-1.5, 1.0};
   b.size = {1.2, 0.5};
   b.angle = 0.6;
@@ -123,7 +123,7 @@ TEST_CASE("obstacles: rays see neither the payload nor the teammates", "[obstacl
 
 TEST_CASE("obstacles: sensor noise is Gaussian with the given spread and repeats for a seed", "[obstacles][sensing]") {
   obstacles::ObstacleDef wall;
-  wall.shape = obstacles::Shape::Wall;
+  wall.shape = "wall";
   wall.points = {{2.0, -50.0}, {2.0, 50.0}};
   b2World world(b2Vec2(0, 0));
   b2BodyDef def;
