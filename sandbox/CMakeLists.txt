@@ -18,6 +18,7 @@ add_library(carry_model
   model/scenario_loader.cpp
   model/scenario_writer.cpp
   model/sensor_keys.cpp
+  model/sensor_loader.cpp
   model/yaml_comments.cpp
   model/yaml_reader.cpp
 )
@@ -95,6 +96,7 @@ add_library(carry_app
   app/view_camera.cpp
   app/view_overlay.cpp
   app/view_recording.cpp
+  app/view_report.cpp
   app/viewer.cpp
 )
 add_library(carry::app ALIAS carry_app)

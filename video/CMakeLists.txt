@@ -11,6 +11,7 @@ add_library(carry_video
   mp4_writer.cpp
   palette.cpp
   plot.cpp
+  hud_text.cpp
   renderer.cpp
   sweep_plots.cpp
   vector_figures.cpp
@@ -18,6 +19,6 @@ add_library(carry_video
 )
 add_library(carry::video ALIAS carry_video)
 target_link_libraries(carry_video PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_highgui Eigen3::Eigen ${CMAKE_DL_LIBS})
-carry_library(carry_video video HEADERS camera.h figures.h mp4_writer.h palette.h plot.h renderer.h scene.h sweep_plots.h vector_figures.h window.h)
+carry_library(carry_video video HEADERS camera.h figures.h hud_text.h mp4_writer.h palette.h plot.h renderer.h scene.h sweep_plots.h vector_figures.h window.h)
 target_include_directories(carry_video SYSTEM PRIVATE ${CAIRO_INCLUDE_DIRS})
 target_link_libraries(carry_video PRIVATE ${CAIRO_LIBRARIES})

@@ -70,10 +70,6 @@ class Renderer {
   std::vector<std::vector<double>> robot_error_;  // per robot: |a_if^ - a_if| [N]
 };
 
-/// The HUD's lines for a scene: time, controller, speed and its error, drift or path
-/// deviation, rotation, avoidance modes, failures, the goal.
-std::vector<std::string> hud_lines(const SceneView& scene);
-
 /// The world view's viewport within a frame of `size` (left part when charts are on).
 cv::Rect world_viewport(const cv::Size& size, bool charts);
 

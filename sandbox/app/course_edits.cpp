@@ -1,5 +1,10 @@
 #include "sandbox/app/course_edits.h"
 
+#include <algorithm>
+#include <exception>
+
+#include "sandbox/model/scenario_writer.h"
+
 namespace carry::sandbox {
 
 obstacles::ObstacleDef new_obstacle(const Eigen::Vector2d& at, bool box, double size) {
@@ -14,6 +19,26 @@ obstacles::ObstacleDef new_obstacle(const Eigen::Vector2d& at, bool box, double 
 void translate(obstacles::ObstacleDef& o, const Eigen::Vector2d& by) {
   o.center += by;
   for (auto& p : o.points) p += by;
+}
+
+std::string toggle_avoidance(Scenario& s) {
+  s.avoidance.enabled = !s.avoidance.enabled;
+  if (s.avoidance.enabled && !s.sensing.enabled) {
+    s.sensing.enabled = true;
+    s.sensing.sensor.range = std::max(s.sensing.sensor.range, avoidance_reach(s));
+  }
+  return s.avoidance.enabled ? "repulsive term on" : "repulsive term off";
+}
+
+std::string save_edited(const Scenario& s, const std::string& path) {
+  try {
+    Scenario out = s;
+    out.task.route.clear();  // planned again when it runs
+    save_scenario(out, path);
+    return "saved " + path;
+  } catch (const std::exception& e) {
+    return std::string("cannot save: ") + e.what();
+  }
 }
 
 const std::vector<std::pair<std::string, std::string>>& viewer_help() {

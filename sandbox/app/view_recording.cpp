@@ -1,5 +1,9 @@
 #include "sandbox/app/view_recording.h"
 
+#include <exception>
+#include <iomanip>
+#include <sstream>
+
 namespace carry::sandbox {
 
 ViewRecording::ViewRecording(const std::string& path, const cv::Size& size, double t)
@@ -10,6 +14,32 @@ void ViewRecording::add(const cv::Mat& frame, double t, double speed) {
     writer_.write(frame);
     next_t_ += speed / kFps;
   }
+}
+
+std::string ViewRecording::start(std::unique_ptr<ViewRecording>& out, const std::string& path, const cv::Size& size,
+                                 double t, double speed) {
+  try {
+    out = std::make_unique<ViewRecording>(path, size, t);
+    std::ostringstream s;
+    s << "recording " << path << " at x" << std::setprecision(3) << speed << " (simulated time)";
+    return s.str();
+  } catch (const std::exception& e) {
+    out.reset();
+    return std::string("cannot record: ") + e.what();
+  }
+}
+
+std::string ViewRecording::stop(std::unique_ptr<ViewRecording>& r) {
+  if (!r) return "";
+  std::string status;
+  try {
+    r->close();
+    status = "saved " + r->path() + " (" + std::to_string(r->frames()) + " frames)";
+  } catch (const std::exception& e) {
+    status = std::string("recording failed: ") + e.what();
+  }
+  r.reset();
+  return status;
 }
 
 }  // namespace carry::sandbox

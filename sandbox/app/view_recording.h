@@ -6,6 +6,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <memory>
 #include <string>
 
 #include "video/mp4_writer.h"
@@ -23,6 +24,13 @@ class ViewRecording {
   void add(const cv::Mat& frame, double t, double speed);
   /// The run restarted at t (r): the next frame is due then.
   void restart_at(double t) { next_t_ = t; }
+
+  /// A recording into `out` at `path`, watched at `speed`; returns the status line (where it
+  /// records, or why it cannot, `out` then empty).
+  static std::string start(std::unique_ptr<ViewRecording>& out, const std::string& path, const cv::Size& size, double t,
+                           double speed);
+  /// Closes `r` (if any) and empties it; returns the status line (frames saved, or why not).
+  static std::string stop(std::unique_ptr<ViewRecording>& r);
 
   /// Finalizes the file and checks it (video::VideoError if it does not decode).
   void close() { writer_.close(); }

@@ -5,6 +5,7 @@
 #include "sandbox/app/view_camera.h"
 #include "sandbox/app/view_overlay.h"
 #include "sandbox/app/view_recording.h"
+#include "sandbox/app/view_report.h"
 
 #include <opencv2/highgui.hpp>
 #include <opencv2/imgproc.hpp>
@@ -71,7 +72,7 @@ class Viewer {
       draw();
       window_.show(frame_);
       if (recording_) recording_->add(frame_, sim_->world().time(), time_scale_);
-      if (o_.report_state) report_frame(frames);
+      if (o_.report_state) report_.frame(frames, status_, renderer_->hud_text());
       ++frames;
       if (o_.quit_after > 0 && std::chrono::duration<double>(now - start).count() > o_.quit_after) break;
     }
@@ -80,13 +81,7 @@ class Viewer {
       std::cout << "drew " << frames << " frames in " << secs << " s: " << frames / secs << " frames per second\n";
     }
     stop_recording();
-    if (o_.report_state) {
-      const double vd = desired_speed(sim_->scenario(), sim_->world().time());
-      const double speed = sim_->world().com_velocity().norm();
-      std::cout << "t = " << sim_->world().time() << " s, speed " << speed << " m/s, v_des " << vd
-                << " m/s, speed error " << 100.0 * (speed - vd) / nominal_speed(sim_->scenario())
-                << " %, status: " << status_ << "\n";
-    }
+    if (o_.report_state) report_.exit_state(*sim_, status_);
     return 0;
   }
 
@@ -155,12 +150,8 @@ class Viewer {
   bool handle_key(const video::KeyPress& key) {
     using Kind = video::KeyPress::Kind;
     const char k = key.kind == Kind::Character ? key.character : 0;
-    if (entering_) return type_entry(key), true;
-    if (k == 'e') {
-      entering_ = true;
-      entry_.clear();
-      return true;
-    }
+    if (entry_.active()) return type_entry(key), true;
+    if (k == 'e') return entry_.start(), true;
     if (k == 'q' || key.kind == Kind::Escape) return false;
     if (k == ' ') paused_ = !paused_, status(paused_ ? "paused" : "running");
     else if (k == '.' || k == 'n') paused_ = true, advance(kStepSeconds), status("stepped 0.1 s");
@@ -254,66 +245,29 @@ class Viewer {
   }
 
   void toggle_avoidance() {
-    scenario_.avoidance.enabled = !scenario_.avoidance.enabled;
-    if (scenario_.avoidance.enabled && !scenario_.sensing.enabled) {
-      scenario_.sensing.enabled = true;
-      scenario_.sensing.sensor.range = std::max(scenario_.sensing.sensor.range, avoidance_reach(scenario_));
-    }
+    status(sandbox::toggle_avoidance(scenario_));
     apply_agents();
-    status(scenario_.avoidance.enabled ? "repulsive term on" : "repulsive term off");
   }
 
-  void save() {
-    const std::string path = o_.save_path.empty() ? scenario_.name + "_edited.yaml" : o_.save_path;
-    try {
-      Scenario out = scenario_;
-      out.task.route.clear();  // planned again when it runs
-      save_scenario(out, path);
-      status("saved " + path);
-    } catch (const std::exception& e) {
-      status(std::string("cannot save: ") + e.what());
-    }
-  }
+  void save() { status(save_edited(scenario_, o_.save_path.empty() ? scenario_.name + "_edited.yaml" : o_.save_path)); }
 
   void start_recording() {
     const std::string prefix = o_.record_prefix.empty() ? scenario_.name + "_view" : o_.record_prefix;
     const std::string path = prefix + "_" + std::to_string(++recordings_) + ".mp4";
-    try {
-      recording_ = std::make_unique<ViewRecording>(path, cv::Size(o_.width, o_.height), sim_->world().time());
-      status("recording " + path + " at x" + number(time_scale_) + " (simulated time)");
-    } catch (const std::exception& e) {
-      status(std::string("cannot record: ") + e.what());
-    }
+    status(ViewRecording::start(recording_, path, cv::Size(o_.width, o_.height), sim_->world().time(), time_scale_));
   }
 
   void stop_recording() {
-    if (!recording_) return;
-    try {
-      recording_->close();
-      status("saved " + recording_->path() + " (" + std::to_string(recording_->frames()) + " frames)");
-    } catch (const std::exception& e) {
-      status(std::string("recording failed: ") + e.what());
-    }
-    recording_.reset();
+    if (recording_) status(ViewRecording::stop(recording_));
   }
 
   // --- exact entry: e, then NAME=VALUE and Enter -------------------------------
   void type_entry(const video::KeyPress& key) {
     using Kind = video::KeyPress::Kind;
-    if (key.kind == Kind::Escape) {
-      entering_ = false;
-      return status("entry cancelled");
-    }
-    if (key.kind != Kind::Character) return;
-    const char c = key.character;
-    if (c == '\r' || c == '\n') {
-      entering_ = false;
-      return apply_entry(entry_);
-    }
-    if (c == '\b' || c == 127) {
-      if (!entry_.empty()) entry_.pop_back();
-    } else if (c >= 32 && c < 127) {
-      entry_ += c;
+    switch (entry_.key(key.kind == Kind::Escape, key.kind == Kind::Character, key.character)) {
+      case TextEntry::Outcome::Cancelled: return status("entry cancelled");
+      case TextEntry::Outcome::Entered: return apply_entry(entry_.text());
+      case TextEntry::Outcome::Typing: return;
     }
   }
 
@@ -339,11 +293,7 @@ class Viewer {
   // widens it (a value is never clamped); the controls window lists every value in its units.
   void add_sliders() {
     const auto values = live_values(scenario_);
-    if (o_.report_state) {
-      std::cout << "controls: " << values.size() << " sliders (";
-      for (const auto& lv : values) std::cout << (&lv == &values.front() ? "" : " ") << lv.name;
-      std::cout << "), " << live_values_text(scenario_).size() << " text lines" << std::endl;
-    }
+    if (o_.report_state) report_.controls(values, live_values_text(scenario_).size());
     for (const LiveValue& lv : values) {
       const double lo = lv.lo, hi = lv.hi;
       const int pos = static_cast<int>(std::lround(100.0 * (lv.value - lo) / (hi - lo)));
@@ -356,18 +306,6 @@ class Viewer {
                            apply_live(edited, name + " = " + number(v) + " (slider)");
                          });
     }
-  }
-
-  // --report-state: what changed in each drawn frame's status line and HUD, as a user
-  // saw it (a slider's change names the frame it came in).
-  void report_frame(long frame) {
-    if (status_ != reported_status_) std::cout << "frame " << frame << " status: " << status_ << "\n";
-    reported_status_ = status_;
-    const std::vector<std::string>& hud = renderer_->hud_text();
-    for (std::size_t i = 0; i < hud.size(); ++i)
-      if (i >= reported_hud_.size() || hud[i] != reported_hud_[i]) std::cout << "frame " << frame << " HUD: " << hud[i] << "\n";
-    reported_hud_ = hud;
-    std::cout.flush();  // line by line, so that a script can wait for a state
   }
 
   // --- drawing ----------------------------------------------------------------
@@ -413,8 +351,8 @@ class Viewer {
     const cv::Rect v = renderer_->camera().viewport();
     if (!broken_ || frame_.empty()) draw_world();  // a broken state is not drawn: the last frame stays
     window_.set_controls_text(live_values_text(sim_->scenario()));
-    const std::string line = entering_ ? "type NAME=VALUE, Enter applies, Esc cancels (" + live_value_names(scenario_) +
-                                             "):  " + entry_ + "_"
+    const std::string line = entry_.active() ? "type NAME=VALUE, Enter applies, Esc cancels (" +
+                                                   live_value_names(scenario_) + "):  " + entry_.text() + "_"
                                        : std::string(paused_ ? "PAUSED" : "running") + "  x" + number(time_scale_) +
                              "  repulsive " + (scenario_.avoidance.enabled ? "on" : "off") + "  click adds " +
                              (add_box_ ? "box" : "circle") + "  |  " + status_ + "   (h: help)";
@@ -437,14 +375,12 @@ class Viewer {
   int dragging_ = -1, recordings_ = 0;
   bool user_panned_ = false;    // the user moved the camera: no auto-framing
   bool paused_at_ = false;      // --pause-at has paused the run once
-  bool entering_ = false;       // e: the keys type a NAME=VALUE entry
-  std::string entry_;
+  TextEntry entry_;             // e: the keys type a NAME=VALUE entry
   bool dragging_goal_ = false, moved_ = false;
   cv::Point press_, panning_from_;
   Eigen::Vector2d drag_from_ = Eigen::Vector2d::Zero(), mouse_world_ = Eigen::Vector2d::Zero();
   std::string status_ = "ready";
-  std::string reported_status_;             // --report-state: the last frame's status line
-  std::vector<std::string> reported_hud_;   // and HUD
+  ViewReport report_;  // --report-state
 };
 
 }  // namespace

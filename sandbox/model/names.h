@@ -1,6 +1,7 @@
 #pragma once
-// The scenario file's name of each enum value, one table per enum: the loader,
-// the writer and the summary all read them here.
+// The scenario file's name of each enum value, one table per enum (windup, corner,
+// failure mode, speed profile, placement rule, attachment): the loader, the writer and the
+// summary all read them here. Laws, sensors and shapes are named by their registries.
 
 #include <stdexcept>
 #include <string>
@@ -23,6 +24,20 @@ inline const NameTable<agents::CornerIntegral>& corner_names() {
   static const NameTable<agents::CornerIntegral> t = {{agents::CornerIntegral::Rotate, "rotate"},
                                                       {agents::CornerIntegral::Carry, "carry"},
                                                       {agents::CornerIntegral::Reset, "reset"}};
+  return t;
+}
+inline const NameTable<FailureMode>& failure_mode_names() {
+  static const NameTable<FailureMode> t = {
+      {FailureMode::Stop, "stop"}, {FailureMode::Constant, "constant"}, {FailureMode::Detach, "detach"}};
+  return t;
+}
+inline const NameTable<agents::SpeedProfile::Kind>& speed_profile_names() {
+  using Kind = agents::SpeedProfile::Kind;
+  static const NameTable<Kind> t = {{Kind::Constant, "constant"}, {Kind::Sine, "sine"}, {Kind::Piecewise, "piecewise"}};
+  return t;
+}
+inline const NameTable<Placement>& placement_names() {  // Explicit (attach points) has no rule name
+  static const NameTable<Placement> t = {{Placement::Even, "even"}, {Placement::Random, "random"}};
   return t;
 }
 inline const NameTable<Attachment>& attachment_names() {

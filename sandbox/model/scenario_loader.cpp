@@ -14,7 +14,7 @@
 #include "sandbox/model/engine_limits.h"
 #include "sandbox/model/names.h"
 #include "sandbox/model/perimeter.h"
-#include "sandbox/model/sensor_keys.h"
+#include "sandbox/model/sensor_loader.h"
 #include "sandbox/model/yaml_reader.h"
 #include "obstacles/random.h"
 
@@ -72,7 +72,7 @@ void read_robots(Section& sec, const Eigen::Vector2d& payload_size, std::uint64_
     }
   } else {
     const int count = sec.integer("count", kPaperTeamSize, 1, kMaxRobots);
-    const std::string rule = sec.choice("placement", "even", {"even", "random"});
+    const std::string rule = sec.choice("placement", "even", names(placement_names()));
     const double offset = sec.number("offset", -1.0, Range::any());
     const double spacing = perimeter_length(payload_size) / count;
     if (rule == "even") {
@@ -85,15 +85,6 @@ void read_robots(Section& sec, const Eigen::Vector2d& payload_size, std::uint64_
       r.attach = random_placement(payload_size, count, seed);
     }
   }
-}
-
-VelocitySensorDef read_velocity_sensor(Section sec, VelocitySensorDef d) {
-  d.noise = sec.number("noise", d.noise, limits::between(0.0, 100.0));
-  d.bias = sec.vec2("bias", d.bias, limits::between(-100.0, 100.0));
-  d.quantization = sec.number("quantization", d.quantization, limits::between(0.0, 100.0));
-  d.delay = sec.integer("delay", d.delay, 0, 10000);
-  sec.finish();
-  return d;
 }
 
 std::vector<int> read_robot_list(Section& sec, const std::string& key, int n) {
@@ -126,8 +117,7 @@ void read_team(Section& sec, const Scenario& s, RobotsDef& r, TeamDef& team) {
   for (Section f : sec.list("failures")) {
     FailureDef def;
     def.time = f.number("time", limits::between(0.0, 1e7));
-    const std::string mode = f.choice("mode", "stop", {"stop", "constant", "detach"});
-    def.mode = mode == "stop" ? FailureMode::Stop : mode == "constant" ? FailureMode::Constant : FailureMode::Detach;
+    def.mode = value_of(f.choice("mode", "stop", names(failure_mode_names())), failure_mode_names());
     if (def.mode == FailureMode::Constant) {
       if (!f.has("force")) f.fail_here("mode: constant needs 'force' [N]");
       def.force = f.vec2("force", def.force, limits::between(-1e6, 1e6));
@@ -239,7 +229,7 @@ void read_task(Section sec, TaskDef& t) {
   if (sec.has("speed_profile")) {
     Section p = sec.section("speed_profile");
     using Kind = agents::SpeedProfile::Kind;
-    const std::string kind = p.choice("kind", "", {"constant", "sine", "piecewise"});
+    const std::string kind = p.choice("kind", "", names(speed_profile_names()));
     auto& prof = t.profile;
     if (kind == "sine") {
       prof.kind = Kind::Sine;
@@ -276,27 +266,6 @@ void read_task(Section sec, TaskDef& t) {
   } else {
     sec.section("goal");
   }
-  sec.finish();
-}
-
-void read_sensing(Section sec, bool avoidance, SensingDef& d) {
-  // The range scan is on with avoidance, or when the section gives its keys (or none:
-  // `sensing: {}`); a section of other sensors' blocks alone leaves it off.
-  bool scan = avoidance || (sec.yaml().IsDefined() && !sec.yaml().IsScalar() && sec.yaml().size() == 0) ||
-              (sec.yaml().IsDefined() && sec.yaml().IsNull());
-  for (const char* key : {"rays", "range", "noise"}) scan = scan || sec.has(key);
-  d.enabled = scan;
-  for (const auto& name : sensor_block_names()) {
-    const bool given = sec.has(name);
-    Section block = sec.section(name);
-    if (!given) continue;
-    const auto& table = sensor_keys(name);
-    d.blocks[name] = read_params(block, table, d.block(name));
-    block.finish("the sensor '" + name + "' takes " + agents::param_keys(table));
-  }
-  d.sensor.rays = sec.integer("rays", d.sensor.rays, 1, 360);
-  d.sensor.range = sec.number("range", d.sensor.range, Range::positive());
-  d.sensor.noise = sec.number("noise", d.sensor.noise, Range::non_negative());
   sec.finish();
 }
 

@@ -109,7 +109,7 @@ void team(YAML::Emitter& e, const Scenario& s) {
   if (!t.failures.empty()) {
     e << YAML::Key << "failures" << YAML::Value << YAML::BeginSeq;
     for (const auto& f : t.failures) {
-      const char* mode = f.mode == FailureMode::Stop ? "stop" : f.mode == FailureMode::Constant ? "constant" : "detach";
+      const std::string& mode = name_of(f.mode, failure_mode_names());
       std::vector<int> numbers;  // 1 to N in files
       for (int k : f.robots) numbers.push_back(k + 1);
       e << YAML::Flow << YAML::BeginMap << YAML::Key << "robots" << YAML::Value << YAML::Flow << numbers;
@@ -151,11 +151,12 @@ void speed_profile(YAML::Emitter& e, const agents::SpeedProfile& p) {
   using Kind = agents::SpeedProfile::Kind;
   if (p.kind == Kind::Constant) return;
   e << YAML::Key << "speed_profile" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  e << YAML::Key << "kind" << YAML::Value << name_of(p.kind, speed_profile_names());
   if (p.kind == Kind::Sine) {
-    e << YAML::Key << "kind" << YAML::Value << "sine" << YAML::Key << "amplitude" << YAML::Value << p.amplitude;
+    e << YAML::Key << "amplitude" << YAML::Value << p.amplitude;
     e << YAML::Key << "period" << YAML::Value << p.period << YAML::Key << "phase" << YAML::Value << p.phase;
   } else {
-    e << YAML::Key << "kind" << YAML::Value << "piecewise" << YAML::Key << "points" << YAML::Value;
+    e << YAML::Key << "points" << YAML::Value;
     points(e, p.points);
   }
   e << YAML::EndMap;

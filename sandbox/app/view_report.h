@@ -1,0 +1,43 @@
+#pragma once
+// `carry view --report-state`: what a user saw, as text on stdout, line by line, so that a
+// script (the Xvfb tests) can wait for a state instead of a time: the sliders made, each
+// drawn frame's changed status and HUD lines, and the run's state on exit.
+
+#include <string>
+#include <vector>
+
+#include "sandbox/app/live_values.h"
+#include "sandbox/simulation/simulation.h"
+
+namespace carry::sandbox {
+
+class ViewReport {
+ public:
+  /// "controls: N sliders (names...), M text lines".
+  void controls(const std::vector<LiveValue>& values, std::size_t text_lines) const;
+  /// The status and HUD lines of frame `frame` that differ from the last frame's.
+  void frame(long frame, const std::string& status, const std::vector<std::string>& hud);
+  /// "t = T s, speed V m/s, v_des D m/s, speed error E %, status: S".
+  void exit_state(const Simulation& sim, const std::string& status) const;
+
+ private:
+  std::string status_;             // the last frame's status line
+  std::vector<std::string> hud_;   // and HUD
+};
+
+/// The text typed after `e` (NAME=VALUE): keys add to it until Enter or Esc.
+class TextEntry {
+ public:
+  bool active() const { return active_; }
+  const std::string& text() const { return text_; }
+  void start() { active_ = true, text_.clear(); }
+  enum class Outcome { Typing, Entered, Cancelled };
+  /// One key: a printable character, backspace, Enter or Esc (kind as video::KeyPress's).
+  Outcome key(bool escape, bool character, char c);
+
+ private:
+  bool active_ = false;
+  std::string text_;
+};
+
+}  // namespace carry::sandbox
