@@ -37,25 +37,28 @@ carry_tests(obstacles LIBRARIES carry::obstacles carry::simulation carry_test_su
 carry_tests(planning LIBRARIES carry::planning carry::run carry_test_support SOURCES
   planning/test_planning.cpp)
 
+# tests/sandbox/ by layer, as sandbox/ is: model, simulation, recording, run, app.
 carry_tests(sandbox LIBRARIES carry::sandbox carry_test_support SOURCES
-  sandbox/reduced_model.cpp
-  sandbox/test_bad_input.cpp
-  sandbox/test_courses.cpp
-  sandbox/test_double_precision.cpp
-  sandbox/test_floor_friction.cpp
-  sandbox/test_paper_behaviour.cpp
-  sandbox/test_path_tracking.cpp
-  sandbox/test_perimeter.cpp
-  sandbox/test_realistic_robots.cpp
-  sandbox/test_rotation_prediction.cpp
-  sandbox/test_scenario_loader.cpp
-  sandbox/test_law_parameters.cpp
-  sandbox/test_sensors.cpp
-  sandbox/test_steady_state.cpp
-  sandbox/test_world.cpp
-  sandbox/test_yaml_comments.cpp)
+  sandbox/simulation/reduced_model.cpp
+  sandbox/app/test_bad_input.cpp
+  sandbox/run/test_courses.cpp
+  sandbox/simulation/test_double_precision.cpp
+  sandbox/simulation/test_floor_friction.cpp
+  sandbox/run/test_paper_behaviour.cpp
+  sandbox/simulation/test_path_tracking.cpp
+  sandbox/model/test_perimeter.cpp
+  sandbox/simulation/test_realistic_robots.cpp
+  sandbox/model/test_rotation_prediction.cpp
+  sandbox/model/test_scenario_loader.cpp
+  sandbox/model/test_law_parameters.cpp
+  sandbox/simulation/test_sensors.cpp
+  sandbox/recording/test_recording.cpp
+  sandbox/simulation/test_steady_state.cpp
+  sandbox/simulation/test_world.cpp
+  sandbox/model/test_yaml_comments.cpp)
 
 carry_tests(experiments LIBRARIES carry::experiments carry_test_support SOURCES
+  experiments/test_aggregate.cpp
   experiments/test_sweep.cpp
   experiments/test_sweep_folder.cpp)
 
@@ -71,12 +74,12 @@ set_tests_properties("video: the MP4 plays in a browser video element" PROPERTIE
 
 # Integration: the interactive window under Xvfb with real X input (runs in CI too).
 add_test(NAME "sandbox: carry view under Xvfb: pause, step, add, drag, toggle, save, quit"
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/view_under_xvfb.sh $<TARGET_FILE:carry> ${PROJECT_SOURCE_DIR})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/app/view_under_xvfb.sh $<TARGET_FILE:carry> ${PROJECT_SOURCE_DIR})
 set_tests_properties("sandbox: carry view under Xvfb: pause, step, add, drag, toggle, save, quit"
                      PROPERTIES LABELS integration TIMEOUT 120)
 
 add_test(NAME "sandbox: carry view under Xvfb keeps the file's values and reports what carry run does"
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/view_truth_under_xvfb.sh $<TARGET_FILE:carry> ${PROJECT_SOURCE_DIR})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/app/view_truth_under_xvfb.sh $<TARGET_FILE:carry> ${PROJECT_SOURCE_DIR})
 set_tests_properties("sandbox: carry view under Xvfb keeps the file's values and reports what carry run does"
                      PROPERTIES LABELS integration TIMEOUT 180)
 
@@ -104,6 +107,6 @@ set_tests_properties("experiments: a sweep as a real Slurm job array gives the l
 
 # Integration: failed writes on a real full disk (a tmpfs the test mounts, as root).
 add_test(NAME "sandbox: outputs on a full disk are named and exit 1 with whole rows and no temporary files"
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/full_disk.sh $<TARGET_FILE:carry> ${PROJECT_SOURCE_DIR})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/app/full_disk.sh $<TARGET_FILE:carry> ${PROJECT_SOURCE_DIR})
 set_tests_properties("sandbox: outputs on a full disk are named and exit 1 with whole rows and no temporary files"
                      PROPERTIES LABELS integration TIMEOUT 120 SKIP_REGULAR_EXPRESSION "^SKIP:")

@@ -9,7 +9,7 @@
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/model/scenario_writer.h"
 #include "sandbox/recording/summary.h"
-#include "sandbox/reduced_model.h"
+#include "sandbox/simulation/reduced_model.h"
 #include "sandbox/simulation/floor_patches.h"
 #include "sandbox/simulation/robot_io.h"
 #include "sandbox/simulation/simulation.h"

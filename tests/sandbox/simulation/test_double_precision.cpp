@@ -12,7 +12,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "sandbox/reduced_model.h"
+#include "sandbox/simulation/reduced_model.h"
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/simulation/simulation.h"
 #include "test_support.h"

@@ -1,4 +1,4 @@
-#include "sandbox/reduced_model.h"
+#include "sandbox/simulation/reduced_model.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,0 +1,110 @@
+// The aggregation on its own: every number of aggregate.csv recomputed here from
+// results.csv (count, mean, sample deviation, median, extremes, the t interval of the mean,
+// successes and their Wilson interval), for each point of a real sweep.
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "sandbox/experiments/aggregate.h"
+#include "test_support.h"
+
+using carry::test::read_text;
+using carry::test::run_carry;
+using carry::test::source_path;
+using carry::test::temp_dir;
+
+namespace {
+
+// RFC 4180 as the tables write it: fields in double quotes may hold commas ("{count: 3, ...}").
+std::vector<std::vector<std::string>> csv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> f(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (c == '"' && quoted && i + 1 < line.size() && line[i + 1] == '"') f.back() += '"', ++i;
+      else if (c == '"') quoted = !quoted;
+      else if (c == ',' && !quoted) f.emplace_back();
+      else f.back() += c;
+    }
+    rows.push_back(f);
+  }
+  return rows;
+}
+
+double number(const std::string& x) { return x == "true" ? 1.0 : x == "false" ? 0.0 : std::stod(x); }
+
+void check_close(const std::string& printed, double expected, const std::string& what) {
+  INFO(what << ": printed " << printed << ", recomputed " << expected);
+  CHECK(std::abs(number(printed) - expected) <= 1e-8 * std::max(1.0, std::abs(expected)));
+}
+
+}  // namespace
+
+TEST_CASE("experiments: aggregate.csv is results.csv summed up by hand", "[experiments][aggregate]") {
+  const std::string dir = temp_dir("aggregate");
+  const auto r = run_carry("sweep '" + source_path("tests/data/sweeps/small.yaml") + "' --out '" + dir + "' -j 2");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const auto results = csv(read_text(dir + "/results.csv"));
+  const auto aggregate = csv(read_text(dir + "/aggregate.csv"));
+  const auto& head = results.front();
+  // run, the axes, simulation.seed, the metrics, success.
+  const auto seed_col = std::find(head.begin(), head.end(), "simulation.seed") - head.begin();
+  REQUIRE(seed_col < static_cast<long>(head.size()));
+  const std::size_t axes = static_cast<std::size_t>(seed_col) - 1;
+  REQUIRE(axes == 3);  // robots, controller.k, controller.k_i
+  const auto& ahead = aggregate.front();
+  REQUIRE(ahead[axes] == "metric");
+  const auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(ahead.begin(), ahead.end(), name) - ahead.begin());
+  };
+  std::size_t checked = 0;
+  for (std::size_t a = 1; a < aggregate.size(); ++a) {
+    const auto& row = aggregate[a];
+    const std::string metric = row[axes];
+    const std::size_t m = static_cast<std::size_t>(std::find(head.begin(), head.end(), metric) - head.begin());
+    REQUIRE(m < head.size());
+    std::vector<double> v;
+    int runs = 0, successes = 0;
+    for (std::size_t k = 1; k < results.size(); ++k) {
+      if (!std::equal(row.begin(), row.begin() + static_cast<long>(axes), results[k].begin() + 1)) continue;
+      ++runs;
+      successes += results[k].back() == "true" ? 1 : 0;
+      if (!results[k][m].empty()) v.push_back(number(results[k][m]));
+    }
+    INFO("point " << row[0] << " " << row[1] << " " << row[2] << ", " << metric);
+    REQUIRE(runs == 3);  // three seeds a point
+    const int n = static_cast<int>(v.size());
+    CHECK(std::stoi(row[col("count")]) == n);
+    CHECK(std::stoi(row[col("runs")]) == runs);
+    CHECK(std::stoi(row[col("successes")]) == successes);
+    double mean = 0.0, ss = 0.0;
+    for (double x : v) mean += x / n;
+    for (double x : v) ss += (x - mean) * (x - mean);
+    const double sd = n > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
+    std::sort(v.begin(), v.end());
+    const double median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    const double half = n > 1 ? carry::sandbox::t_quantile_95(n - 1) * sd / std::sqrt(double(n)) : 0.0;
+    check_close(row[col("mean")], mean, "mean");
+    check_close(row[col("sd")], sd, "sd");
+    check_close(row[col("median")], median, "median");
+    check_close(row[col("min")], v.front(), "min");
+    check_close(row[col("max")], v.back(), "max");
+    check_close(row[col("ci95_lo")], mean - half, "ci95_lo");
+    check_close(row[col("ci95_hi")], mean + half, "ci95_hi");
+    double lo = 0, hi = 0;
+    carry::sandbox::wilson_interval(successes, runs, lo, hi);
+    check_close(row[col("success_rate")], double(successes) / runs, "success_rate");
+    check_close(row[col("wilson_lo")], lo, "wilson_lo");
+    check_close(row[col("wilson_hi")], hi, "wilson_hi");
+    ++checked;
+  }
+  CHECK(checked == 4 * 4);  // 4 points x 4 metrics
+}
