@@ -1,12 +1,13 @@
-# Drawing, strip charts, MP4 writing and PNG figures: OpenCV and a read-only
+# Drawing, strip charts, MP4 writing (OpenCV), figures and plots (cairo), from a read-only
 # SceneView; no Box2D, no sandbox/ headers.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui)
 
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED cairo)  # the sweep plots (PNG, SVG) and vector figures (SVG, PDF)
+pkg_check_modules(CAIRO REQUIRED cairo)  # the paper figures (PNG, SVG, PDF) and the sweep plots (PNG, SVG)
 
 add_library(carry_video
   camera.cpp
+  cairo_page.cpp
   figures.cpp
   mp4_writer.cpp
   palette.cpp
@@ -14,11 +15,11 @@ add_library(carry_video
   hud_text.cpp
   renderer.cpp
   sweep_plots.cpp
-  vector_figures.cpp
+  plan_figure.cpp
   window.cpp
 )
 add_library(carry::video ALIAS carry_video)
 target_link_libraries(carry_video PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_highgui Eigen3::Eigen ${CMAKE_DL_LIBS})
-carry_library(carry_video video HEADERS camera.h figures.h hud_text.h mp4_writer.h palette.h plot.h renderer.h scene.h sweep_plots.h vector_figures.h window.h)
+carry_library(carry_video video HEADERS camera.h figures.h hud_text.h mp4_writer.h palette.h plot.h renderer.h scene.h sweep_plots.h window.h)
 target_include_directories(carry_video SYSTEM PRIVATE ${CAIRO_INCLUDE_DIRS})
 target_link_libraries(carry_video PRIVATE ${CAIRO_LIBRARIES})

@@ -1,5 +1,6 @@
 #pragma once
-// PNG figures equivalent to the paper's: snapshots of payload and robots over
+// Figures equivalent to the paper's, drawn once with cairo as PNG, SVG and PDF (the symbols
+// as symbols: sigma, theta, omega, a-hat): snapshots of payload and robots over
 // time (Figs. 3, 6), the time series of sigma, s, theta, omega (Figs. 4, 7), and
 // the errors of the robots' Coulomb estimates (Figs. 5, 8) with the team's viscous estimate.
 
@@ -60,11 +61,13 @@ struct PlanFigureData {
   double goal_tolerance = 0.5;
 };
 
-/// Writes the map with obstacles, the path, its vertices and the footprint along it.
+/// Writes the map with obstacles, the path, its vertices and the footprint along it
+/// (plan_figure.cpp).
 void write_plan_png(const PlanFigureData& data, const std::string& path);
 
-/// Writes snapshots, timeseries and estimates into `dir` (which must exist) as PNG, and
-/// as SVG and PDF with proper symbols (vector_figures.h); returns their paths. Throws std::runtime_error when a file cannot be written.
+/// Writes snapshots, timeseries and estimates into `dir` (which must exist), each as PNG,
+/// SVG and PDF (figures.cpp); returns their paths. Throws std::runtime_error when a file
+/// cannot be written.
 std::vector<std::string> write_figures(const FigureData& data, const std::string& dir);
 
 }  // namespace carry::video

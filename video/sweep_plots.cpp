@@ -1,6 +1,5 @@
 #include "video/sweep_plots.h"
 
-#include <cairo-svg.h>
 #include <cairo.h>
 
 #include <algorithm>
@@ -9,6 +8,9 @@
 #include <functional>
 #include <stdexcept>
 
+#include "video/cairo_page.h"
+#include "video/hud_text.h"
+
 namespace carry::video {
 
 namespace {
@@ -16,46 +18,13 @@ namespace {
 constexpr double kW = 800, kH = 500;                                  // [pt]
 constexpr double kLeft = 90, kRight = 30, kTop = 50, kBottom = 80;    // margins [pt]
 
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
+std::string fmt(double v) { return format("%.3g", v); }
 
-void text(cairo_t* cr, const std::string& s, double x, double y, double size, double align_x = 0.0,
-          double angle = 0.0) {
-  cairo_save(cr);
-  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  cairo_translate(cr, x, y);
-  cairo_rotate(cr, angle);
-  cairo_move_to(cr, -align_x * e.x_advance, 0);
-  cairo_show_text(cr, s.c_str());
-  cairo_restore(cr);
-}
+using page::text;
 
-// Draws with `draw` onto a PNG and an SVG surface of the same size.
+// Draws with `draw` onto a PNG and an SVG page of the same size (cairo_page.h).
 std::vector<std::string> render(const std::string& stem, const std::function<void(cairo_t*)>& draw) {
-  const std::string png = stem + ".png", svg = stem + ".svg";
-  cairo_surface_t* vector = cairo_svg_surface_create(svg.c_str(), kW, kH);
-  cairo_surface_t* raster = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(2 * kW), static_cast<int>(2 * kH));
-  for (cairo_surface_t* s : {vector, raster}) {
-    cairo_t* cr = cairo_create(s);
-    if (s == raster) cairo_scale(cr, 2.0, 2.0);  // a sharp PNG at twice the size
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_paint(cr);
-    draw(cr);
-    cairo_destroy(cr);
-  }
-  cairo_surface_finish(vector);
-  const bool svg_ok = cairo_surface_status(vector) == CAIRO_STATUS_SUCCESS;
-  cairo_surface_destroy(vector);
-  const bool png_ok = cairo_surface_write_to_png(raster, png.c_str()) == CAIRO_STATUS_SUCCESS;
-  cairo_surface_destroy(raster);
-  if (!svg_ok || !png_ok) throw std::runtime_error(stem + ": cannot write the plot");
-  return {png, svg};
+  return page::draw(stem, kW, kH, draw, page::Png | page::Svg);
 }
 
 void frame(cairo_t* cr, const std::string& title, const std::string& xl, const std::string& yl) {

@@ -3,6 +3,7 @@
 // is marked, and the scale bar is drawn above an obstacle.
 
 #include <catch2/catch.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -143,7 +144,27 @@ TEST_CASE("video: carry figures writes the paper's figures as PNG, SVG and PDF",
     CHECK(pdf.rfind("%PDF-", 0) == 0);
     CHECK(pdf.find("%%EOF") != std::string::npos);
     CHECK(pdf.find("DejaVu") != std::string::npos);  // the font of the symbols, embedded
+    // One page in three formats: 900 x 560 pt, the PNG at 2 px per pt.
+    CHECK(pdf.find("MediaBox [ 0 0 900 ") != std::string::npos);
+    CHECK(svg.find("width=\"900pt\"") != std::string::npos);
+    const cv::Mat img = cv::imread(out + "/" + name + ".png", cv::IMREAD_COLOR);
+    REQUIRE(!img.empty());
+    CHECK(img.cols == 1800);
   }
+  // The time series' curves are there, in their colours: sigma_x blue, sigma_y red, in the
+  // PNG's pixels and as strokes of the SVG.
+  const cv::Mat ts = cv::imread(out + "/timeseries.png", cv::IMREAD_COLOR);
+  const auto count = [&](const cv::Scalar& bgr) {
+    cv::Mat mask;
+    cv::inRange(ts, bgr - cv::Scalar::all(25), bgr + cv::Scalar::all(25), mask);
+    return cv::countNonZero(mask);
+  };
+  CHECK(ts.rows == 1120);
+  CHECK(count({181, 89, 20}) > 1000);  // (0.08, 0.35, 0.71) in BGR
+  CHECK(count({41, 41, 199}) > 1000);  // (0.78, 0.16, 0.16)
+  const std::string svg = carry::test::read_text(out + "/timeseries.svg");
+  CHECK(svg.find("stroke:rgb(8%,35%,71%)") != std::string::npos);
+  CHECK(svg.find("stroke:rgb(78%,16%,16%)") != std::string::npos);
 }
 
 TEST_CASE("video: the MP4 shows the goal region, and filled once the run reaches it", "[video][mp4][goal]") {
