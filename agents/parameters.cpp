@@ -7,15 +7,11 @@
 
 namespace carry::agents {
 
-namespace {
-
-std::string shortest(double x) {
+std::string value_text(double x) {
   std::ostringstream s;
   s << x;
   return s.str();
 }
-
-}  // namespace
 
 bool ParamRange::contains(double x) const {
   if (!std::isfinite(x)) return false;
@@ -27,9 +23,9 @@ bool ParamRange::contains(double x) const {
 std::string ParamRange::describe() const {
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   if (has_lo && has_hi)
-    return std::string("in ") + (lo_open ? "(" : "[") + shortest(lo) + ", " + shortest(hi) + (hi_open ? ")" : "]");
-  if (has_lo) return std::string(lo_open ? "> " : ">= ") + shortest(lo);
-  if (has_hi) return std::string(hi_open ? "< " : "<= ") + shortest(hi);
+    return std::string("in ") + (lo_open ? "(" : "[") + value_text(lo) + ", " + value_text(hi) + (hi_open ? ")" : "]");
+  if (has_lo) return std::string(lo_open ? "> " : ">= ") + value_text(lo);
+  if (has_hi) return std::string(hi_open ? "< " : "<= ") + value_text(hi);
   return "finite";
 }
 

@@ -63,6 +63,9 @@ struct ParamSpec {
 /// A law's parameters, in the order it declares them.
 using ParamTable = std::vector<ParamSpec>;
 
+/// A value as files, messages and docs show it: the stream's default, six significant digits.
+std::string value_text(double x);
+
 /// The spec of `key` in `table`, or nullptr.
 const ParamSpec* find_param(const ParamTable& table, const std::string& key);
 /// The table's keys joined by ", ", for messages.

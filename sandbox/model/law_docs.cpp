@@ -12,18 +12,12 @@ namespace carry::sandbox {
 
 namespace {
 
-std::string number(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
 std::string value_text(const std::vector<double>& v) {
   bool same = true;
   for (double x : v) same = same && x == v.front();
-  if (same) return number(v.front());
+  if (same) return agents::value_text(v.front());
   std::string t = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) t += (i ? ", " : "") + number(v[i]);
+  for (std::size_t i = 0; i < v.size(); ++i) t += (i ? ", " : "") + agents::value_text(v[i]);
   return t + "]";
 }
 

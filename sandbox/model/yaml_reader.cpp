@@ -12,12 +12,6 @@ namespace carry::sandbox {
 
 namespace {
 
-std::string format_number(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
 std::string shown(const YAML::Node& n) {
   if (n.IsScalar()) return "'" + n.Scalar() + "'";
   if (n.IsSequence()) return "a list of " + std::to_string(n.size());
@@ -94,7 +88,7 @@ double Section::to_number(const YAML::Node& n, const std::string& path,
   if (!ok) origin_->fail(n, path, "expected a number, got " + shown(n));
   if (!std::isfinite(x)) origin_->fail(n, path, "must be a finite number, got " + shown(n));
   if (!range.contains(x))
-    origin_->fail(n, path, "must be " + range.describe() + ", got " + format_number(x));
+    origin_->fail(n, path, "must be " + range.describe() + ", got " + agents::value_text(x));
   return x;
 }
 

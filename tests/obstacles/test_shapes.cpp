@@ -46,7 +46,7 @@ TEST_CASE("obstacles: every shape's traits agree with one another and with Box2D
       for (const auto& f : fixtures) in_box2d = in_box2d || f->TestPoint(identity, to_b2(p));
       // Box2D's polygons carry a skin and work in float: points within 1 cm of the boundary may differ.
       bool near = false;
-      for (const Eigen::Vector2d d : {Eigen::Vector2d(0.01, 0), Eigen::Vector2d(-0.01, 0), Eigen::Vector2d(0, 0.01),
+      for (const Eigen::Vector2d& d : {Eigen::Vector2d(0.01, 0), Eigen::Vector2d(-0.01, 0), Eigen::Vector2d(0, 0.01),
                                       Eigen::Vector2d(0, -0.01)})
         near = near || contains(o, p + d) != contains(o, p);
       if (!near) CHECK(contains(o, p) == (t.closed && in_box2d));
