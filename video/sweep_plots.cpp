@@ -10,6 +10,7 @@
 
 #include "video/cairo_page.h"
 #include "video/hud_text.h"
+#include "video/plot.h"
 
 namespace carry::video {
 
@@ -70,9 +71,16 @@ std::vector<std::string> write_band_plot(const BandPlot& p, const std::string& s
     cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
     cairo_rectangle(cr, kLeft, kTop, w, h);
     cairo_stroke(cr);
-    for (int k = 0; k <= 4; ++k) {  // y ticks
-      const double v = y0 + k * (y1 - y0) / 4;
-      text(cr, fmt(v), kLeft - 6, Y(v) + 4, 11, 1.0);
+    // y ticks at 1, 2 or 5 times a power of ten, with a light grid.
+    const double ys = nice_step(y1 - y0, 5);
+    for (double v = std::ceil(y0 / ys) * ys; v <= y1 + 1e-9 * ys; v += ys) {
+      cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+      cairo_set_line_width(cr, 0.5);
+      cairo_move_to(cr, kLeft, Y(v));
+      cairo_line_to(cr, kLeft + w, Y(v));
+      cairo_stroke(cr);
+      cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+      text(cr, tick_label(v, ys), kLeft - 6, Y(v) + 4, 11, 1.0);
     }
     for (std::size_t i = 0; i < axis.size(); ++i) text(cr, axis[i].label, X(axis, i), kTop + h + 18, 11, 0.5);
     for (std::size_t k = 0; k < p.series.size(); ++k) {
@@ -106,12 +114,26 @@ std::vector<std::string> write_band_plot(const BandPlot& p, const std::string& s
         cairo_arc(cr, X(pts, i), Y(pts[i].mean), 3.5, 0, 2 * M_PI);
         cairo_fill(cr);
       }
-      if (!p.series[k].name.empty()) {  // legend, top right inside the box
+    }
+    // The legend, top right inside the box, as wide as its longest name (smaller type
+    // when that would not fit), on white so that the bands do not hide it.
+    double widest = 0;
+    for (const auto& s : p.series) widest = std::max(widest, page::text_width(cr, s.name, 11));
+    if (widest > 0) {
+      const double size = std::min(11.0, 11.0 * (w - 60) / widest);
+      const double lw = widest * size / 11 + 34, lx = kLeft + w - lw - 6;
+      cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+      cairo_rectangle(cr, lx - 4, kTop + 4, lw + 4, 16.0 * p.series.size() + 6);
+      cairo_fill(cr);
+      for (std::size_t k = 0; k < p.series.size(); ++k) {
+        if (p.series[k].name.empty()) continue;
+        const double* c = kColours[k % 7];
         const double ly = kTop + 16 + 16 * k;
-        cairo_rectangle(cr, kLeft + w - 170, ly - 8, 18, 4);
+        cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+        cairo_rectangle(cr, lx, ly - 8, 18, 4);
         cairo_fill(cr);
         cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-        text(cr, p.series[k].name, kLeft + w - 146, ly - 2, 11, 0.0);
+        text(cr, p.series[k].name, lx + 24, ly - 2, size, 0.0);
       }
     }
   });

@@ -10,7 +10,10 @@ void ViewReport::controls(const std::vector<LiveValue>& values, std::size_t text
   std::cout << "), " << text_lines << " text lines" << std::endl;
 }
 
-void ViewReport::frame(long frame, const std::string& status, const std::vector<std::string>& hud) {
+void ViewReport::frame(long frame, const std::string& status, const std::vector<std::string>& hud,
+                       const std::string& entry) {
+  if (entry != entry_) std::cout << "frame " << frame << " entry: " << entry << "\n";
+  entry_ = entry;
   if (status != status_) std::cout << "frame " << frame << " status: " << status << "\n";
   status_ = status;
   for (std::size_t i = 0; i < hud.size(); ++i)

@@ -15,14 +15,16 @@ class ViewReport {
  public:
   /// "controls: N sliders (names...), M text lines".
   void controls(const std::vector<LiveValue>& values, std::size_t text_lines) const;
-  /// The status and HUD lines of frame `frame` that differ from the last frame's.
-  void frame(long frame, const std::string& status, const std::vector<std::string>& hud);
+  /// The status and HUD lines of frame `frame` that differ from the last frame's, and the
+  /// text typed after `e` when it changed ("frame N entry: v_des=0.1").
+  void frame(long frame, const std::string& status, const std::vector<std::string>& hud, const std::string& entry);
   /// "t = T s, speed V m/s, v_des D m/s, speed error E %, status: S".
   void exit_state(const Simulation& sim, const std::string& status) const;
 
  private:
   std::string status_;             // the last frame's status line
   std::vector<std::string> hud_;   // and HUD
+  std::string entry_;              // and typed entry
 };
 
 /// The text typed after `e` (NAME=VALUE): keys add to it until Enter or Esc.

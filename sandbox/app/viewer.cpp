@@ -72,7 +72,7 @@ class Viewer {
       draw();
       window_.show(frame_);
       if (recording_) recording_->add(frame_, sim_->world().time(), time_scale_);
-      if (o_.report_state) report_.frame(frames, status_, renderer_->hud_text());
+      if (o_.report_state) report_.frame(frames, status_, renderer_->hud_text(), entry_.active() ? entry_.text() : "");
       ++frames;
       if (o_.quit_after > 0 && std::chrono::duration<double>(now - start).count() > o_.quit_after) break;
     }

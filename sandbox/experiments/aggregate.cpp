@@ -24,6 +24,23 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A summary metric's name with its unit, for a plot's axis: "max_drift [m]" (summary.h).
+std::string with_unit(const std::string& metric) {
+  static const std::vector<std::pair<std::string, std::string>> units = {
+      {"final_drift", "m"}, {"max_drift", "m"}, {"final_sigma_x", "m"}, {"path_length", "m"},
+      {"obstacles.min_clearance", "m"}, {"route.max_deviation", "m"}, {"route.final_deviation", "m"},
+      {"prediction.error_norm", "m"}, {"prediction.simulated_error_norm", "m"}, {"max_attachment_error", "m"},
+      {"total_rotation", "rad"}, {"max_rotation", "rad"}, {"total_rotation_deg", "deg"},
+      {"prediction.theta_ss_deg", "deg"}, {"prediction.simulated_theta_deg", "deg"},
+      {"final_speed", "m/s"}, {"final_speed_error", "m/s"}, {"final_velocity_error", "m/s"}, {"final_v_des", "m/s"},
+      {"final_angular_velocity", "rad/s"}, {"time_within_5pct", "s"}, {"goal.time", "s"}, {"stalled_since", "s"},
+      {"simulated_time", "s"}, {"wall_seconds", "s"}, {"obstacles.contact_impulse", "N s"},
+      {"estimates.coulomb_sum_norm", "N"}, {"estimates.viscous_sum", "N s/m"}};
+  for (const auto& [name, unit] : units)
+    if (name == metric) return metric + " [" + unit + "]";
+  return metric;
+}
+
 // Fields that differ between two runs of the same scenario, or are not results.
 const std::vector<std::string> kNotMetrics = {"program", "version", "scenario", "seed", "wall_seconds",
                                               "realtime_factor"};
@@ -301,7 +318,7 @@ AggregateReport aggregate_sweep(const std::string& dir) {
   if (plot_axes.size() == 1) {
     const std::string& axis = plot_axes[0];
     for (const auto& m : metrics) {
-      video::BandPlot plot{title + ": " + m + " against " + axis + " (mean, 95 % interval)", axis, m, {{}}};
+      video::BandPlot plot{title + ": " + m + " against " + axis + " (mean, 95 % interval)", axis, with_unit(m), {{}}};
       bool any = false;
       for (std::size_t c = 0; c < cells.size(); ++c) {
         const Stats& st = band[m][c];
@@ -324,7 +341,7 @@ AggregateReport aggregate_sweep(const std::string& dir) {
       for (const auto& key : plot_cells)
         if (std::find(values.begin(), values.end(), key[other]) == values.end()) values.push_back(key[other]);
       for (const auto& m : metrics) {
-        video::BandPlot plot{title + ": " + m + " against " + axis + " (mean, 95 % interval)", axis, m, {}};
+        video::BandPlot plot{title + ": " + m + " against " + axis + " (mean, 95 % interval)", axis, with_unit(m), {}};
         bool any = false;
         for (const auto& v : values) {
           // "noise = 0.02"; of zipped keys "k, k_i = 0.2, 0.01"

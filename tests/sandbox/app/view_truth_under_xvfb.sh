@@ -102,9 +102,18 @@ grep -q '"diverged": true' "$work/k1000/summary.json" || fail "carry run did not
 # An exact value typed with e: the run and the saved file have it, to the digit.
 open_view "$src/assets/scenarios/paper_n6.yaml" --paused --save "$work/typed.yaml" --report-state
 keys e
-xdotool type --delay 30 "v_des=0.123"
+# One key at a time, each once the window reports the text so far: typed 30 ms apart, the
+# OpenCV highgui window lost one of these 11 keys under load (a CI run, 2026-12-16), so keys
+# are never left pending two at a time (issue 29's GLFW window queues them).
+typed=""
+for ch in v _ d e s = 0 . 1 2 3; do
+  case $ch in _) key=underscore ;; =) key=equal ;; .) key=period ;; *) key=$ch ;; esac
+  keys "$key"
+  typed="$typed$ch"
+  wait_log "entry: $(printf '%s' "$typed" | sed 's/[.]/\\./g')\$"
+done
 keys Return
-sleep 0.3
+wait_log 'status: v_des=0\.123 (typed)'
 keys s
 for _ in $(seq 50); do [ -s "$work/typed.yaml" ] && break; sleep 0.1; done
 quit_view
