@@ -52,9 +52,7 @@ agents::Params SensingDef::block(const std::string& name) const {
 
 double avoidance_reach(const Scenario& s) {
   if (!s.avoidance.enabled) return 0.0;
-  const auto it = s.avoidance.laws.find(s.avoidance.law);
-  const auto& table = agents::avoidance_law_table(s.avoidance.law);
-  return agents::sensing_reach(table, it == s.avoidance.laws.end() ? agents::Params(table) : it->second);
+  return agents::sensing_reach(agents::avoidance_law_table(s.avoidance.law), agents::avoidance_law_params(s.avoidance));
 }
 
 std::string sensing_reach_error(const Scenario& s) {
