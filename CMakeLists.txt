@@ -57,8 +57,13 @@ add_subdirectory(planning)
 add_subdirectory(video)
 add_subdirectory(sandbox)
 
-# The installed package: find_package(carry) (examples/ builds against it).
-install(EXPORT carryTargets NAMESPACE carry:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/carry)
+# The installed package: find_package(carry COMPONENTS core video) (examples/ builds
+# against it); each component its own export, so that core never asks for OpenCV.
+carry_umbrella_headers()
+install(EXPORT carry_core_targets NAMESPACE carry:: FILE carryCoreTargets.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/carry COMPONENT core)
+install(EXPORT carry_video_targets NAMESPACE carry:: FILE carryVideoTargets.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/carry COMPONENT video)
 configure_package_config_file(cmake/carryConfig.cmake.in ${PROJECT_BINARY_DIR}/carryConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/carry)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/carryConfigVersion.cmake COMPATIBILITY SameMinorVersion)

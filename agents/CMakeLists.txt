@@ -14,6 +14,6 @@ add_library(carry_agents
 )
 add_library(carry::agents ALIAS carry_agents)
 target_link_libraries(carry_agents PUBLIC Eigen3::Eigen)
-carry_library(carry_agents agents HEADERS
+carry_library(carry_agents agents COMPONENT core HEADERS
   avoidance_law.h composite_law.h control_law.h controller_config.h first_order_filter.h gap_law.h
   measurement.h parameters.h power_regressor.h repulsive_term.h speed_profile.h transport_agent.h vortex_law.h)

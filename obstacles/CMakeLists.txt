@@ -37,5 +37,6 @@ add_library(carry_obstacles
 )
 add_library(carry::obstacles ALIAS carry_obstacles)
 target_include_directories(carry_obstacles PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(carry_obstacles PUBLIC box2d::box2d Eigen3::Eigen)
-carry_library(carry_obstacles obstacles HEADERS generators.h obstacle.h random.h range_sensor.h shape.h)
+target_link_libraries(carry_obstacles PUBLIC Eigen3::Eigen PRIVATE box2d::box2d)
+# Public: the shapes in plain numbers; obstacle_fixtures.h, range_sensor.h, shape.h hold Box2D.
+carry_library(carry_obstacles obstacles COMPONENT core HEADERS generators.h obstacle.h random.h range_scan.h)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "obstacles/obstacle_fixtures.h"
 #include "obstacles/shape.h"
 
 namespace carry::obstacles {

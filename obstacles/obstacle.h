@@ -1,8 +1,6 @@
 #pragma once
-// Static obstacle shapes: their definitions, geometry checks, outlines for
-// drawing and overlap tests, and their Box2D fixtures.
-
-#include <box2d/box2d.h>
+// Static obstacle shapes: their definitions, geometry checks and outlines for drawing,
+// in plain numbers (public: no Box2D here; their fixtures are obstacle_fixtures.h).
 
 #include <Eigen/Core>
 #include <memory>
@@ -23,6 +21,8 @@ struct ObstacleDef {
 
 /// Nothing thinner than a millimetre: a box side, a radius, a wall [m].
 constexpr double kMinFeature = 1e-3;
+/// The world's extent for obstacle coordinates [m]: Box2D works in float (ulp 8 mm there).
+constexpr double kMaxCoordinate = 1e5;
 
 /// "" when the geometry is valid, else what is wrong (coordinates, then the shape's check).
 std::string geometry_error(const ObstacleDef& o);
@@ -38,22 +38,5 @@ bool contains(const ObstacleDef& o, const Eigen::Vector2d& p);
 
 /// Axis-aligned bounds [lo, hi] of the obstacle: the shape's own, else its outline's.
 void bounds(const ObstacleDef& o, Eigen::Vector2d& lo, Eigen::Vector2d& hi);
-
-/// Box2D edge shapes along the points (walls and polylines).
-std::vector<std::unique_ptr<b2Shape>> edge_chain(const ObstacleDef& o);
-
-/// Collision categories: the team collides with obstacles, range rays see only obstacles.
-/// The world's extent for obstacle coordinates [m]: Box2D works in float (ulp 8 mm there).
-constexpr double kMaxCoordinate = 1e5;
-
-constexpr uint16 kTeamCategory = 0x0002;
-constexpr uint16 kObstacleCategory = 0x0004;
-
-/// Adds the obstacle's fixtures (one, or one per polyline segment) to `body`.
-/// Each fixture's user data holds `index + 1`.
-std::vector<b2Fixture*> add_fixtures(b2Body* body, const ObstacleDef& o, int index);
-
-/// Whether the obstacle overlaps `shape` placed at `xf` (Box2D's exact test, b2TestOverlap).
-bool overlaps(const ObstacleDef& o, const b2Shape& shape, const b2Transform& xf);
 
 }  // namespace carry::obstacles

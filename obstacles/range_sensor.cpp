@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "obstacles/obstacle.h"
+#include "obstacles/obstacle_fixtures.h"
 
 namespace carry::obstacles {
 

@@ -12,20 +12,9 @@
 #include <vector>
 
 #include "obstacles/random.h"
+#include "obstacles/range_scan.h"
 
 namespace carry::obstacles {
-
-struct RangeSensorDef {
-  int rays = 16;       ///< evenly spaced over 360 degrees, the first along world +x; 1..360
-  double range = 1.0;  ///< [m], > 0
-  double noise = 0.0;  ///< standard deviation of Gaussian noise on each hit distance [m], >= 0
-};
-
-struct RangeRay {
-  Eigen::Vector2d direction = Eigen::Vector2d::UnitX();  ///< unit, world frame
-  double distance = 0.0;  ///< to the nearest obstacle along the ray [m]; `range` when none
-  bool hit = false;
-};
 
 class RangeSensor {
  public:

@@ -9,5 +9,5 @@ add_library(carry_planning
 )
 add_library(carry::planning ALIAS carry_planning)
 target_include_directories(carry_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIR})
-target_link_libraries(carry_planning PUBLIC carry::obstacles box2d::box2d Eigen3::Eigen PRIVATE ompl)
-carry_library(carry_planning planning HEADERS planner.h planning_problem.h)
+target_link_libraries(carry_planning PUBLIC carry::obstacles Eigen3::Eigen PRIVATE box2d::box2d ompl)
+carry_library(carry_planning planning COMPONENT core HEADERS planner.h planning_problem.h)

@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "obstacles/obstacle_fixtures.h"
 #include "planning/planning_problem.h"
 
 namespace carry::planning {

@@ -1,8 +1,11 @@
 # sandbox/: one library per layer, each in its own folder, depending one way:
 #   model (the scenario file model) <- simulation (Box2D world, loop state)
-#   <- recording (observers: telemetry, summary, video, figures) <- run (one loop,
-#   planning glue) <- experiments (sweeps, shards, aggregation) <- app (the carry CLI
-#   and the window). docs/architecture.md.
+#   <- recording (observers: telemetry, summary, figure data) <- run (one loop,
+#   planning glue) <- experiments (sweeps, shards, aggregation) <- drawing (the MP4s,
+#   figures and plots, through video/) <- app (the carry CLI and the window).
+# The installed package has two components (docs/architecture.md): core, every layer up
+# to experiments, needing Eigen, Box2D and yaml-cpp; video, drawing and video/, needing
+# OpenCV and cairo. JSON stays inside the libraries ($<BUILD_INTERFACE:...>).
 configure_file(model/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sandbox/model/version.h @ONLY)
 
 add_library(carry_model
@@ -25,10 +28,11 @@ add_library(carry_model
 add_library(carry::model ALIAS carry_model)
 target_include_directories(carry_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 target_link_libraries(carry_model PUBLIC carry::agents carry::obstacles carry::planning Eigen3::Eigen
-                                  PRIVATE yaml-cpp)
-carry_library(carry_model model HEADERS
-  model/atomic_file.h model/bodies.h model/input_error.h model/polyline.h model/robot_hardware.h model/rotation_prediction.h model/scenario.h
-  model/scenario_loader.h model/scenario_writer.h ${CMAKE_CURRENT_BINARY_DIR}/generated/sandbox/model/version.h)
+                                  PRIVATE yaml-cpp box2d::box2d)
+carry_library(carry_model model COMPONENT core HEADERS
+  model/bodies.h model/input_error.h model/polyline.h model/robot_hardware.h model/rotation_prediction.h
+  model/scenario.h model/scenario_loader.h model/scenario_writer.h
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/sandbox/model/version.h)
 
 add_library(carry_simulation
   simulation/breakdown.cpp
@@ -45,10 +49,12 @@ add_library(carry_simulation
   simulation/world_obstacles.cpp
 )
 add_library(carry::simulation ALIAS carry_simulation)
-target_link_libraries(carry_simulation PUBLIC carry::model carry::agents carry::obstacles box2d::box2d Eigen3::Eigen)
-carry_library(carry_simulation simulation HEADERS
-  simulation/breakdown.h simulation/floor_friction.h simulation/floor_patches.h simulation/robot_io.h simulation/sensor.h simulation/simulation.h simulation/step_observer.h
-  simulation/world.h simulation/world_def.h)
+# Box2D is PUBLIC in the tree (world.h, sensor.h: the layers above read the world) and
+# private to the installed package, whose simulation.h holds the world behind a pointer.
+target_link_libraries(carry_simulation PUBLIC carry::model carry::agents carry::obstacles Eigen3::Eigen
+                                              $<BUILD_INTERFACE:box2d::box2d> PRIVATE box2d::box2d)
+carry_library(carry_simulation simulation COMPONENT core HEADERS
+  simulation/robot_io.h simulation/simulation.h simulation/step_observer.h)
 
 add_library(carry_recording
   recording/figure_recorder.cpp
@@ -57,24 +63,24 @@ add_library(carry_recording
   recording/summary.cpp
   recording/summary_json.cpp
   recording/telemetry.cpp
-  recording/video_recorder.cpp
+  recording/video_options.cpp
 )
 add_library(carry::recording ALIAS carry_recording)
-# video/'s headers that recording's expose hold plain data (scene.h, figures.h):
-# OpenCV stays private.
-target_link_libraries(carry_recording PUBLIC carry::simulation nlohmann_json::nlohmann_json PRIVATE carry::video)
-carry_library(carry_recording recording HEADERS
-  recording/figure_recorder.h recording/scene_capture.h recording/summary.h recording/summary_json.h
-  recording/telemetry.h recording/video_recorder.h)
+target_link_libraries(carry_recording PUBLIC carry::simulation $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+carry_library(carry_recording recording COMPONENT core HEADERS
+  recording/summary.h recording/telemetry.h recording/video_options.h)
 
 add_library(carry_run
+  run/drawing.cpp
   run/route.cpp
   run/run.cpp
   run/step_loop.cpp
 )
 add_library(carry::run ALIAS carry_run)
-target_link_libraries(carry_run PUBLIC carry::recording carry::planning PRIVATE carry::video)
-carry_library(carry_run run HEADERS run/route.h run/run.h run/step_loop.h)
+target_link_libraries(carry_run PUBLIC carry::recording carry::planning)
+# drawing.h's plain data, filled here and drawn by the video component.
+carry_library(carry_run run COMPONENT core HEADERS run/drawing.h run/run.h run/step_loop.h
+  ${PROJECT_SOURCE_DIR}/video/figure_data.h ${PROJECT_SOURCE_DIR}/video/plot_data.h)
 
 add_library(carry_experiments
   experiments/aggregate.cpp
@@ -84,9 +90,22 @@ add_library(carry_experiments
   experiments/sweep_runner.cpp
 )
 add_library(carry::experiments ALIAS carry_experiments)
-target_link_libraries(carry_experiments PUBLIC carry::run PRIVATE carry::video yaml-cpp)
-carry_library(carry_experiments experiments HEADERS
-  experiments/aggregate.h experiments/slurm.h experiments/sweep.h experiments/sweep_folder.h experiments/sweep_runner.h)
+target_link_libraries(carry_experiments PUBLIC carry::run PRIVATE yaml-cpp)
+carry_library(carry_experiments experiments COMPONENT core HEADERS
+  experiments/aggregate.h experiments/sweep.h experiments/sweep_runner.h)
+
+carry_component(carry_core core LIBRARIES carry::agents carry::obstacles carry::planning carry::model
+                carry::simulation carry::recording carry::run carry::experiments)
+
+add_library(carry_drawing
+  drawing/video_drawing.cpp
+  drawing/video_recorder.cpp
+)
+add_library(carry::drawing ALIAS carry_drawing)
+target_link_libraries(carry_drawing PUBLIC carry::run PRIVATE carry::video_library)
+carry_library(carry_drawing drawing COMPONENT video HEADERS drawing/video_drawing.h drawing/video_recorder.h)
+
+carry_component(carry_video_component video LIBRARIES carry::core carry::drawing)
 
 add_library(carry_app
   app/commands.cpp
@@ -100,17 +119,9 @@ add_library(carry_app
   app/viewer.cpp
 )
 add_library(carry::app ALIAS carry_app)
-target_link_libraries(carry_app PUBLIC carry::run carry::experiments PRIVATE carry::video)
-carry_library(carry_app app HEADERS app/viewer.h)
-
-# Everything at once.
-add_library(carry_sandbox INTERFACE)
-add_library(carry::sandbox ALIAS carry_sandbox)
-target_link_libraries(carry_sandbox INTERFACE carry::app)
-set_target_properties(carry_sandbox PROPERTIES EXPORT_NAME sandbox)
-install(TARGETS carry_sandbox EXPORT carryTargets)
+target_link_libraries(carry_app PUBLIC carry::video carry::experiments PRIVATE carry::video_library)
 
 add_executable(carry app/carry_main.cpp)
 target_link_libraries(carry PRIVATE carry::app CLI11::CLI11)
 set_target_properties(carry PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-install(TARGETS carry EXPORT carryTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS carry RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT video)

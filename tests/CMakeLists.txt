@@ -15,7 +15,7 @@ endfunction()
 # Paths, the carry executable, scenarios from text and the loop, for tests above agents/.
 add_library(carry_test_support STATIC test_support.cpp)
 target_include_directories(carry_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(carry_test_support PUBLIC carry::run)
+target_link_libraries(carry_test_support PUBLIC carry::run $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_compile_definitions(carry_test_support PRIVATE
   CARRY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CARRY_EXE="$<TARGET_FILE:carry>")
@@ -38,13 +38,14 @@ carry_tests(planning LIBRARIES carry::planning carry::run carry_test_support SOU
   planning/test_planning.cpp)
 
 # tests/sandbox/ by layer, as sandbox/ is: model, simulation, recording, run, app.
-carry_tests(sandbox LIBRARIES carry::sandbox carry_test_support SOURCES
+carry_tests(sandbox LIBRARIES carry::app carry_test_support SOURCES
   sandbox/simulation/reduced_model.cpp
   sandbox/app/test_bad_input.cpp
   sandbox/run/test_courses.cpp
   sandbox/simulation/test_double_precision.cpp
   sandbox/simulation/test_floor_friction.cpp
   sandbox/run/test_paper_behaviour.cpp
+  sandbox/run/test_run_outputs.cpp
   sandbox/simulation/test_path_tracking.cpp
   sandbox/model/test_perimeter.cpp
   sandbox/simulation/test_realistic_robots.cpp
@@ -57,12 +58,12 @@ carry_tests(sandbox LIBRARIES carry::sandbox carry_test_support SOURCES
   sandbox/simulation/test_world.cpp
   sandbox/model/test_yaml_comments.cpp)
 
-carry_tests(experiments LIBRARIES carry::experiments carry_test_support SOURCES
+carry_tests(experiments LIBRARIES carry::experiments carry::video carry_test_support SOURCES
   experiments/test_aggregate.cpp
   experiments/test_sweep.cpp
   experiments/test_sweep_folder.cpp)
 
-carry_tests(video LIBRARIES carry::video carry::run carry_test_support SOURCES
+carry_tests(video LIBRARIES carry::video carry::video_library carry_test_support SOURCES
   video/test_camera_plot.cpp
   video/test_mp4_output.cpp
   video/test_renderer.cpp)
@@ -88,11 +89,18 @@ add_test(NAME "agents: includes no Box2D, OpenCV, OMPL or sandbox header"
          COMMAND ${CMAKE_COMMAND} -DAGENTS_DIR=${PROJECT_SOURCE_DIR}/agents
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_agents_includes.cmake)
 
-# The installed package: both examples built out of tree with find_package(carry).
+# The installed package: both examples built out of tree with find_package(carry), embed
+# against the core component alone.
 add_test(NAME "examples: embedding and a user-defined law, built out of tree against the installed package"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples_out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties("examples: embedding and a user-defined law, built out of tree against the installed package"
                      PROPERTIES LABELS integration TIMEOUT 600)
+
+# The public API: the installed headers hold no Box2D, OpenCV or JSON type and compile alone.
+add_test(NAME "package: the installed headers hold no Box2D, OpenCV or JSON type and compile with Eigen alone"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_installed_headers.sh ${PROJECT_BINARY_DIR})
+set_tests_properties("package: the installed headers hold no Box2D, OpenCV or JSON type and compile with Eigen alone"
+                     PROPERTIES TIMEOUT 300)
 
 # Layers: no include cycle between files, every include one way (check_include_graph.py).
 add_test(NAME "architecture: no include cycle, every layer includes only the layers below it"

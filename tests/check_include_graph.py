@@ -4,10 +4,12 @@ library includes a header of a library above it. The layers, lowest first (a fil
 include its own layer and the layers below):
 
   agents < obstacles < planning < video < sandbox/model < sandbox/simulation
-  < sandbox/recording < sandbox/run < sandbox/experiments < sandbox/app
+  < sandbox/recording < sandbox/run < sandbox/experiments < sandbox/drawing < sandbox/app
 
 video/ may include neither obstacles/ nor planning/ (it draws plain views), and agents/
-only itself (the controllers see only their own Measurement).
+only itself (the controllers see only their own Measurement). The core component (every
+layer but video, sandbox/drawing and sandbox/app) includes of video/ only the plain data
+that it fills for the drawing (figure_data.h, plot_data.h, scene.h): no OpenCV, no cairo.
    check_include_graph.py SOURCE_DIR"""
 import re
 import sys
@@ -15,8 +17,10 @@ from pathlib import Path
 
 root = Path(sys.argv[1])
 layers = ["agents", "obstacles", "planning", "video", "sandbox/model", "sandbox/simulation",
-          "sandbox/recording", "sandbox/run", "sandbox/experiments", "sandbox/app"]
+          "sandbox/recording", "sandbox/run", "sandbox/experiments", "sandbox/drawing", "sandbox/app"]
 forbidden = {"video": {"obstacles", "planning"}}
+video_component = {"video", "sandbox/drawing", "sandbox/app"}
+video_data = {"video/figure_data.h", "video/plot_data.h", "video/scene.h"}
 
 
 def layer_of(rel):
@@ -42,6 +46,8 @@ for f, includes in files.items():
             continue  # generated (version.h) or the tests' own
         if layers.index(li) > layers.index(lf) or li in forbidden.get(lf, set()):
             problems.append(f"{f} ({lf}) includes {inc} ({li}), a layer above it")
+        elif li == "video" and lf not in video_component and inc not in video_data:
+            problems.append(f"{f} ({lf}, core) includes {inc}, which draws: only the video component may")
 
 # Cycles between files: depth-first search over the include graph.
 state = {}

@@ -18,8 +18,10 @@ add_library(carry_video
   plan_figure.cpp
   window.cpp
 )
-add_library(carry::video ALIAS carry_video)
+add_library(carry::video_library ALIAS carry_video)
 target_link_libraries(carry_video PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio opencv_highgui Eigen3::Eigen ${CMAKE_DL_LIBS})
-carry_library(carry_video video HEADERS camera.h figures.h hud_text.h mp4_writer.h palette.h plot.h renderer.h scene.h sweep_plots.h window.h)
+# Its headers hold cv:: types and stay private; the plain data that the core fills
+# (figure_data.h, plot_data.h, scene.h) is installed with the core (sandbox/CMakeLists.txt).
+carry_library(carry_video video_library COMPONENT video)
 target_include_directories(carry_video SYSTEM PRIVATE ${CAIRO_INCLUDE_DIRS})
 target_link_libraries(carry_video PRIVATE ${CAIRO_LIBRARIES})

@@ -1,11 +1,11 @@
 // Embedding carry: build a scenario in code (or load one with load_scenario), step
-// it through the one loop with an observer of your own, print the drift.
+// it through the one loop with an observer of your own, print the drift. Needs carry's
+// core component alone (no OpenCV): #include <carry/carry.h>, link carry::core.
 //   embed [scenario.yaml]
+#include <carry/carry.h>
+
 #include <cmath>
 #include <cstdio>
-
-#include "sandbox/model/scenario_loader.h"
-#include "sandbox/run/step_loop.h"
 
 using namespace carry::sandbox;
 
@@ -23,8 +23,9 @@ int main(int argc, char** argv) {
   MaxDrift drift;
   loop.add(drift);
   loop.run();
-  const double speed = sim.world().com_velocity().norm();
-  std::printf("t = %.1f s: speed %.4f m/s (v_des %.2f), drift %.2e m, largest %.2e m\n", sim.world().time(), speed,
+  const SimulationState state = sim.state();
+  const double speed = state.com_velocity.norm();
+  std::printf("t = %.1f s: speed %.4f m/s (v_des %.2f), drift %.2e m, largest %.2e m\n", state.time, speed,
               sc.task.v_des, sim.tracking().sigma.y(), drift.worst);
   return std::fabs(speed - sc.task.v_des) < 0.05 * sc.task.v_des ? 0 : 1;  // the example checks itself
 }

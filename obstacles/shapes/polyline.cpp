@@ -1,5 +1,5 @@
 // Connected walls through `points` (at least 2).
-#include "obstacles/obstacle.h"
+#include "obstacles/obstacle_fixtures.h"
 #include "obstacles/shape.h"
 
 namespace carry::obstacles {

@@ -1,5 +1,5 @@
 // A wall: the segment `from` to `to`, two-sided.
-#include "obstacles/obstacle.h"
+#include "obstacles/obstacle_fixtures.h"
 #include "obstacles/shape.h"
 
 namespace carry::obstacles {

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "sandbox/app/output_folder.h"
+#include "sandbox/drawing/video_drawing.h"
 #include "sandbox/experiments/aggregate.h"
 #include "sandbox/experiments/slurm.h"
 #include "sandbox/experiments/sweep_folder.h"
@@ -84,7 +85,7 @@ int plan_command(const CommandArgs& c, StopFlag& stop) {
   if (!s.planner.enabled) throw InputError(c.scenario_path + ": has no planner block (and task.goal) to plan with");
   const planning::Plan p = plan_route(s, &stop.stop);
   std::cout << plan_json(p).dump() << "\n";
-  for (const auto& f : write_plan(s, p, out_dir_of(c))) std::cerr << "wrote " << f << "\n";
+  for (const auto& f : write_plan(s, p, out_dir_of(c), &video_drawing())) std::cerr << "wrote " << f << "\n";
   return 0;
 }
 
@@ -111,7 +112,7 @@ void say_missing(const AggregateReport& g, bool shard) {
 
 int sweep_command(const SweepArgs& a, StopFlag& stop) {
   if (!a.aggregate_dir.empty()) {
-    const AggregateReport g = aggregate_sweep(a.aggregate_dir);
+    const AggregateReport g = aggregate_sweep(a.aggregate_dir, &video_drawing());
     std::cerr << g.complete << " of " << g.points << " runs complete; wrote " << g.results_path << " and "
               << g.aggregate_path << "\n";
     say_missing(g, false);
@@ -128,6 +129,7 @@ int sweep_command(const SweepArgs& a, StopFlag& stop) {
   o.stop = &stop.stop;
   o.command_line = a.command_line;
   o.force = a.force;
+  o.drawing = &video_drawing();
   if (!a.shard.empty()) {
     char slash = 0, extra = 0;
     if (std::sscanf(a.shard.c_str(), "%d%c%d%c", &o.shard, &slash, &o.shards, &extra) != 3 || slash != '/' ||
@@ -161,7 +163,7 @@ int sweep_command(const SweepArgs& a, StopFlag& stop) {
   std::cerr << sweep.points.size() << " points";
   if (o.shards > 1) std::cerr << ", shard " << o.shard << "/" << o.shards << " has " << r.selected;
   std::cerr << ": " << r.ran << " ran, " << r.skipped << " complete already, " << r.failed << " failed\n";
-  const AggregateReport g = aggregate_sweep(out);
+  const AggregateReport g = aggregate_sweep(out, &video_drawing());
   std::cerr << "wrote " << g.results_path << " and " << g.aggregate_path << " (" << g.complete << " of " << g.points
             << " runs complete)";
   if (!g.plots.empty()) std::cerr << " and " << g.plots.size() << " plots in " << out << "/plots";
@@ -180,6 +182,7 @@ int run_command(const CommandArgs& c, const RunArgs& a, StopFlag& stop) {
   options.out_dir = out_dir_of(c);
   refuse_another_run(options.out_dir, s.outputs.summary, c.scenario_path, c.overrides, a.force);
   options.stop = &stop.stop;
+  options.drawing = &video_drawing();
   options.figures = a.figures || a.figures_only;
   if (a.figures_only) {
     s.outputs.telemetry.clear();

@@ -1,4 +1,5 @@
 #include "sandbox/app/view_report.h"
+#include "sandbox/simulation/world.h"
 
 #include <iostream>
 

@@ -17,13 +17,14 @@
 #include <memory>
 
 #include "planning/planning_problem.h"
-#include "sandbox/run/route.h"
 #include "sandbox/model/number_text.h"
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/model/scenario_writer.h"
 #include "sandbox/recording/scene_capture.h"
-#include "sandbox/simulation/simulation.h"
+#include "sandbox/run/route.h"
 #include "sandbox/run/step_loop.h"
+#include "sandbox/simulation/simulation.h"
+#include "sandbox/simulation/world.h"
 #include "video/palette.h"
 #include "video/renderer.h"
 #include "video/window.h"

@@ -16,7 +16,8 @@
 #include "sandbox/experiments/sweep_runner.h"
 #include "sandbox/model/atomic_file.h"
 #include "sandbox/recording/summary_json.h"
-#include "video/sweep_plots.h"
+#include "sandbox/run/drawing.h"
+#include "video/plot_data.h"
 
 namespace carry::sandbox {
 
@@ -144,7 +145,7 @@ void wilson_interval(int k, int n, double& lo, double& hi) {
   hi = std::min(1.0, centre + half);
 }
 
-AggregateReport aggregate_sweep(const std::string& dir) {
+AggregateReport aggregate_sweep(const std::string& dir, const Drawing* drawing) {
   std::ifstream in(fs::path(dir) / "sweep.json");
   if (!in) throw std::runtime_error(dir + ": no sweep.json (not a sweep folder)");
   const Json sweep = Json::parse(in);
@@ -256,7 +257,7 @@ AggregateReport aggregate_sweep(const std::string& dir) {
   }
   report.aggregate_path = (fs::path(dir) / "aggregate.csv").string();
   write_file_atomically(report.aggregate_path, ag.str());
-  if (cells.empty()) return report;
+  if (cells.empty() || !drawing) return report;
 
   // Plots: each metric against the sweep's one axis, with its 95 % band, and the success
   // rate against it (Wilson band); with two axes, each metric against each axis (a line
@@ -325,12 +326,12 @@ AggregateReport aggregate_sweep(const std::string& dir) {
         any = any || st.n > 0;
         plot.series[0].points.push_back(point(c, 0, st.mean, st.ci_lo, st.ci_hi, st.n));
       }
-      if (any) for (auto& f : video::write_band_plot(plot, stem(m + "_vs_" + axis))) report.plots.push_back(f);
+      if (any) for (auto& f : drawing->band_plot(plot, stem(m + "_vs_" + axis))) report.plots.push_back(f);
     }
     video::BandPlot success{title + ": success rate against " + axis + " (Wilson 95 %)", axis, "success rate", {{}}};
     for (std::size_t c = 0; c < cells.size(); ++c)
       success.series[0].points.push_back(point(c, 0, rate[c].rate, rate[c].lo, rate[c].hi, rate[c].runs));
-    for (auto& f : video::write_band_plot(success, stem("success_vs_" + axis))) report.plots.push_back(f);
+    for (auto& f : drawing->band_plot(success, stem("success_vs_" + axis))) report.plots.push_back(f);
   } else if (plot_axes.size() == 2) {
     // Each metric against each axis, one line per value of the other.
     for (int along = 0; along < 2; ++along) {
@@ -361,7 +362,7 @@ AggregateReport aggregate_sweep(const std::string& dir) {
           }
           plot.series.push_back(std::move(series));
         }
-        if (any) for (auto& f : video::write_band_plot(plot, stem(m + "_vs_" + axis))) report.plots.push_back(f);
+        if (any) for (auto& f : drawing->band_plot(plot, stem(m + "_vs_" + axis))) report.plots.push_back(f);
       }
     }
   }
@@ -382,7 +383,7 @@ AggregateReport aggregate_sweep(const std::string& dir) {
       map.rate[y][x] = rate[c].rate;
       map.runs[y][x] = rate[c].runs;
     }
-    for (auto& f : video::write_heat_map(map, stem("success_" + map.x_label + "_" + map.y_label))) report.plots.push_back(f);
+    for (auto& f : drawing->heat_map(map, stem("success_" + map.x_label + "_" + map.y_label))) report.plots.push_back(f);
   }
   return report;
 }

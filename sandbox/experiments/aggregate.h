@@ -17,6 +17,8 @@
 
 namespace carry::sandbox {
 
+class Drawing;  // run/drawing.h
+
 struct MissingRun {
   int id = 0;
   std::string state;  ///< as run_state() says it
@@ -29,9 +31,9 @@ struct AggregateReport {
   std::vector<std::string> plots;  ///< PNG and SVG files under DIR/plots
 };
 
-/// Reads DIR/sweep.json and DIR/runs/; writes DIR/results.csv and DIR/aggregate.csv.
-/// Throws std::runtime_error when DIR holds no sweep.
-AggregateReport aggregate_sweep(const std::string& dir);
+/// Reads DIR/sweep.json and DIR/runs/; writes DIR/results.csv and DIR/aggregate.csv, and
+/// with a drawing the plots into DIR/plots. Throws std::runtime_error when DIR holds no sweep.
+AggregateReport aggregate_sweep(const std::string& dir, const Drawing* drawing = nullptr);
 
 /// The Wilson score interval of k successes in n trials at 95 % (z = 1.96).
 void wilson_interval(int k, int n, double& lo, double& hi);

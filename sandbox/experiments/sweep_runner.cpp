@@ -13,8 +13,10 @@
 
 #include "sandbox/experiments/sweep_folder.h"
 #include "sandbox/model/atomic_file.h"
+#include "sandbox/model/input_error.h"
 #include "sandbox/model/version.h"
 #include "sandbox/recording/summary_json.h"
+#include "sandbox/run/drawing.h"
 #include "sandbox/run/run.h"
 
 namespace carry::sandbox {
@@ -48,6 +50,7 @@ int run_point(const Sweep& sweep, const SweepPoint& p, const std::string& dir, c
     r.stop = o.stop;
     r.progress = false;
     r.figures = sweep.def.figures;
+    r.drawing = o.drawing;
     if (sweep.def.video) {
       VideoOptions v;
       v.path = (fs::path(dir) / "run.mp4").string();
@@ -96,6 +99,8 @@ bool run_complete(const std::string& dir, const std::string& hash) { return run_
 
 SweepReport run_sweep(const Sweep& sweep, const SweepOptions& o) {
   SweepReport report;
+  if (!o.drawing && (sweep.def.video || sweep.def.figures))
+    throw InputError(no_drawing_message(sweep.def.file + ": outputs.video or outputs.figures"));
   const auto lock = lock_sweep_folder(o.out_dir, o.shard, o.shards, o.force, o.command_line);
   report.taken_over = lock->taken_over();
   claim_sweep_folder(o.out_dir, sweep, o.force, o.command_line);

@@ -19,6 +19,8 @@
 
 namespace carry::sandbox {
 
+class Drawing;  // run/drawing.h
+
 struct SweepOptions {
   std::string out_dir;                      ///< DIR
   int jobs = 0;                             ///< worker processes; 0: every core
@@ -27,6 +29,7 @@ struct SweepOptions {
   bool progress = true;                     ///< a progress bar and ETA when stderr is a terminal
   std::string command_line;                 ///< recorded in the manifests and the lock
   bool force = false;                       ///< replace another sweep's folder (its files removed first)
+  const Drawing* drawing = nullptr;         ///< draws the runs' videos and figures (run/drawing.h)
 };
 
 struct SweepReport {

@@ -62,7 +62,7 @@ struct FloorDef {
 
 /// How the robots are fixed to the payload.
 enum class Attachment {
-  Weld,   ///< separate bodies joined by b2WeldJoint (the default)
+  Weld,   ///< separate bodies joined by Box2D weld joints (the default)
   Rigid,  ///< robot fixtures on the payload body: exact rigid cross-check
 };
 

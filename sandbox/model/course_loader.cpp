@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "obstacles/generators.h"
+#include "obstacles/obstacle_fixtures.h"
+#include "obstacles/random.h"
 #include "obstacles/shape.h"
 #include "sandbox/model/engine_limits.h"
 #include "sandbox/model/input_error.h"

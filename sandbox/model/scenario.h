@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "agents/controller_config.h"
+#include "obstacles/obstacle.h"
+#include "obstacles/range_scan.h"
+#include "planning/planning_problem.h"
 #include "sandbox/model/bodies.h"
 #include "sandbox/model/robot_hardware.h"
-#include "obstacles/obstacle.h"
-#include "obstacles/range_sensor.h"
-#include "planning/planning_problem.h"
 
 namespace carry::sandbox {
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sandbox/recording/scene_capture.h"
+#include "sandbox/simulation/world.h"
 
 namespace carry::sandbox {
 

@@ -2,7 +2,7 @@
 // The samples and snapshots of the paper-style figures (video/figures.h), as a step observer.
 
 #include "sandbox/simulation/step_observer.h"
-#include "video/figures.h"
+#include "video/figure_data.h"
 
 namespace carry::sandbox {
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sandbox/model/polyline.h"
+#include "sandbox/simulation/world.h"
 
 namespace carry::sandbox {
 

@@ -7,6 +7,7 @@
 #include "sandbox/model/polyline.h"
 #include "sandbox/model/rotation_prediction.h"
 #include "sandbox/model/version.h"
+#include "sandbox/simulation/world.h"
 
 namespace carry::sandbox {
 

@@ -1,4 +1,5 @@
 #include "sandbox/recording/telemetry.h"
+#include "sandbox/simulation/world.h"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -9,7 +9,7 @@
 
 #include "planning/planner.h"
 #include "sandbox/model/atomic_file.h"
-#include "video/figures.h"
+#include "sandbox/run/drawing.h"
 
 namespace carry::sandbox {
 
@@ -56,7 +56,8 @@ Json plan_json(const planning::Plan& plan) {
   return j;
 }
 
-std::vector<std::string> write_plan(const Scenario& s, const planning::Plan& plan, const std::string& dir) {
+std::vector<std::string> write_plan(const Scenario& s, const planning::Plan& plan, const std::string& dir,
+                                    const Drawing* drawing) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -67,6 +68,7 @@ std::vector<std::string> write_plan(const Scenario& s, const planning::Plan& pla
   j["seed"] = s.simulation.seed;
   j["clearance"] = s.planner.clearance;
   write_file_atomically(json, j.dump(2) + "\n");
+  if (!drawing) return {json};
 
   video::PlanFigureData d;
   d.title = s.name + ": " + plan.planner + " plan, " + std::to_string(plan.segments.size()) + " goal lines, " +
@@ -93,7 +95,7 @@ std::vector<std::string> write_plan(const Scenario& s, const planning::Plan& pla
   d.bounds_max = plan.bounds_max;
   d.goal = s.task.goal.position;
   d.goal_tolerance = s.task.goal.tolerance;
-  video::write_plan_png(d, png);
+  drawing->plan_map(d, png);
   return {json, png};
 }
 

@@ -8,10 +8,12 @@
 #include <vector>
 
 #include "planning/planning_problem.h"
-#include "sandbox/recording/summary_json.h"
 #include "sandbox/model/scenario.h"
+#include "sandbox/recording/summary_json.h"
 
 namespace carry::sandbox {
+
+class Drawing;  // drawing.h
 
 /// The planning problem of a scenario: footprint at the initial orientation,
 /// from the system's centre of mass at the start to task.goal.
@@ -26,7 +28,8 @@ Scenario with_route(const Scenario& s, const planning::Plan& plan);
 /// The plan as JSON: planner, time, length, polyline and goal lines.
 Json plan_json(const planning::Plan& plan);
 
-/// Writes plan.json and plan.png into dir; returns their paths.
-std::vector<std::string> write_plan(const Scenario& s, const planning::Plan& plan, const std::string& dir);
+/// Writes plan.json, and plan.png when given a drawing, into dir; returns their paths.
+std::vector<std::string> write_plan(const Scenario& s, const planning::Plan& plan, const std::string& dir,
+                                    const Drawing* drawing);
 
 }  // namespace carry::sandbox

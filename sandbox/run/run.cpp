@@ -10,9 +10,9 @@
 #include "sandbox/recording/progress.h"
 #include "sandbox/recording/summary.h"
 #include "sandbox/recording/telemetry.h"
+#include "sandbox/run/drawing.h"
 #include "sandbox/run/route.h"
 #include "sandbox/run/step_loop.h"
-#include "video/figures.h"
 
 namespace carry::sandbox {
 
@@ -21,19 +21,19 @@ namespace {
 // The progress bar on a terminal: simulated time, then the frames as they are written.
 class ProgressObserver : public StepObserver {
  public:
-  ProgressObserver(double duration, VideoRecorder* video)
+  ProgressObserver(double duration, VideoOutput* video)
       : progress_(duration, video ? video->total() : 0), video_(video) {
     if (video_) video_->on_frame([this](int frames) { progress_.update(time_, frames); });
   }
   void step(const Simulation& sim) override {
-    time_ = sim.world().time();
+    time_ = sim.time();
     if (sim.steps() % 256 == 0) progress_.update(time_, video_ ? video_->frames() : 0);
   }
   void end(const Simulation&, const RunInfo&) override { progress_.finish(); }
 
  private:
   Progress progress_;
-  VideoRecorder* video_;
+  VideoOutput* video_;
   double time_ = 0.0;
 };
 
@@ -42,6 +42,8 @@ class ProgressObserver : public StepObserver {
 RunResult run_scenario(const Scenario& unplanned, const RunOptions& options) {
   namespace fs = std::filesystem;
   RunResult result;
+  if (!options.drawing && options.video) throw InputError(no_drawing_message("--video " + options.video->path));
+  if (!options.drawing && options.figures) throw InputError(no_drawing_message("--figures"));
   Scenario scenario = unplanned;
   if (scenario.planner.enabled && scenario.task.route.empty()) {
     result.plan = plan_route(scenario, options.stop);
@@ -60,15 +62,15 @@ RunResult run_scenario(const Scenario& unplanned, const RunOptions& options) {
   Simulation sim(scenario);
   StepLoop loop(sim);
   // The video first: if its writer cannot open, nothing else has been written.
-  std::unique_ptr<VideoRecorder> video;
+  std::unique_ptr<VideoOutput> video;
   if (options.video) {
-    video = std::make_unique<VideoRecorder>(scenario, *options.video, options.stop);
+    video = options.drawing->video(scenario, *options.video, options.stop);
     result.video_path = options.video->path;
   }
   std::unique_ptr<TelemetryCsv> csv;
   if (!scenario.outputs.telemetry.empty()) {
     result.telemetry_path = (fs::path(options.out_dir) / scenario.outputs.telemetry).string();
-    csv = std::make_unique<TelemetryCsv>(result.telemetry_path, sim.world().robot_count(),
+    csv = std::make_unique<TelemetryCsv>(result.telemetry_path, sim.robot_count(),
                                          TelemetryCsv::rows_every(scenario.outputs.telemetry_interval,
                                                                   scenario.simulation.dt));
   }
@@ -108,7 +110,7 @@ RunResult run_scenario(const Scenario& unplanned, const RunOptions& options) {
     }
   }
   if (lost.empty() && figures && !result.info.diverged && !result.info.welds_failed)
-    result.figure_paths = video::write_figures(figures->data(), options.out_dir);
+    result.figure_paths = options.drawing->figures(figures->data(), options.out_dir);
   if (!lost.empty()) {
     std::string what;
     for (const auto& l : lost) what += (what.empty() ? "" : "; ") + l;

@@ -12,10 +12,12 @@
 #include "planning/planning_problem.h"
 #include "sandbox/model/scenario.h"
 #include "sandbox/recording/summary.h"
-#include "sandbox/recording/video_recorder.h"
+#include "sandbox/recording/video_options.h"
 #include "sandbox/simulation/step_observer.h"
 
 namespace carry::sandbox {
+
+class Drawing;  // drawing.h
 
 /// An output (telemetry, video, summary) could not be written whole; what() names each
 /// file and why. The run itself finished, and the summary (if it could be written) lists
@@ -28,8 +30,9 @@ class OutputError : public std::runtime_error {
 struct RunOptions {
   std::string out_dir = ".";                ///< created if missing
   const std::atomic<bool>* stop = nullptr;  ///< set (by a signal handler) to stop early
-  std::optional<VideoOptions> video;        ///< write an annotated MP4
-  bool figures = false;                     ///< write snapshots.png, timeseries.png, estimates.png
+  std::optional<VideoOptions> video;        ///< write an annotated MP4 (needs `drawing`)
+  bool figures = false;                     ///< write snapshots, timeseries, estimates (needs `drawing`)
+  const Drawing* drawing = nullptr;         ///< what draws them: video_drawing() of carry::video
   bool progress = true;                     ///< a progress bar when stderr is a terminal
   std::vector<StepObserver*> observers;     ///< more observers of the run (not owned)
 };
@@ -46,8 +49,8 @@ struct RunResult {
 };
 
 /// Plans first when the scenario has a planner (planning::PlanningError when it
-/// cannot). Throws std::runtime_error (video::VideoError for the MP4) when an
-/// output cannot be written.
+/// cannot). Throws InputError when a video or figures are asked for without a drawing,
+/// std::runtime_error (video::VideoError for the MP4) when an output cannot be written.
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options);
 
 }  // namespace carry::sandbox

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "obstacles/obstacle.h"
+#include "obstacles/obstacle_fixtures.h"
 
 namespace carry::sandbox::detail {
 

@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sandbox/simulation/sensor.h"
+#include "sandbox/simulation/world.h"
+
 namespace carry::sandbox {
 
-Simulation::Simulation(const Scenario& scenario) : scenario_(scenario), world_(world_def(scenario)) {
+Simulation::Simulation(const Scenario& scenario)
+    : scenario_(scenario), world_owner_(std::make_unique<World>(world_def(scenario))), world_(*world_owner_) {
   const agents::AgentConfig config = agent_config(scenario);
   agents_.reserve(world_.robot_count());
   for (int i = 0; i < world_.robot_count(); ++i) {
@@ -152,6 +156,32 @@ TrackingErrors Simulation::path_tracking() const {
   e.sigma = {line_arc_[k] + dx.dot(d) - std::min(sc.task.profile.distance(sc.task.v_des, t), route_length_), dx.dot(n)};
   e.s = {v.dot(d) - vd, v.dot(n)};
   return e;
+}
+
+Simulation::~Simulation() = default;
+
+double Simulation::time() const { return world_.time(); }
+
+SimulationState Simulation::state() const {
+  SimulationState st;
+  st.time = world_.time();
+  st.com = world_.com_position();
+  st.com_velocity = world_.com_velocity();
+  st.payload_position = world_.payload_position();
+  st.payload_angle = world_.payload_angle();
+  st.payload_angular_velocity = world_.payload_angular_velocity();
+  st.tracking = path_tracking();
+  st.contacts = world_.contact_count();
+  st.robots.resize(world_.robot_count());
+  for (int i = 0; i < world_.robot_count(); ++i) {
+    auto& r = st.robots[i];
+    r.position = world_.robot_position(i);
+    r.velocity = world_.robot_velocity(i);
+    r.force = world_.robot_force(i);
+    r.attached = world_.attached(i);
+    r.failed = robot_failed(i);
+  }
+  return st;
 }
 
 }  // namespace carry::sandbox

@@ -10,13 +10,14 @@
 #include <vector>
 
 #include "agents/transport_agent.h"
-#include "obstacles/range_sensor.h"
+#include "obstacles/range_scan.h"
 #include "sandbox/model/scenario.h"
 #include "sandbox/simulation/robot_io.h"
-#include "sandbox/simulation/sensor.h"
-#include "sandbox/simulation/world.h"
 
 namespace carry::sandbox {
+
+class World;   // world.h: the Box2D world, private to carry's libraries
+class Sensor;  // sensor.h
 
 /// Errors of the system's centre of mass in the task frame (x along the target
 /// heading d, y to its left), eq. (6): s = [x_o'.d - v_des(t), x_o'.n], sigma = int s;
@@ -27,9 +28,32 @@ struct TrackingErrors {
   Eigen::Vector2d s = Eigen::Vector2d::Zero();      ///< [m/s]
 };
 
+/// The state at one instant in plain numbers, as an embedding program (or the Python
+/// module) reads it: the system's centre of mass and the payload, then each robot.
+struct SimulationState {
+  double time = 0.0;                                          ///< [s]
+  Eigen::Vector2d com = Eigen::Vector2d::Zero();              ///< the system's centre of mass [m]
+  Eigen::Vector2d com_velocity = Eigen::Vector2d::Zero();     ///< [m/s]
+  Eigen::Vector2d payload_position = Eigen::Vector2d::Zero(); ///< the payload's own centre [m]
+  double payload_angle = 0.0;                                 ///< [rad]
+  double payload_angular_velocity = 0.0;                      ///< [rad/s]
+  TrackingErrors tracking;                                    ///< eq. (6), path_tracking()
+  long long contacts = 0;                                     ///< with obstacles, begun so far
+  struct Robot {
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< [m]
+    Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< [m/s]
+    Eigen::Vector2d force = Eigen::Vector2d::Zero();     ///< applied (capped, held) [N]
+    bool attached = true, failed = false;
+  };
+  std::vector<Robot> robots;
+};
+
 class Simulation {
  public:
   explicit Simulation(const Scenario& scenario);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
 
   /// One physics step, preceded by a control tick when one is due.
   void step();
@@ -48,7 +72,14 @@ class Simulation {
   /// Control ticks so far.
   long long control_ticks() const { return ticks_; }
   long long total_steps() const { return total_steps_; }
+  /// Simulated time [s].
+  double time() const;
+  int robot_count() const { return static_cast<int>(agents_.size()); }
+  /// The state now, copied out (the estimates are each agent's: agents()).
+  SimulationState state() const;
 
+  /// The Box2D world, for carry's own layers (world.h is not installed); an embedding
+  /// program reads the state through time(), com_position(), ... below.
   const World& world() const { return world_; }
   const std::vector<agents::TransportAgent>& agents() const { return agents_; }
   const Scenario& scenario() const { return scenario_; }
@@ -79,7 +110,8 @@ class Simulation {
   void apply_failures();  // those due by now; sets next_failure_
 
   Scenario scenario_;  // the obstacles and floor of the window's edits live in world_'s definition
-  World world_;
+  std::unique_ptr<World> world_owner_;  // behind a pointer, so that Box2D stays out of this header
+  World& world_;
   std::vector<agents::TransportAgent> agents_;
   std::vector<std::vector<std::unique_ptr<Sensor>>> sensors_;  // each robot's (sensor.h)
   std::vector<agents::Measurement> measurements_;         // reused each tick

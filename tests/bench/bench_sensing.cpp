@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "obstacles/generators.h"
+#include "obstacles/range_sensor.h"
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/simulation/world.h"
 

@@ -12,10 +12,11 @@
 #include <string>
 
 #include "sandbox/model/scenario_loader.h"
-#include "sandbox/run/step_loop.h"
-#include "sandbox/simulation/simulation.h"
 #include "sandbox/recording/summary.h"
 #include "sandbox/recording/telemetry.h"
+#include "sandbox/run/step_loop.h"
+#include "sandbox/simulation/simulation.h"
+#include "sandbox/simulation/world.h"
 
 using namespace carry::sandbox;
 

@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
+#include "sandbox/drawing/video_drawing.h"
 #include "sandbox/experiments/aggregate.h"
 #include "test_support.h"
 
@@ -107,4 +109,23 @@ TEST_CASE("experiments: aggregate.csv is results.csv summed up by hand", "[exper
     ++checked;
   }
   CHECK(checked == 4 * 4);  // 4 points x 4 metrics
+}
+
+TEST_CASE("experiments: the core aggregates without drawing, the same tables, and plots with the video component",
+          "[experiments][aggregate]") {
+  namespace fs = std::filesystem;
+  const std::string dir = temp_dir("aggregate_core");
+  const auto r = run_carry("sweep '" + source_path("tests/data/sweeps/small.yaml") + "' --out '" + dir + "' -j 2");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const std::string results = read_text(dir + "/results.csv"), aggregate = read_text(dir + "/aggregate.csv");
+  fs::remove_all(dir + "/plots");
+  const carry::sandbox::AggregateReport core = carry::sandbox::aggregate_sweep(dir);
+  CHECK(core.plots.empty());
+  CHECK_FALSE(fs::exists(dir + "/plots"));
+  CHECK(read_text(dir + "/results.csv") == results);
+  CHECK(read_text(dir + "/aggregate.csv") == aggregate);
+  const carry::sandbox::AggregateReport drawn = carry::sandbox::aggregate_sweep(dir, &carry::sandbox::video_drawing());
+  REQUIRE_FALSE(drawn.plots.empty());
+  for (const auto& p : drawn.plots) CHECK(fs::file_size(p) > 1000);
 }

@@ -10,6 +10,7 @@
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/model/scenario_writer.h"
 #include "sandbox/simulation/simulation.h"
+#include "sandbox/simulation/world.h"
 #include "test_support.h"
 
 using namespace carry::obstacles;

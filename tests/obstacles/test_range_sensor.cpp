@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "obstacles/obstacle.h"
+#include "obstacles/obstacle_fixtures.h"
 #include "obstacles/range_sensor.h"
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/simulation/world.h"

@@ -11,11 +11,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "sandbox/run/run.h"
-#include "sandbox/run/step_loop.h"
+#include "sandbox/drawing/video_drawing.h"
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/recording/scene_capture.h"
+#include "sandbox/run/run.h"
+#include "sandbox/run/step_loop.h"
 #include "sandbox/simulation/simulation.h"
+#include "sandbox/simulation/world.h"
 #include "test_support.h"
 #include "video/palette.h"
 #include "video/renderer.h"
@@ -47,6 +49,7 @@ const Written& short_video() {
     w.video.width = 640;
     w.video.height = 360;
     o.video = w.video;
+    o.drawing = &sandbox::video_drawing();
     sandbox::run_scenario(w.scenario, o);
     w.path = w.video.path;
     return w;

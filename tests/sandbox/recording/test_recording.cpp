@@ -8,11 +8,12 @@
 #include <cmath>
 #include <sstream>
 
+#include "sandbox/drawing/video_recorder.h"
 #include "sandbox/recording/summary_json.h"
 #include "sandbox/recording/telemetry.h"
-#include "sandbox/recording/video_recorder.h"
 #include "sandbox/run/step_loop.h"
 #include "sandbox/simulation/simulation.h"
+#include "sandbox/simulation/world.h"
 #include "test_support.h"
 
 using namespace carry::sandbox;

@@ -3,8 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include "sandbox/model/scenario_loader.h"
-#include "sandbox/simulation/simulation.h"
 #include "sandbox/recording/summary.h"
+#include "sandbox/simulation/simulation.h"
+#include "sandbox/simulation/world.h"
 #include "test_support.h"
 
 using namespace carry::sandbox;

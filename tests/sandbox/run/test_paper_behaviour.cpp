@@ -6,11 +6,12 @@
 #include <cmath>
 #include <map>
 
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/recording/summary.h"
 #include "sandbox/run/run.h"
 #include "sandbox/run/step_loop.h"
-#include "sandbox/model/scenario_loader.h"
 #include "sandbox/simulation/simulation.h"
-#include "sandbox/recording/summary.h"
+#include "sandbox/simulation/world.h"
 #include "test_support.h"
 
 using namespace carry::sandbox;

@@ -12,9 +12,10 @@
 #include <iomanip>
 #include <sstream>
 
-#include "sandbox/simulation/reduced_model.h"
 #include "sandbox/model/scenario_loader.h"
+#include "sandbox/simulation/reduced_model.h"
 #include "sandbox/simulation/simulation.h"
+#include "sandbox/simulation/world.h"
 #include "test_support.h"
 
 using namespace carry::sandbox;

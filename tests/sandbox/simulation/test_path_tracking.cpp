@@ -6,6 +6,7 @@
 
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/simulation/simulation.h"
+#include "sandbox/simulation/world.h"
 #include "test_support.h"
 
 using namespace carry::sandbox;

@@ -9,10 +9,11 @@
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/model/scenario_writer.h"
 #include "sandbox/recording/summary.h"
-#include "sandbox/simulation/reduced_model.h"
 #include "sandbox/simulation/floor_patches.h"
+#include "sandbox/simulation/reduced_model.h"
 #include "sandbox/simulation/robot_io.h"
 #include "sandbox/simulation/simulation.h"
+#include "sandbox/simulation/world.h"
 #include "test_support.h"
 
 using namespace carry::sandbox;

@@ -11,44 +11,12 @@
 #include <memory>
 #include <string>
 
-#include "sandbox/simulation/step_observer.h"
+#include "sandbox/recording/video_options.h"
+#include "sandbox/run/drawing.h"
 
 namespace carry::sandbox {
 
-struct VideoOptions {
-  std::string path;         ///< the .mp4 to write
-  double fps = 30.0;        ///< frames per second of video, (0, 240]
-  double speed = 10.0;      ///< simulated seconds per second of video, > 0
-  int width = 1280;         ///< frame width [px], >= 320
-  int height = 720;         ///< frame height [px], >= 240
-  bool follow = false;      ///< camera centred on the payload instead of framing the run
-  bool charts = true;       ///< strip charts on the right
-};
-
-/// Frames of a video of `duration` simulated seconds: ceil(duration * fps / speed).
-int video_frame_count(double duration, double fps, double speed);
-
-/// The box of floor a run covers (the payload and its robots), sampled about 400
-/// times over the run, which is plenty: the payload moves slowly.
-class RunExtent : public StepObserver {
- public:
-  explicit RunExtent(const Scenario& scenario);
-  void start(const Simulation& sim) override { take(sim); }
-  void step(const Simulation& sim) override {
-    if (sim.steps() % every_ == 0 || sim.finished()) take(sim);
-  }
-  const Eigen::Vector2d& lo() const { return lo_; }
-  const Eigen::Vector2d& hi() const { return hi_; }
-
- private:
-  void take(const Simulation& sim);
-
-  Eigen::Vector2d lo_, hi_;  // [m]
-  double reach_ = 0.0;       // from the payload's centre [m]
-  long long every_ = 1;
-};
-
-class VideoRecorder : public StepObserver {
+class VideoRecorder : public VideoOutput {
  public:
   /// Opens the MP4 at once (video::VideoError when it cannot), so that a run whose
   /// video cannot be written stops before it has written anything else. A signal
@@ -64,11 +32,11 @@ class VideoRecorder : public StepObserver {
   void end(const Simulation& sim, const RunInfo& info) override;
 
   /// Called with the number of frames written, as they are written.
-  void on_frame(std::function<void(int)> callback);
-  int frames() const;
-  int total() const;
+  void on_frame(std::function<void(int)> callback) override;
+  int frames() const override;
+  int total() const override;
   /// Why the video is not whole (its file named); empty when it is.
-  const std::string& error() const;
+  const std::string& error() const override;
 
  private:
   struct Impl;  // the renderer and the writer: OpenCV stays out of this header
