@@ -15,6 +15,7 @@
 #include "sandbox/experiments/sweep.h"
 #include "sandbox/experiments/sweep_runner.h"
 #include "sandbox/model/atomic_file.h"
+#include "sandbox/model/law_docs.h"
 #include "sandbox/recording/summary_json.h"
 #include "sandbox/run/drawing.h"
 #include "video/plot_data.h"
@@ -40,6 +41,19 @@ std::string with_unit(const std::string& metric) {
   for (const auto& [name, unit] : units)
     if (name == metric) return metric + " [" + unit + "]";
   return metric;
+}
+
+// A sweep axis with the units its law or sensor tables declare: "controller.k [N s/m]";
+// zipped keys each with theirs, "controller.k [N s/m], controller.k_i [N/m]".
+std::string axis_label(const std::string& axis) {
+  std::string label;
+  for (std::size_t from = 0; from < axis.size();) {
+    const std::size_t to = std::min(axis.find(", ", from), axis.size());
+    const std::string key = axis.substr(from, to - from), unit = key_unit(key);
+    label += (label.empty() ? "" : ", ") + key + (unit.empty() ? "" : " [" + unit + "]");
+    from = to + 2;
+  }
+  return label;
 }
 
 // Fields that differ between two runs of the same scenario, or are not results.
@@ -319,7 +333,8 @@ AggregateReport aggregate_sweep(const std::string& dir, const Drawing* drawing) 
   if (plot_axes.size() == 1) {
     const std::string& axis = plot_axes[0];
     for (const auto& m : metrics) {
-      video::BandPlot plot{title + ": " + m + " against " + axis + " (mean, 95 % interval)", axis, with_unit(m), {{}}};
+      video::BandPlot plot{title + ": " + m + " against " + axis + " (mean, 95 % interval)", axis_label(axis),
+                           with_unit(m), {{}}};
       bool any = false;
       for (std::size_t c = 0; c < cells.size(); ++c) {
         const Stats& st = band[m][c];
@@ -328,7 +343,8 @@ AggregateReport aggregate_sweep(const std::string& dir, const Drawing* drawing) 
       }
       if (any) for (auto& f : drawing->band_plot(plot, stem(m + "_vs_" + axis))) report.plots.push_back(f);
     }
-    video::BandPlot success{title + ": success rate against " + axis + " (Wilson 95 %)", axis, "success rate", {{}}};
+    video::BandPlot success{title + ": success rate against " + axis + " (Wilson 95 %)", axis_label(axis),
+                            "success rate", {{}}};
     for (std::size_t c = 0; c < cells.size(); ++c)
       success.series[0].points.push_back(point(c, 0, rate[c].rate, rate[c].lo, rate[c].hi, rate[c].runs));
     for (auto& f : drawing->band_plot(success, stem("success_vs_" + axis))) report.plots.push_back(f);
@@ -342,7 +358,8 @@ AggregateReport aggregate_sweep(const std::string& dir, const Drawing* drawing) 
       for (const auto& key : plot_cells)
         if (std::find(values.begin(), values.end(), key[other]) == values.end()) values.push_back(key[other]);
       for (const auto& m : metrics) {
-        video::BandPlot plot{title + ": " + m + " against " + axis + " (mean, 95 % interval)", axis, with_unit(m), {}};
+        video::BandPlot plot{title + ": " + m + " against " + axis + " (mean, 95 % interval)", axis_label(axis),
+                             with_unit(m), {}};
         bool any = false;
         for (const auto& v : values) {
           // "noise = 0.02"; of zipped keys "k, k_i = 0.2, 0.01"
@@ -383,7 +400,10 @@ AggregateReport aggregate_sweep(const std::string& dir, const Drawing* drawing) 
       map.rate[y][x] = rate[c].rate;
       map.runs[y][x] = rate[c].runs;
     }
-    for (auto& f : drawing->heat_map(map, stem("success_" + map.x_label + "_" + map.y_label))) report.plots.push_back(f);
+    const std::string name = stem("success_" + map.x_label + "_" + map.y_label);
+    map.x_label = axis_label(map.x_label);
+    map.y_label = axis_label(map.y_label);
+    for (auto& f : drawing->heat_map(map, name)) report.plots.push_back(f);
   }
   return report;
 }

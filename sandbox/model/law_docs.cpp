@@ -1,6 +1,7 @@
 #include "sandbox/model/law_docs.h"
 
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -59,6 +60,42 @@ std::string law_tables_markdown() {
   for (const auto& name : sensor_block_names())
     out << "Sensor block `sensing." << name << "`\n\n" << rows("sensing." + name + ".", sensor_keys(name)) << "\n";
   return out.str();
+}
+
+std::string key_unit(const std::string& path) {
+  const auto in = [](const agents::ParamTable& table, const std::string& key) -> const agents::ParamSpec* {
+    for (const auto& p : table)
+      if (p.key == key) return &p;
+    return nullptr;
+  };
+  const std::size_t dot = path.find('.'), second = path.find('.', dot + 1);
+  if (dot == std::string::npos) return "";
+  const std::string section = path.substr(0, dot);
+  if (section == "controller") {  // the block is flat: the unit that every law declaring the key agrees on
+    std::string unit;
+    bool found = false;
+    for (const auto& law : agents::control_law_names())
+      if (const auto* p = in(agents::control_law_table(law), path.substr(dot + 1))) {
+        if (found && p->unit != unit) return "";
+        unit = p->unit;
+        found = true;
+      }
+    return unit;
+  }
+  if (section == "sensing" && second == std::string::npos) {  // the range scan's own keys, at the top of sensing:
+    const std::string key = path.substr(dot + 1);
+    return key == "range" || key == "noise" ? "m" : "";
+  }
+  if (second == std::string::npos) return "";
+  const std::string block = path.substr(dot + 1, second - dot - 1), key = path.substr(second + 1);
+  try {
+    if (section == "avoidance")
+      if (const auto* p = in(agents::avoidance_law_table(block), key)) return p->unit;
+    if (section == "sensing")
+      if (const auto* p = in(sensor_keys(block), key)) return p->unit;
+  } catch (const std::invalid_argument&) {  // no such law or sensor
+  }
+  return "";
 }
 
 }  // namespace carry::sandbox

@@ -33,7 +33,7 @@ Simulation::Simulation(const Scenario& scenario)
     control_every_ = static_cast<int>(
         std::llround(scenario.controller.control_dt / scenario.simulation.dt));
   control_period_ = control_every_ * scenario.simulation.dt;
-  // The goal lines' corners, skipping degenerate segments as agent_config() does.
+  // The goal lines' corners, along the lines agent_config() made (it skips degenerate segments).
   const auto& lines = config.task.route;
   if (!lines.empty()) {
     Eigen::Vector2d corner = scenario.task.route.front();

@@ -12,6 +12,7 @@
 
 #include "sandbox/drawing/video_drawing.h"
 #include "sandbox/experiments/aggregate.h"
+#include "sandbox/run/drawing.h"
 #include "test_support.h"
 
 using carry::test::read_text;
@@ -128,4 +129,47 @@ TEST_CASE("experiments: the core aggregates without drawing, the same tables, an
   const carry::sandbox::AggregateReport drawn = carry::sandbox::aggregate_sweep(dir, &carry::sandbox::video_drawing());
   REQUIRE_FALSE(drawn.plots.empty());
   for (const auto& p : drawn.plots) CHECK(fs::file_size(p) > 1000);
+}
+
+namespace {
+
+// A Drawing that keeps what it is asked to draw: the plots' data, checked without pixels.
+struct KeptPlots : carry::sandbox::Drawing {
+  mutable std::vector<carry::video::BandPlot> bands;
+  mutable std::vector<carry::video::HeatMap> maps;
+  std::unique_ptr<carry::sandbox::VideoOutput> video(const carry::sandbox::Scenario&, const carry::sandbox::VideoOptions&,
+                                                     const std::atomic<bool>*) const override {
+    return nullptr;
+  }
+  std::vector<std::string> figures(const carry::video::FigureData&, const std::string&) const override { return {}; }
+  void plan_map(const carry::video::PlanFigureData&, const std::string&) const override {}
+  std::vector<std::string> band_plot(const carry::video::BandPlot& p, const std::string& stem) const override {
+    bands.push_back(p);
+    return {stem + ".png"};
+  }
+  std::vector<std::string> heat_map(const carry::video::HeatMap& m, const std::string& stem) const override {
+    maps.push_back(m);
+    return {stem + ".png"};
+  }
+};
+
+}  // namespace
+
+TEST_CASE("experiments: the plots' axes carry the units of the laws' tables and of the metrics",
+          "[experiments][aggregate][plots]") {
+  const std::string dir = temp_dir("aggregate_units");
+  const auto r = run_carry("sweep '" + source_path("tests/data/sweeps/small.yaml") + "' --out '" + dir + "' -j 2");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  KeptPlots kept;
+  carry::sandbox::aggregate_sweep(dir, &kept);
+  // Two axes (robots; k and k_i zipped): each metric against each, and the success heat map.
+  REQUIRE(kept.maps.size() == 1);
+  CHECK(kept.maps[0].x_label == "robots");
+  CHECK(kept.maps[0].y_label == "controller.k [N s/m], controller.k_i [N/m]");
+  std::map<std::string, std::string> y_of;  // metric plot's x label -> y label, one per metric
+  for (const auto& b : kept.bands) y_of[b.x_label + " | " + b.y_label] = b.title;
+  CHECK(y_of.count("controller.k [N s/m], controller.k_i [N/m] | final_drift [m]") == 1);
+  CHECK(y_of.count("robots | total_rotation_deg [deg]") == 1);
+  CHECK(y_of.count("robots | final_speed_error_fraction") == 1);  // a fraction: no unit
 }

@@ -1,6 +1,7 @@
 // What the renderer draws, checked on the frame's pixels: a wound-up force is cut and
 // stays on the frame, friction patches are tinted inside their outline, a failed robot
-// is marked, and the scale bar is drawn above an obstacle.
+// is marked, and the scale bar is drawn above an obstacle; the paper's figures and the
+// plan's map drawn by cairo.
 
 #include <catch2/catch.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -8,9 +9,11 @@
 #include <opencv2/videoio.hpp>
 
 #include <cmath>
+#include <tuple>
 
-#include "video/palette.h"
 #include "test_support.h"
+#include "video/figures.h"
+#include "video/palette.h"
 #include "video/renderer.h"
 
 using namespace carry::video;
@@ -235,4 +238,57 @@ TEST_CASE("video: at the goal the charts' time axis ends at the run's end", "[vi
   REQUIRE(box_right > cell.width / 2);
   CHECK(trace_right >= box_right - 4);
   CHECK(trace_right <= box_right + 1);
+}
+
+TEST_CASE("video: plan.png draws the map with y up: the path, an obstacle below it, the goal at its end",
+          "[video][figures][plan]") {
+  PlanFigureData d;
+  d.title = "plan";
+  d.bounds_min = {0, 0};
+  d.bounds_max = {10, 5};
+  d.obstacles.push_back({});
+  for (int k = 0; k < 64; ++k)
+    d.obstacles.back().push_back(Eigen::Vector2d(5, 1) + 0.5 * Eigen::Vector2d(std::cos(k * M_PI / 32), std::sin(k * M_PI / 32)));
+  d.closed = {true};
+  d.polyline = {{1, 4}, {9, 4}};
+  d.goal = {9, 4};
+  d.goal_tolerance = 0.3;
+  const std::string path = carry::test::temp_dir("plan_png") + "/plan.png";
+  write_plan_png(d, path);
+  const cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
+  REQUIRE(img.cols == 1800);
+  REQUIRE(img.rows == 1080);
+  // The largest connected patch of one colour (BGR of the figure's RGB; anti-aliased text
+  // has stray pixels of any grey): its area, centroid and bounding box.
+  const auto blob = [&](const cv::Scalar& bgr) {
+    cv::Mat mask, labels, stats, centroids;
+    cv::inRange(img, bgr - cv::Scalar::all(12), bgr + cv::Scalar::all(12), mask);
+    const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids);
+    int best = 0;
+    for (int k = 1; k < n; ++k)
+      if (best == 0 || stats.at<int>(k, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = k;
+    if (best == 0) return std::make_tuple(0.0, cv::Point2d(), cv::Rect());
+    const cv::Rect box(stats.at<int>(best, cv::CC_STAT_LEFT), stats.at<int>(best, cv::CC_STAT_TOP),
+                       stats.at<int>(best, cv::CC_STAT_WIDTH), stats.at<int>(best, cv::CC_STAT_HEIGHT));
+    return std::make_tuple(double(stats.at<int>(best, cv::CC_STAT_AREA)),
+                           cv::Point2d(centroids.at<double>(best, 0), centroids.at<double>(best, 1)), box);
+  };
+  const auto [path_n, path_c, path_box] = blob({184, 51, 140});  // violet (0.55, 0.20, 0.72)
+  const auto [obst_n, obst_c, obst_box] = blob({120, 120, 120});  // grey (0.47, 0.47, 0.47)
+  const auto [goal_n, goal_c, goal_box] = blob({61, 161, 41});    // green (0.16, 0.63, 0.24)
+  REQUIRE(path_n > 1000);
+  REQUIRE(obst_n > 1000);
+  REQUIRE(goal_n > 100);
+  // The path is a horizontal band; the obstacle's centre is halfway along it (x = 5 of 1..9)
+  // and below it (y = 1 < 4: y is up); the goal ring is centred at the path's right end.
+  CHECK(path_box.height < 0.05 * path_box.width);
+  const double left = path_box.x, right = path_box.x + path_box.width;
+  CHECK(obst_c.x == Approx(0.5 * (left + right)).margin(0.01 * (right - left)));
+  CHECK(obst_c.y > path_c.y + 0.3 * (right - left));  // 3 m below, 8 m being the path's width
+  CHECK(goal_c.x == Approx(right).margin(0.02 * (right - left)));
+  CHECK(goal_c.y == Approx(path_c.y).margin(0.02 * (right - left)));
+  // The obstacle to scale: its diameter of 1 m is an eighth of the path's 8 m, give or take
+  // the path's end dots.
+  CHECK(obst_box.width == Approx((right - left) / 8.0).epsilon(0.05));
+  CHECK(obst_box.height == Approx(obst_box.width).epsilon(0.02));
 }

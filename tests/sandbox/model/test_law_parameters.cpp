@@ -7,6 +7,7 @@
 #include "agents/avoidance_law.h"
 #include "agents/control_law.h"
 #include "sandbox/app/live_values.h"
+#include "sandbox/model/law_docs.h"
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/model/scenario_writer.h"
 #include "test_support.h"
@@ -102,4 +103,17 @@ TEST_CASE("sandbox: the window's live values are the chosen laws' declared param
   REQUIRE(f.sensing.sensor.range == 2.0);
   CHECK(set_live_value(f, "influence=2.5") == "");
   CHECK(f.sensing.sensor.range == 2.5);
+}
+
+TEST_CASE("laws: a key's unit is the one its law or sensor table declares", "[laws][units]") {
+  using carry::sandbox::key_unit;
+  CHECK(key_unit("controller.k") == carry::agents::control_law_table("composite").front().unit);
+  CHECK(key_unit("controller.k") == "N s/m");
+  CHECK(key_unit("avoidance.gap.lookahead") == "m");
+  CHECK(key_unit("avoidance.firas.influence") == "m");
+  CHECK(key_unit("sensing.range") == "m");
+  CHECK(key_unit("sensing.rays").empty());          // a count
+  CHECK(key_unit("avoidance.nolaw.gain").empty());  // no such law: no unit, no throw
+  CHECK(key_unit("robots.count").empty());
+  CHECK(key_unit("controller.nokey").empty());
 }
