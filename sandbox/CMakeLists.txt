@@ -84,6 +84,7 @@ carry_library(carry_run run COMPONENT core HEADERS run/drawing.h run/run.h run/s
 
 add_library(carry_experiments
   experiments/aggregate.cpp
+  experiments/aggregate_plots.cpp
   experiments/slurm.cpp
   experiments/sweep.cpp
   experiments/sweep_folder.cpp
