@@ -46,6 +46,12 @@ struct AvoidanceGains {
   std::string law = "firas";  ///< the avoidance law by its registered name (avoidance_law.h)
   std::map<std::string, Params> laws;  ///< parameters by law name; the chosen law's is `laws[law]`
   Windup windup = Windup::None;
+  /// Relative error of the grasp a robot assumes (its arm, the payload's size), the spread of
+  /// a normal draw per robot and quantity; 0: each robot knows its grasp.
+  double grasp_error = 0.0;
+  /// Readings that end within the robot's assumed footprint are its own team, not obstacles
+  /// (a scan that the payload and the teammates stop: sensing.occlusion).
+  bool self_filter = false;
 };
 
 /// One goal line of a planned route: head along `heading` for `length` metres.

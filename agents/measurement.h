@@ -9,7 +9,8 @@ namespace carry::agents {
 
 /// One ray of the robot's own range sensor.
 struct RangeReading {
-  Eigen::Vector2d direction = Eigen::Vector2d::UnitX();  ///< unit, world frame (the robot's compass)
+  /// Unit, in the world frame as the robot's compass gives it (turned by the compass's error).
+  Eigen::Vector2d direction = Eigen::Vector2d::UnitX();
   double distance = 0.0;  ///< to the sensed obstacle point [m]; meaningless when !hit
   bool hit = false;       ///< an obstacle within the sensor's range along this ray
 };
@@ -25,7 +26,8 @@ struct Measurement {
   /// (sensing.heading.enabled: false).
   double heading = 0.0;
   bool has_heading = false;
-  std::vector<RangeReading> ranges;  ///< own range readings; empty without a sensor
+  std::vector<RangeReading> ranges;  ///< own range readings, the latest scan; empty without a sensor
+  double range_age = 0.0;            ///< how long ago that scan was taken [s]
 };
 
 }  // namespace carry::agents

@@ -158,14 +158,14 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
   AvoidanceCommand cmd;
   cmd.target_velocity = target_velocity_;
   if (avoidance_) {
+    if (m.has_heading && !heading_known_) heading_start_ = m.heading, heading_known_ = true;
     AvoidanceInput in;
-    in.readings = &m.ranges;
+    in.readings = config_.avoidance.self_filter ? &without_team(m) : &m.ranges;
     in.velocity = v;
     in.target_velocity = target_velocity_;
     in.line_offset = line_offset();
     in.t = m.t;
     if (avoidance_->uses_compass() && m.has_heading) {
-      if (!heading_known_) heading_start_ = m.heading, heading_known_ = true;
       in.rotation = std::remainder(m.heading - heading_start_, 2.0 * M_PI);
       in.has_rotation = true;
       // The payload centre's offset from the goal line, the same for every robot of the
@@ -185,6 +185,24 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
   frozen_ = avoidance_ && config_.avoidance.windup == Windup::Freeze && cmd.near;
   u += repulsion_;
   return u;
+}
+
+const std::vector<RangeReading>& TransportAgent::without_team(const Measurement& m) {
+  // The footprint this robot assumes (its grasp), turned by what its compass says the payload
+  // turned; a reading ending within it, or within kSelfMargin of it, is of the team.
+  constexpr double kSelfMargin = 0.05;  // [m]
+  own_readings_ = m.ranges;
+  if (!grasp_.known) return own_readings_;
+  const double turn = m.has_heading && heading_known_ ? std::remainder(m.heading - heading_start_, 2.0 * M_PI) : 0.0;
+  const Eigen::Rotation2Dd to_payload(-(grasp_.angle + turn));
+  const Eigen::Vector2d arm = Eigen::Rotation2Dd(turn) * grasp_.offset;
+  const Eigen::Vector2d limit = grasp_.half_extents + Eigen::Vector2d::Constant(kSelfMargin);
+  for (auto& r : own_readings_) {
+    if (!r.hit) continue;
+    const Eigen::Vector2d q = to_payload * (arm + r.distance * r.direction);
+    if (std::abs(q.x()) <= limit.x() && std::abs(q.y()) <= limit.y()) r.hit = false;
+  }
+  return own_readings_;
 }
 
 }  // namespace carry::agents

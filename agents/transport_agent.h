@@ -81,6 +81,8 @@ class TransportAgent {
   void follow_route();  // switch goal lines from own odometry
   void set_avoidance();
   void turn_with_steering(const Eigen::Vector2d& tracked);
+  /// m's readings with those of the robot's own team (within its assumed footprint) not hits.
+  const std::vector<RangeReading>& without_team(const Measurement& m);
 
   AgentConfig config_;
   Grasp grasp_;  // kept by set_config: it is the robot's, not the team's
@@ -99,8 +101,9 @@ class TransportAgent {
   double steer_ = 0.0;  // the tracked heading's angle from the task's, last tick [rad]
   bool frozen_ = false;  // decided at a tick, applies to the integration over the next interval
   bool started_ = false;
-  double heading_start_ = 0.0;  // own compass at the first tick (a law that uses_compass())
+  double heading_start_ = 0.0;  // own compass at the first avoidance tick
   bool heading_known_ = false;
+  std::vector<RangeReading> own_readings_;  // scratch of without_team()
 };
 
 }  // namespace carry::agents

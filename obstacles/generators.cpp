@@ -66,4 +66,60 @@ std::vector<ObstacleDef> slalom(const SlalomDef& d) {
   return out;
 }
 
+std::vector<ObstacleDef> traps(const TrapDef& d, std::uint64_t seed) {
+  if (d.count < 1 || !(d.width_min > 0.0 && d.width_min <= d.width_max) ||
+      !(d.depth_min > 0.0 && d.depth_min <= d.depth_max) || !(d.offset >= 0.0) || (d.to - d.from).norm() < 1e-3)
+    throw std::invalid_argument("traps: needs count >= 1, 0 < width_min <= width_max, 0 < depth_min <= depth_max, "
+                                "offset >= 0 and from, to apart");
+  Rng rng(seed);
+  const double length = (d.to - d.from).norm();
+  const Eigen::Vector2d dir = (d.to - d.from) / length, side(-dir.y(), dir.x());
+  std::vector<double> mouths;  // along the line [m]
+  std::vector<ObstacleDef> out;
+  for (int k = 0; k < d.count; ++k) {
+    const double width = uniform(rng, d.width_min, d.width_max), depth = uniform(rng, d.depth_min, d.depth_max);
+    const double off = uniform(rng, -d.offset, d.offset);
+    const bool u = d.u && (!d.l || uniform01(rng) < 0.5);
+    const bool left = uniform01(rng) < 0.5;  // an L's open side
+    double at = 0.0;
+    for (int tries = 0; tries < 100; ++tries) {  // apart from the others where it fits
+      at = uniform(rng, 0.1 * length, 0.9 * length - depth);
+      bool clear = true;
+      for (double m : mouths) clear = clear && std::abs(at - m) > depth + d.width_max;
+      if (clear) break;
+    }
+    mouths.push_back(at);
+    const Eigen::Vector2d mouth = d.from + at * dir + off * side;  // the mouth's centre
+    const Eigen::Vector2d l = mouth + 0.5 * width * side, r = mouth - 0.5 * width * side;
+    ObstacleDef o;
+    o.shape = "polyline";
+    if (u) o.points = {l, l + depth * dir, r + depth * dir, r};
+    else if (left) o.points = {r, r + depth * dir, l + depth * dir};  // open on the left
+    else o.points = {l, l + depth * dir, r + depth * dir};            // open on the right
+    out.push_back(o);
+  }
+  return out;
+}
+
+std::vector<ObstacleDef> passages(const PassageDef& d, std::uint64_t seed) {
+  if (d.walls < 1 || !(d.opening_min > 0.0 && d.opening_min <= d.opening_max) || !(d.offset >= 0.0) ||
+      !(d.span > d.offset + 0.5 * d.opening_max) || (d.to - d.from).norm() < 1e-3)
+    throw std::invalid_argument("passages: needs walls >= 1, 0 < opening_min <= opening_max, offset >= 0, "
+                                "span > offset + opening_max / 2 and from, to apart");
+  Rng rng(seed);
+  const Eigen::Vector2d dir = (d.to - d.from).normalized(), side(-dir.y(), dir.x());
+  std::vector<ObstacleDef> out;
+  for (int k = 1; k <= d.walls; ++k) {
+    const Eigen::Vector2d on = d.from + (d.to - d.from) * (double(k) / (d.walls + 1));
+    const double opening = uniform(rng, d.opening_min, d.opening_max), c = uniform(rng, -d.offset, d.offset);
+    ObstacleDef lower, upper;
+    lower.shape = upper.shape = "wall";
+    lower.points = {on - d.span * side, on + (c - 0.5 * opening) * side};
+    upper.points = {on + (c + 0.5 * opening) * side, on + d.span * side};
+    out.push_back(lower);
+    out.push_back(upper);
+  }
+  return out;
+}
+
 }  // namespace carry::obstacles

@@ -53,6 +53,7 @@ carry_tests(sandbox LIBRARIES carry::app carry_test_support SOURCES
   sandbox/model/test_scenario_loader.cpp
   sandbox/model/test_law_parameters.cpp
   sandbox/simulation/test_sensors.cpp
+  sandbox/simulation/test_sensor_errors.cpp
   sandbox/recording/test_recording.cpp
   sandbox/simulation/test_steady_state.cpp
   sandbox/simulation/test_world.cpp

@@ -84,7 +84,7 @@ std::vector<obstacles::KeepOut> read_keep_out(Section& sec) {
 
 std::vector<obstacles::ObstacleDef> read_generator(Section sec, const std::vector<obstacles::KeepOut>& auto_keep_out,
                                                    std::uint64_t seed) {
-  const std::string type = sec.choice("type", "", {"clutter", "corridor", "slalom"});
+  const std::string type = sec.choice("type", "", {"clutter", "corridor", "slalom", "trap", "passage"});
   std::vector<obstacles::ObstacleDef> out;
   if (type == "clutter") {
     obstacles::ClutterDef d;
@@ -147,6 +147,43 @@ std::vector<obstacles::ObstacleDef> read_generator(Section sec, const std::vecto
     d.radius = sec.number("radius", d.radius, kObstacleSize);
     if ((d.to - d.from).norm() < 1e-3) sec.fail("to", "a slalom needs 'from' and 'to' apart");
     out = obstacles::slalom(d);
+  } else if (type == "trap") {
+    obstacles::TrapDef d;
+    d.from = sec.vec2("from", d.from, limits::kPosition);
+    d.to = sec.vec2("to", d.to, limits::kPosition);
+    if ((d.to - d.from).norm() < 1e-3) sec.fail("to", "traps need 'from' and 'to' apart");
+    d.count = sec.integer("count", d.count, 1, 1000);
+    const Eigen::Vector2d width = sec.vec2("width", {d.width_min, d.width_max}, kObstacleSize);
+    const Eigen::Vector2d depth = sec.vec2("depth", {d.depth_min, d.depth_max}, kObstacleSize);
+    if (width.x() > width.y()) sec.fail("width", "expected [min, max] with min <= max");
+    if (depth.x() > depth.y()) sec.fail("depth", "expected [min, max] with min <= max");
+    d.width_min = width.x(), d.width_max = width.y(), d.depth_min = depth.x(), d.depth_max = depth.y();
+    d.offset = sec.number("offset", d.offset, limits::between(0.0, 1000.0));
+    if (sec.has("kinds")) {
+      const YAML::Node n = sec.node("kinds");
+      if (!n.IsSequence() || n.size() == 0) sec.fail("kinds", "expected a list of u and/or l");
+      d.u = d.l = false;
+      for (const auto& e : n) {
+        const std::string v = e.IsScalar() ? e.Scalar() : "";
+        if (v == "u") d.u = true;
+        else if (v == "l") d.l = true;
+        else sec.fail("kinds", "must list u and/or l, got '" + v + "'");
+      }
+    }
+    out = obstacles::traps(d, sec.unsigned_integer("seed", seed));
+  } else if (type == "passage") {
+    obstacles::PassageDef d;
+    d.from = sec.vec2("from", d.from, limits::kPosition);
+    d.to = sec.vec2("to", d.to, limits::kPosition);
+    if ((d.to - d.from).norm() < 1e-3) sec.fail("to", "passages need 'from' and 'to' apart");
+    d.walls = sec.integer("walls", d.walls, 1, 1000);
+    const Eigen::Vector2d opening = sec.vec2("opening", {d.opening_min, d.opening_max}, kObstacleSize);
+    if (opening.x() > opening.y()) sec.fail("opening", "expected [min, max] with min <= max");
+    d.opening_min = opening.x(), d.opening_max = opening.y();
+    d.offset = sec.number("offset", d.offset, limits::between(0.0, 1000.0));
+    d.span = sec.number("span", d.span, limits::between(0.01, 1e5));
+    if (!(d.span > d.offset + 0.5 * d.opening_max)) sec.fail("span", "must be more than offset + opening max / 2");
+    out = obstacles::passages(d, sec.unsigned_integer("seed", seed));
   }
   sec.finish();
   return out;

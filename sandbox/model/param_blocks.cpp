@@ -72,6 +72,7 @@ void read_avoidance(Section sec, agents::AvoidanceGains& a) {
   a.enabled = sec.boolean("enabled", sec.yaml().IsDefined() && !sec.yaml().IsNull());
   a.law = sec.choice("law", a.law, agents::avoidance_law_names());  // the registered laws
   a.windup = value_of(sec.choice("windup", name_of(a.windup, windup_names()), names(windup_names())), windup_names());
+  a.grasp_error = sec.number("grasp_error", a.grasp_error, Range{0.0, 0.5, false, false});
   for (const auto& name : agents::avoidance_law_names()) {
     const auto& table = agents::avoidance_law_table(name);
     const bool given = sec.has(name);
@@ -104,6 +105,7 @@ void write_control_law(YAML::Emitter& e, const agents::ControllerGains& g) {
 void write_avoidance(YAML::Emitter& e, const agents::AvoidanceGains& a) {
   e << YAML::Key << "enabled" << YAML::Value << a.enabled << YAML::Key << "law" << YAML::Value << a.law;
   e << YAML::Key << "windup" << YAML::Value << name_of(a.windup, windup_names());
+  e << YAML::Key << "grasp_error" << YAML::Value << a.grasp_error;
   auto blocks = a.laws;
   blocks[a.law];  // the chosen law's block, every key explicit, even when none was given
   for (const auto& [name, params] : blocks) {

@@ -37,6 +37,7 @@ agents::AgentConfig agent_config(const Scenario& s, int robot) {
   c.task.profile = s.task.profile;
   c.task.heading = Eigen::Vector2d(std::cos(s.task.heading), std::sin(s.task.heading));
   c.avoidance = s.avoidance;
+  c.avoidance.self_filter = s.sensing.enabled && s.sensing.sensor.occlusion;  // its scan sees its own team
   for (std::size_t i = 0; i + 1 < s.task.route.size(); ++i) {
     const Eigen::Vector2d d = s.task.route[i + 1] - s.task.route[i];
     if (d.norm() > 1e-9) c.task.route.push_back({d.normalized(), d.norm()});
@@ -53,6 +54,13 @@ agents::Params SensingDef::block(const std::string& name) const {
 double avoidance_reach(const Scenario& s) {
   if (!s.avoidance.enabled) return 0.0;
   return agents::sensing_reach(agents::avoidance_law_table(s.avoidance.law), agents::avoidance_law_params(s.avoidance));
+}
+
+std::string compass_error(const Scenario& s) {
+  if (!s.avoidance.enabled || s.sensing.block("heading").flag("enabled")) return "";
+  if (!agents::make_avoidance_law(s.avoidance)->uses_compass()) return "";
+  return "the avoidance law " + s.avoidance.law + ", as its block sets it, reads the robot's own compass, and " +
+         "sensing.heading.enabled is false: enable the compass or set the law's heading_hold to 0";
 }
 
 std::string sensing_reach_error(const Scenario& s) {

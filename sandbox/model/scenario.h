@@ -115,6 +115,9 @@ agents::AgentConfig agent_config(const Scenario& s, int robot = -1);
 double avoidance_reach(const Scenario& s);
 /// "" when sensing.range reaches avoidance_reach(s), else why not (for the loader and the window).
 std::string sensing_reach_error(const Scenario& s);
+/// Why the chosen avoidance law cannot run: it reads the compass (AvoidanceLaw::uses_compass)
+/// and sensing.heading is switched off; "" when it can.
+std::string compass_error(const Scenario& s);
 /// v_des(t) of the task [m/s].
 inline double desired_speed(const Scenario& s, double t) { return s.task.profile.at(s.task.v_des, t); }
 /// The speed that sets scales and bands when v_des varies [m/s].

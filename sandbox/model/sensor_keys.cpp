@@ -16,8 +16,15 @@ std::map<std::string, agents::ParamTable>& tables() {
 
 const agents::ParamTable& heading_sensor_keys() {
   static const agents::ParamTable t = {
-      {"enabled", "", {0.0, 1.0}, {1.0}, "each robot reads its own body's angle (ideal, no noise)", false, false,
-       agents::ParamKind::Boolean}};
+      {"enabled", "", {0.0, 1.0}, {1.0},
+       "each robot reads its own body's angle (the payload's in rigid mode), its range ring turned by the error",
+       false, false, agents::ParamKind::Boolean},
+      {"noise_deg", "deg", agents::ParamRange::non_negative(), {0.0}, "white noise of each reading, standard deviation",
+       false, false},
+      {"bias_deg", "deg", agents::ParamRange::non_negative(), {0.0},
+       "spread of each robot's constant offset, drawn once per robot", false, false},
+      {"drift_deg", "deg/sqrt(s)", agents::ParamRange::non_negative(), {0.0},
+       "random walk of the offset: its standard deviation grows as drift_deg sqrt(t)", false, false}};
   return t;
 }
 

@@ -20,7 +20,7 @@ void read_sensing(Section sec, bool avoidance, SensingDef& d) {
   // `sensing: {}`); a section of other sensors' blocks alone leaves it off.
   bool scan = avoidance || (sec.yaml().IsDefined() && !sec.yaml().IsScalar() && sec.yaml().size() == 0) ||
               (sec.yaml().IsDefined() && sec.yaml().IsNull());
-  for (const char* key : {"rays", "range", "noise"}) scan = scan || sec.has(key);
+  for (const char* key : {"rays", "range", "noise", "rate", "occlusion", "fov_deg"}) scan = scan || sec.has(key);
   d.enabled = scan;
   for (const auto& name : sensor_block_names()) {
     const bool given = sec.has(name);
@@ -33,6 +33,9 @@ void read_sensing(Section sec, bool avoidance, SensingDef& d) {
   d.sensor.rays = sec.integer("rays", d.sensor.rays, 1, 360);
   d.sensor.range = sec.number("range", d.sensor.range, Range::positive());
   d.sensor.noise = sec.number("noise", d.sensor.noise, Range::non_negative());
+  d.sensor.rate = sec.number("rate", d.sensor.rate, limits::between(0.0, 1000.0));
+  d.sensor.occlusion = sec.boolean("occlusion", d.sensor.occlusion);
+  d.sensor.fov_deg = sec.number("fov_deg", d.sensor.fov_deg, Range{0.0, 360.0, true, false});
   sec.finish();
 }
 

@@ -109,6 +109,7 @@ void World::build_weld() {
     const Eigen::Vector2d& a = r.attach[i];
     b2Body* body = detail::add_dynamic_body(*world_, payload_->GetWorldPoint(to_b2(a)), payload_->GetAngle());
     team_fixtures_.push_back(detail::add_team_fixture(body, disc));
+    robot_fixtures_.push_back(team_fixtures_.back());
     detail::set_mass(body, robot_masses_[i], b2Vec2(0.0f, 0.0f), robot_inertias_[i]);
 
     // Stiffness 0: a rigid weld, up to the solver's flex. The anchors are given in the
@@ -132,6 +133,7 @@ void World::build_rigid(const b2Vec2& c) {
   for (const auto& a : r.attach) {
     disc.m_p = to_b2(a);
     team_fixtures_.push_back(detail::add_team_fixture(payload_, disc));
+    robot_fixtures_.push_back(team_fixtures_.back());
   }
   // The whole system as one body; Box2D wants I about the body origin.
   detail::set_mass(payload_, mass_, c, inertia_ + mass_ * com_local_.squaredNorm());
@@ -151,6 +153,7 @@ void World::detach_robot(int i) {
                        team_fixtures_.end());
   world_->DestroyBody(robots_[i]);  // and its weld
   robots_[i] = nullptr;
+  robot_fixtures_[i] = nullptr;
   attached_[i] = false;
   forces_[i].setZero();
   update_system();

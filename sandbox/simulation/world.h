@@ -85,6 +85,9 @@ class World {
   /// What it was built from, with the edits made since (obstacles, floor).
   const WorldDef& definition() const { return def_; }
 
+  /// Robot i's own disc (a payload fixture in rigid mode); null once it has let go.
+  const b2Fixture* robot_fixture(int i) const { return robot_fixtures_[i]; }
+
   b2World& box2d() { return *world_; }
   const b2World& box2d() const { return *world_; }
 
@@ -139,6 +142,7 @@ class World {
   b2Body* obstacle_body_ = nullptr;
   std::vector<std::vector<b2Fixture*>> obstacle_fixtures_;
   std::vector<b2Fixture*> team_fixtures_;
+  std::vector<b2Fixture*> robot_fixtures_;  // per robot, null once detached
   b2Body* payload_ = nullptr;
   std::vector<b2Body*> robots_;  // empty in rigid mode: robots are payload fixtures
   std::vector<Eigen::Vector2d> forces_;

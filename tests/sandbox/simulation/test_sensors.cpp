@@ -1,7 +1,8 @@
 // The robots' sensors behind one interface (sandbox/simulation/sensor.h): each robot has one
 // of every registered kind, the ideal ones read exactly the world's truth of its own body, a
 // compass switched off is a law without a compass, and a sensor registered here, outside the
-// built-ins, takes its own keys from its own block and changes what the robots read.
+// built-ins, takes its own keys from its own block and changes what the robots read. The
+// sensors' errors are test_sensor_errors.cpp.
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -74,12 +75,14 @@ TEST_CASE("sandbox: every robot has one sensor of each kind, the ideal ones read
   }
 }
 
-TEST_CASE("sandbox: with its compass switched off the gap law runs as the fixed-angle law", "[sandbox][sensors]") {
-  // heading_hold asks for the compass; a robot without one has no rotation to hold, so the
-  // run is the one with heading_hold 0, step for step.
+TEST_CASE("sandbox: a law that does not read the compass runs the same without it, and the compass matters to one that does",
+          "[sandbox][sensors]") {
+  // heading_hold 0: the gap law reads no compass, so switching the compass off changes
+  // nothing, step for step; heading_hold > 0 with the compass off is refused (test_sensor_errors).
   const std::vector<std::string> common = {"simulation.duration=120"};
   auto off = common, fixed = common;
   off.push_back("sensing.heading.enabled=false");
+  off.push_back("avoidance.gap.heading_hold=0");
   fixed.push_back("avoidance.gap.heading_hold=0");
   Simulation a(course("gap_compass", off)), b(course("gap_compass", fixed)), c(course("gap_compass", common));
   bool differs_from_compass = false;
@@ -88,7 +91,7 @@ TEST_CASE("sandbox: with its compass switched off the gap law runs as the fixed-
     REQUIRE(a.world().payload_position() == b.world().payload_position());
     differs_from_compass = differs_from_compass || a.world().payload_angle() != c.world().payload_angle();
   }
-  CHECK(differs_from_compass);  // the compass mattered in this run
+  CHECK(differs_from_compass);  // the compass mattered to the law that holds the heading
 }
 
 TEST_CASE("sandbox: a sensor registered outside the built-ins reads its own block and acts", "[sandbox][sensors]") {
