@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 
 #include "sandbox/app/live_values.h"
 #include "sandbox/model/input_error.h"
@@ -130,4 +131,37 @@ TEST_CASE("sandbox: the window's typed values are checked like the file's and se
   CHECK_THAT(set_live_value(s, "k"), Catch::Matchers::Contains("not NAME=NUMBER"));
   CHECK(s.controller.gains.params.number("k") == before.controller.gains.params.number("k"));
   CHECK(set_live_value(s, "mu_f=0") == "");  // zero is a floor without Coulomb friction
+}
+
+TEST_CASE("sandbox: every shipped scenario and course loads, and saving it is a fixed point", "[sandbox][scenario]") {
+  namespace fs = std::filesystem;
+  int files = 0;
+  for (const char* dir : {"assets/scenarios", "assets/courses"})
+    for (const auto& e : fs::directory_iterator(source_path(dir))) {
+      if (e.path().extension() != ".yaml") continue;
+      INFO(e.path());
+      const Scenario a = load_scenario(e.path().string());
+      const std::string text = scenario_yaml(a);
+      const Scenario b = parse_scenario(text, e.path().string());
+      CHECK(scenario_yaml(b) == text);
+      ++files;
+    }
+  CHECK(files >= 17);
+}
+
+TEST_CASE("sandbox: the realistic sensor's keys are saved and read back", "[sandbox][scenario][sensors]") {
+  const Scenario a = load_scenario(source_path("assets/courses/clutter.yaml"),
+                                   {"sensing.rate=20", "sensing.occlusion=true", "sensing.fov_deg=270",
+                                    "sensing.heading={noise_deg: 1, bias_deg: 2, drift_deg: 0.1}",
+                                    "avoidance.grasp_error=0.05"});
+  const std::string path = carry::test::temp_dir("saved_sensors") + "/saved.yaml";
+  save_scenario(a, path);
+  const Scenario b = load_scenario(path);
+  CHECK(b.sensing.sensor.rate == 20.0);
+  CHECK(b.sensing.sensor.occlusion);
+  CHECK(b.sensing.sensor.fov_deg == 270.0);
+  CHECK(b.sensing.block("heading").number("noise_deg") == 1.0);
+  CHECK(b.sensing.block("heading").number("bias_deg") == 2.0);
+  CHECK(b.sensing.block("heading").number("drift_deg") == 0.1);
+  CHECK(b.avoidance.grasp_error == 0.05);
 }
