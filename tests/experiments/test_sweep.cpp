@@ -175,3 +175,16 @@ TEST_CASE("experiments: zipped keys are one axis of the plots", "[experiments][p
   CHECK(is_png(dir + "/out/plots/final_drift_vs_task_v_des.png"));
   CHECK(read_text(dir + "/out/plots/final_drift_vs_task_v_des.svg").find("<svg") != std::string::npos);
 }
+
+TEST_CASE("experiments: every shipped sweep file expands into valid points", "[experiments][sweep]") {
+  namespace fs = std::filesystem;
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(source_path("assets/sweeps"))) {
+    if (e.path().extension() != ".yaml") continue;
+    INFO(e.path());
+    const carry::sandbox::Sweep s = carry::sandbox::load_sweep(e.path().string());
+    CHECK_FALSE(s.points.empty());
+    ++files;
+  }
+  CHECK(files >= 8);
+}
