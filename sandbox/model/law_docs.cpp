@@ -84,7 +84,7 @@ std::string key_unit(const std::string& path) {
   }
   if (section == "sensing" && second == std::string::npos) {  // the range scan's own keys, at the top of sensing:
     const std::string key = path.substr(dot + 1);
-    return key == "range" || key == "noise" ? "m" : "";
+    return key == "range" || key == "noise" ? "m" : key == "rate" ? "Hz" : key == "fov_deg" ? "deg" : "";
   }
   if (second == std::string::npos) return "";
   const std::string block = path.substr(dot + 1, second - dot - 1), key = path.substr(second + 1);

@@ -113,6 +113,9 @@ TEST_CASE("laws: a key's unit is the one its law or sensor table declares", "[la
   CHECK(key_unit("avoidance.firas.influence") == "m");
   CHECK(key_unit("sensing.range") == "m");
   CHECK(key_unit("sensing.rays").empty());          // a count
+  CHECK(key_unit("sensing.rate") == "Hz");
+  CHECK(key_unit("sensing.fov_deg") == "deg");
+  CHECK(key_unit("sensing.heading.drift_deg") == "deg/sqrt(s)");
   CHECK(key_unit("avoidance.nolaw.gain").empty());  // no such law: no unit, no throw
   CHECK(key_unit("robots.count").empty());
   CHECK(key_unit("controller.nokey").empty());
