@@ -82,6 +82,36 @@ std::vector<obstacles::KeepOut> read_keep_out(Section& sec) {
   return out;
 }
 
+// A generator's line, `from` and `to` apart; `who` begins the message ("a slalom needs").
+void read_line(Section& sec, Eigen::Vector2d& from, Eigen::Vector2d& to, const std::string& who) {
+  from = sec.vec2("from", from, limits::kPosition);
+  to = sec.vec2("to", to, limits::kPosition);
+  if ((to - from).norm() < 1e-3) sec.fail("to", who + " 'from' and 'to' apart");
+}
+
+// A range given as [min, max], min <= max, each within `range`; written back into lo, hi.
+void read_min_max(Section& sec, const std::string& key, double& lo, double& hi, const Range& range) {
+  const Eigen::Vector2d v = sec.vec2(key, {lo, hi}, range);
+  if (v.x() > v.y()) sec.fail(key, "expected [min, max] with min <= max");
+  lo = v.x();
+  hi = v.y();
+}
+
+// A non-empty list of the kinds `a` and `b` ("shapes: [box, circle]"): which of them it names.
+void read_two_kinds(Section& sec, const std::string& key, const std::string& a, bool& has_a, const std::string& b,
+                    bool& has_b) {
+  if (!sec.has(key)) return;
+  const YAML::Node n = sec.node(key);
+  if (!n.IsSequence() || n.size() == 0) sec.fail(key, "expected a list of " + a + " and/or " + b);
+  has_a = has_b = false;
+  for (const auto& e : n) {
+    const std::string v = e.IsScalar() ? e.Scalar() : "";
+    if (v == a) has_a = true;
+    else if (v == b) has_b = true;
+    else sec.fail(key, "must list " + a + " and/or " + b + ", got '" + v + "'");
+  }
+}
+
 std::vector<obstacles::ObstacleDef> read_generator(Section sec, const std::vector<obstacles::KeepOut>& auto_keep_out,
                                                    std::uint64_t seed) {
   const std::string type = sec.choice("type", "", {"clutter", "corridor", "slalom", "trap", "passage"});
@@ -108,21 +138,8 @@ std::vector<obstacles::ObstacleDef> read_generator(Section sec, const std::vecto
       }
       if (std::lround(n) < 1) sec.fail("density", "gives no obstacle over the region (density x area < 0.5)");
     }
-    const Eigen::Vector2d size = sec.vec2("size", {d.size_min, d.size_max}, kObstacleSize);
-    if (size.x() > size.y()) sec.fail("size", "expected [min, max] with min <= max");
-    d.size_min = size.x();
-    d.size_max = size.y();
-    if (sec.has("shapes")) {
-      const YAML::Node n = sec.node("shapes");
-      if (!n.IsSequence() || n.size() == 0) sec.fail("shapes", "expected a list of box and/or circle");
-      d.boxes = d.circles = false;
-      for (const auto& e : n) {
-        const std::string v = e.IsScalar() ? e.Scalar() : "";
-        if (v == "box") d.boxes = true;
-        else if (v == "circle") d.circles = true;
-        else sec.fail("shapes", "must list box and/or circle, got '" + v + "'");
-      }
-    }
+    read_min_max(sec, "size", d.size_min, d.size_max, kObstacleSize);
+    read_two_kinds(sec, "shapes", "box", d.boxes, "circle", d.circles);
     d.keep_out = read_keep_out(sec);
     d.keep_out.insert(d.keep_out.end(), auto_keep_out.begin(), auto_keep_out.end());
     const std::uint64_t own_seed = sec.unsigned_integer("seed", seed);
@@ -133,53 +150,30 @@ std::vector<obstacles::ObstacleDef> read_generator(Section sec, const std::vecto
     }
   } else if (type == "corridor") {
     obstacles::CorridorDef d;
-    d.from = sec.vec2("from", d.from, limits::kPosition);
-    d.to = sec.vec2("to", d.to, limits::kPosition);
+    read_line(sec, d.from, d.to, "a corridor needs");
     d.width = sec.number("width", d.width, kObstacleSize);
-    if ((d.to - d.from).norm() < 1e-3) sec.fail("to", "a corridor needs 'from' and 'to' apart");
     out = obstacles::corridor(d);
   } else if (type == "slalom") {
     obstacles::SlalomDef d;
-    d.from = sec.vec2("from", d.from, limits::kPosition);
-    d.to = sec.vec2("to", d.to, limits::kPosition);
+    read_line(sec, d.from, d.to, "a slalom needs");
     d.posts = sec.integer("posts", d.posts, 1, 1000);
     d.offset = sec.number("offset", d.offset, limits::kPosition);
     d.radius = sec.number("radius", d.radius, kObstacleSize);
-    if ((d.to - d.from).norm() < 1e-3) sec.fail("to", "a slalom needs 'from' and 'to' apart");
     out = obstacles::slalom(d);
   } else if (type == "trap") {
     obstacles::TrapDef d;
-    d.from = sec.vec2("from", d.from, limits::kPosition);
-    d.to = sec.vec2("to", d.to, limits::kPosition);
-    if ((d.to - d.from).norm() < 1e-3) sec.fail("to", "traps need 'from' and 'to' apart");
+    read_line(sec, d.from, d.to, "traps need");
     d.count = sec.integer("count", d.count, 1, 1000);
-    const Eigen::Vector2d width = sec.vec2("width", {d.width_min, d.width_max}, kObstacleSize);
-    const Eigen::Vector2d depth = sec.vec2("depth", {d.depth_min, d.depth_max}, kObstacleSize);
-    if (width.x() > width.y()) sec.fail("width", "expected [min, max] with min <= max");
-    if (depth.x() > depth.y()) sec.fail("depth", "expected [min, max] with min <= max");
-    d.width_min = width.x(), d.width_max = width.y(), d.depth_min = depth.x(), d.depth_max = depth.y();
+    read_min_max(sec, "width", d.width_min, d.width_max, kObstacleSize);
+    read_min_max(sec, "depth", d.depth_min, d.depth_max, kObstacleSize);
     d.offset = sec.number("offset", d.offset, limits::between(0.0, 1000.0));
-    if (sec.has("kinds")) {
-      const YAML::Node n = sec.node("kinds");
-      if (!n.IsSequence() || n.size() == 0) sec.fail("kinds", "expected a list of u and/or l");
-      d.u = d.l = false;
-      for (const auto& e : n) {
-        const std::string v = e.IsScalar() ? e.Scalar() : "";
-        if (v == "u") d.u = true;
-        else if (v == "l") d.l = true;
-        else sec.fail("kinds", "must list u and/or l, got '" + v + "'");
-      }
-    }
+    read_two_kinds(sec, "kinds", "u", d.u, "l", d.l);
     out = obstacles::traps(d, sec.unsigned_integer("seed", seed));
   } else if (type == "passage") {
     obstacles::PassageDef d;
-    d.from = sec.vec2("from", d.from, limits::kPosition);
-    d.to = sec.vec2("to", d.to, limits::kPosition);
-    if ((d.to - d.from).norm() < 1e-3) sec.fail("to", "passages need 'from' and 'to' apart");
+    read_line(sec, d.from, d.to, "passages need");
     d.walls = sec.integer("walls", d.walls, 1, 1000);
-    const Eigen::Vector2d opening = sec.vec2("opening", {d.opening_min, d.opening_max}, kObstacleSize);
-    if (opening.x() > opening.y()) sec.fail("opening", "expected [min, max] with min <= max");
-    d.opening_min = opening.x(), d.opening_max = opening.y();
+    read_min_max(sec, "opening", d.opening_min, d.opening_max, kObstacleSize);
     d.offset = sec.number("offset", d.offset, limits::between(0.0, 1000.0));
     d.span = sec.number("span", d.span, limits::between(0.01, 1e5));
     if (!(d.span > d.offset + 0.5 * d.opening_max)) sec.fail("span", "must be more than offset + opening max / 2");
