@@ -159,14 +159,16 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
   cmd.target_velocity = target_velocity_;
   if (avoidance_) {
     if (m.has_heading && !heading_known_) heading_start_ = m.heading, heading_known_ = true;
+    // The payload's turn since the start, as this robot's compass says (0 without one).
+    const double turn = m.has_heading ? std::remainder(m.heading - heading_start_, 2.0 * M_PI) : 0.0;
     AvoidanceInput in;
-    in.readings = config_.avoidance.self_filter ? &without_team(m) : &m.ranges;
+    in.readings = config_.avoidance.self_filter ? &without_team(m.ranges, turn) : &m.ranges;
     in.velocity = v;
     in.target_velocity = target_velocity_;
     in.line_offset = line_offset();
     in.t = m.t;
     if (avoidance_->uses_compass() && m.has_heading) {
-      in.rotation = std::remainder(m.heading - heading_start_, 2.0 * M_PI);
+      in.rotation = turn;
       in.has_rotation = true;
       // The payload centre's offset from the goal line, the same for every robot of the
       // team whatever it turned: own odometry less the turn of own grasp arm.
@@ -187,13 +189,12 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
   return u;
 }
 
-const std::vector<RangeReading>& TransportAgent::without_team(const Measurement& m) {
-  // The footprint this robot assumes (its grasp), turned by what its compass says the payload
-  // turned; a reading ending within it, or within kSelfMargin of it, is of the team.
+const std::vector<RangeReading>& TransportAgent::without_team(const std::vector<RangeReading>& readings, double turn) {
+  // The footprint this robot assumes (its grasp), turned by `turn`; a reading ending within
+  // it, or within kSelfMargin of it, is of the team.
   constexpr double kSelfMargin = 0.05;  // [m]
-  own_readings_ = m.ranges;
+  own_readings_ = readings;
   if (!grasp_.known) return own_readings_;
-  const double turn = m.has_heading && heading_known_ ? std::remainder(m.heading - heading_start_, 2.0 * M_PI) : 0.0;
   const Eigen::Rotation2Dd to_payload(-(grasp_.angle + turn));
   const Eigen::Vector2d arm = Eigen::Rotation2Dd(turn) * grasp_.offset;
   const Eigen::Vector2d limit = grasp_.half_extents + Eigen::Vector2d::Constant(kSelfMargin);

@@ -81,8 +81,9 @@ class TransportAgent {
   void follow_route();  // switch goal lines from own odometry
   void set_avoidance();
   void turn_with_steering(const Eigen::Vector2d& tracked);
-  /// m's readings with those of the robot's own team (within its assumed footprint) not hits.
-  const std::vector<RangeReading>& without_team(const Measurement& m);
+  /// The readings with those of the robot's own team (within its assumed footprint, turned by
+  /// the payload's turn [rad] by its compass) no longer hits.
+  const std::vector<RangeReading>& without_team(const std::vector<RangeReading>& readings, double turn);
 
   AgentConfig config_;
   Grasp grasp_;  // kept by set_config: it is the robot's, not the team's

@@ -19,5 +19,5 @@ zip:
   avoidance.grasp_error:     [0, 0, 0, 0, 0, 0.05, 0.05, 0.05]
   sensing.occlusion:         [false, false, false, false, false, false, false, true]
 seeds: {from: 3001, count: 6}
-metrics: [obstacles.contacts, obstacles.min_clearance, goal.time, wall_seconds]
+metrics: [obstacles.contacts, obstacles.min_clearance, goal.time]
 success: ["goal.reached == true", "obstacles.contacts == 0"]

@@ -63,11 +63,6 @@ std::string law_tables_markdown() {
 }
 
 std::string key_unit(const std::string& path) {
-  const auto in = [](const agents::ParamTable& table, const std::string& key) -> const agents::ParamSpec* {
-    for (const auto& p : table)
-      if (p.key == key) return &p;
-    return nullptr;
-  };
   const std::size_t dot = path.find('.'), second = path.find('.', dot + 1);
   if (dot == std::string::npos) return "";
   const std::string section = path.substr(0, dot);
@@ -75,7 +70,7 @@ std::string key_unit(const std::string& path) {
     std::string unit;
     bool found = false;
     for (const auto& law : agents::control_law_names())
-      if (const auto* p = in(agents::control_law_table(law), path.substr(dot + 1))) {
+      if (const auto* p = agents::find_param(agents::control_law_table(law), path.substr(dot + 1))) {
         if (found && p->unit != unit) return "";
         unit = p->unit;
         found = true;
@@ -90,9 +85,9 @@ std::string key_unit(const std::string& path) {
   const std::string block = path.substr(dot + 1, second - dot - 1), key = path.substr(second + 1);
   try {
     if (section == "avoidance")
-      if (const auto* p = in(agents::avoidance_law_table(block), key)) return p->unit;
+      if (const auto* p = agents::find_param(agents::avoidance_law_table(block), key)) return p->unit;
     if (section == "sensing")
-      if (const auto* p = in(sensor_keys(block), key)) return p->unit;
+      if (const auto* p = agents::find_param(sensor_keys(block), key)) return p->unit;
   } catch (const std::invalid_argument&) {  // no such law or sensor
   }
   return "";

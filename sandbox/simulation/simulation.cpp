@@ -17,15 +17,15 @@ Simulation::Simulation(const Scenario& scenario)
     agents::Grasp grasp;  // what robot i assumes of its hold, fixed now: no payload state
     grasp.known = true;
     grasp.offset = world_.robot_position(i) - world_.payload_position();
-    grasp.half_extents = 0.5 * scenario.payload.size + Eigen::Vector2d::Constant(scenario.robots.radius);
+    Eigen::Vector2d sides = scenario.payload.size;
     if (const double e = scenario.avoidance.grasp_error; e > 0.0) {
       // Relative errors of its arm and of the payload's sides, its own stream (substream 5000 + i).
       obstacles::Rng rng(obstacles::substream(scenario.simulation.seed, 5000 + i));
       grasp.offset *= 1.0 + e * obstacles::normal(rng);
       const double ex = e * obstacles::normal(rng), ey = e * obstacles::normal(rng);
-      grasp.half_extents = 0.5 * Eigen::Vector2d(scenario.payload.size.x() * (1.0 + ex), scenario.payload.size.y() * (1.0 + ey)) +
-                           Eigen::Vector2d::Constant(scenario.robots.radius);
+      sides = sides.cwiseProduct(Eigen::Vector2d(1.0 + ex, 1.0 + ey));
     }
+    grasp.half_extents = 0.5 * sides + Eigen::Vector2d::Constant(scenario.robots.radius);
     grasp.angle = world_.payload_angle();
     agents_.emplace_back(agent_config(scenario, i), grasp);
     actuators_.emplace_back(robot_hardware(scenario.team, scenario.controller.gains, i).max_force);
