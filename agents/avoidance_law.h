@@ -23,6 +23,8 @@ namespace carry::agents {
 /// What one robot knows at a control tick, for its avoidance law.
 struct AvoidanceInput {
   const std::vector<RangeReading>* readings = nullptr;  ///< own range readings (never null in act())
+  /// The readings were scanned at this tick; false while a scanner holds its last scan (sensing.rate).
+  bool new_scan = true;
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();         ///< own measured velocity [m/s]
   Eigen::Vector2d target_velocity = Eigen::Vector2d::Zero();  ///< the task's v_des d [m/s]
   /// Own signed distance to the left of the current goal line, from own odometry [m].

@@ -55,19 +55,35 @@ const char* GapLaw::mode_name(int mode) const {
   }
 }
 
-double GapLaw::free_length(const std::vector<RangeReading>& readings, const Eigen::Vector2d& heading,
-                           const Grasp& grasp, double clearance) {
+std::vector<Eigen::Vector2d> GapLaw::footprint_points(const std::vector<RangeReading>& readings, const Grasp& grasp) {
+  std::vector<Eigen::Vector2d> points;
+  footprint_points(readings, grasp, points);
+  return points;
+}
+
+void GapLaw::footprint_points(const std::vector<RangeReading>& readings, const Grasp& grasp,
+                              std::vector<Eigen::Vector2d>& points) {
   // In the footprint's frame at the start; a robot that does not know its grasp is its own footprint.
   const Eigen::Vector2d offset = grasp.known ? grasp.offset : Eigen::Vector2d::Zero();
+  points.clear();
+  for (const auto& r : readings)
+    if (r.hit) points.push_back(rotated(offset + r.distance * r.direction, -grasp.angle));
+}
+
+double GapLaw::free_length(const std::vector<RangeReading>& readings, const Eigen::Vector2d& heading,
+                           const Grasp& grasp, double clearance) {
+  return free_length(footprint_points(readings, grasp), heading, grasp, clearance);
+}
+
+double GapLaw::free_length(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& heading,
+                           const Grasp& grasp, double clearance) {
   const Eigen::Vector2d extent =
       (grasp.known ? grasp.half_extents : Eigen::Vector2d::Zero()) + Eigen::Vector2d::Constant(clearance);
   const Eigen::Vector2d h = rotated(heading, -grasp.angle);
   double free = std::numeric_limits<double>::infinity();
-  for (const auto& r : readings) {
-    if (!r.hit) continue;
-    // The sensed point relative to the footprint's centre; it meets the footprint moving
+  for (const Eigen::Vector2d& q : points) {
+    // The sensed point q relative to the footprint's centre meets the footprint moving
     // along h where the ray from it along -h enters the box (slab method).
-    const Eigen::Vector2d q = rotated(offset + r.distance * r.direction, -grasp.angle);
     double enter = -std::numeric_limits<double>::infinity(), leave = std::numeric_limits<double>::infinity();
     bool misses = false;
     for (int k = 0; k < 2; ++k) {
@@ -92,6 +108,61 @@ double GapLaw::free_length(const std::vector<RangeReading>& readings, const Eige
   return free;
 }
 
+void GapLaw::decide(const AvoidanceInput& in, const Eigen::Vector2d& d, double v, double home, const Grasp& grasp) {
+  const double since = decided_ ? std::max(0.0, in.t - t_decided_) : 0.0;
+  t_decided_ = in.t;
+  const bool hold = gains_.heading_hold > 0.0 && in.has_rotation;
+  // The sensed points in the footprint's frame, once per scan: every candidate heading tests them.
+  footprint_points(*in.readings, grasp, points_);
+  const auto free_at = [&](double a) { return free_length(points_, rotated(d, a), grasp, gains_.clearance); };
+
+  want_ = home;
+  speed_fraction_ = 1.0;
+  if (free_at(home) >= gains_.lookahead) {
+    mode_ = Free;
+    free_for_ += since;
+    if (free_for_ > kRelease) side_ = 0;
+    return;
+  }
+  free_for_ = 0.0;
+  // The nearest free heading on each side of home, and the freest one of each side.
+  double nearest[2] = {kNone, kNone}, freest[2] = {home, home}, most[2] = {-1.0, -1.0};
+  for (int j = -candidates_; j <= candidates_; ++j) {
+    const double a = j * step_;
+    if (a == home) continue;
+    const int k = a > home ? 1 : 0;  // 1: left of home, 0: right
+    const double f = free_at(a);
+    if (f > most[k]) most[k] = f, freest[k] = a;
+    if (f >= gains_.lookahead && std::abs(a - home) < std::abs(nearest[k] - home)) nearest[k] = a;
+  }
+  const bool open[2] = {nearest[0] != kNone, nearest[1] != kNone};
+  // Which way the team already goes: followed by a robot that has not chosen, and by
+  // one that chose the other way if it sees that way open (the team agrees through
+  // the payload's motion, not by messages).
+  const int team = lateral_ > kYield * v ? 1 : lateral_ < -kYield * v ? -1 : 0;
+  if (team != 0 && team != side_ && open[team > 0]) side_ = team;
+  if (side_ == 0) {
+    const double turn_left = open[1] ? nearest[1] - home : kNone, turn_right = open[0] ? home - nearest[0] : kNone;
+    // A clearly shorter way round; else towards the goal line, or to the right on it.
+    side_ = turn_left + kTie < turn_right    ? 1
+            : turn_right + kTie < turn_left  ? -1
+            : in.line_offset < -kBand        ? 1
+                                             : -1;
+  }
+  // Blocked on the side chosen while the other is open: go round the other way. Robots
+  // that see the same points switch alike; one that does not follows the team's motion.
+  if (hold && !open[side_ > 0 ? 1 : 0] && open[side_ > 0 ? 0 : 1]) side_ = -side_;
+  const int k = side_ > 0 ? 1 : 0;
+  if (open[k]) {
+    want_ = nearest[k];
+    mode_ = side_ > 0 ? Left : Right;
+  } else {  // nothing free on our side: its freest heading, slowing to a stop before the obstacle
+    want_ = freest[k];
+    speed_fraction_ = std::clamp((most[k] / gains_.lookahead - kStopFraction) / (1.0 - kStopFraction), 0.0, 1.0);
+    mode_ = Blocked;
+  }
+}
+
 AvoidanceCommand GapLaw::act(const AvoidanceInput& in) {
   AvoidanceCommand c;
   c.target_velocity = in.target_velocity;
@@ -111,52 +182,11 @@ AvoidanceCommand GapLaw::act(const AvoidanceInput& in) {
   const bool hold = gains_.heading_hold > 0.0 && in.has_rotation;
   Grasp grasp = *in.grasp;
   if (hold) grasp.offset = rotated(grasp.offset, in.rotation), grasp.angle += in.rotation;
-  const auto free_at = [&](double a) { return free_length(*in.readings, rotated(d, a), grasp, gains_.clearance); };
-
-  double want = home, speed = v;
-  if (free_at(home) >= gains_.lookahead) {
-    c.mode = Free;
-    free_for_ += h;
-    if (free_for_ > kRelease) side_ = 0;
-  } else {
-    free_for_ = 0.0;
-    // The nearest free heading on each side of home, and the freest one of each side.
-    double nearest[2] = {kNone, kNone}, freest[2] = {home, home}, most[2] = {-1.0, -1.0};
-    for (int j = -candidates_; j <= candidates_; ++j) {
-      const double a = j * step_;
-      if (a == home) continue;
-      const int k = a > home ? 1 : 0;  // 1: left of home, 0: right
-      const double f = free_at(a);
-      if (f > most[k]) most[k] = f, freest[k] = a;
-      if (f >= gains_.lookahead && std::abs(a - home) < std::abs(nearest[k] - home)) nearest[k] = a;
-    }
-    const bool open[2] = {nearest[0] != kNone, nearest[1] != kNone};
-    // Which way the team already goes: followed by a robot that has not chosen, and by
-    // one that chose the other way if it sees that way open (the team agrees through
-    // the payload's motion, not by messages).
-    const int team = lateral_ > kYield * v ? 1 : lateral_ < -kYield * v ? -1 : 0;
-    if (team != 0 && team != side_ && open[team > 0]) side_ = team;
-    if (side_ == 0) {
-      const double turn_left = open[1] ? nearest[1] - home : kNone, turn_right = open[0] ? home - nearest[0] : kNone;
-      // A clearly shorter way round; else towards the goal line, or to the right on it.
-      side_ = turn_left + kTie < turn_right    ? 1
-              : turn_right + kTie < turn_left  ? -1
-              : in.line_offset < -kBand        ? 1
-                                               : -1;
-    }
-    // Blocked on the side chosen while the other is open: go round the other way. Robots
-    // that see the same points switch alike; one that does not follows the team's motion.
-    if (hold && !open[side_ > 0 ? 1 : 0] && open[side_ > 0 ? 0 : 1]) side_ = -side_;
-    const int k = side_ > 0 ? 1 : 0;
-    if (open[k]) {
-      want = nearest[k];
-      c.mode = side_ > 0 ? Left : Right;
-    } else {  // nothing free on our side: its freest heading, slowing to a stop before the obstacle
-      want = freest[k];
-      speed = v * std::clamp((most[k] / gains_.lookahead - kStopFraction) / (1.0 - kStopFraction), 0.0, 1.0);
-      c.mode = Blocked;
-    }
-  }
+  if (in.new_scan || !decided_) decide(in, d, v, home, grasp);
+  decided_ = true;
+  // Between scans the decision stands; free, the way home is followed as it moves.
+  const double want = mode_ == Free ? home : want_, speed = v * speed_fraction_;
+  c.mode = mode_;
   // Turn at a bounded rate: a heading that jumps would jolt the team into rotating.
   chosen_ += std::clamp(want - chosen_, -kTurnRate * h, kTurnRate * h);
   c.target_velocity = speed * rotated(d, chosen_);

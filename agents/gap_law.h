@@ -19,6 +19,10 @@
 // once chosen is kept until the way home has been free for 2 s; and a robot whose own
 // velocity shows the team going the other way follows it if it sees that way open.
 // Robots that see nothing that matters track the way home.
+//
+// The choice is made at each new scan (a robot's planner runs at its scanner's rate,
+// sensing.rate; every tick when 0) and stands until the next; the turn towards it, the way
+// home and the compass's hold are followed at every control tick.
 
 #include "agents/avoidance_law.h"
 
@@ -55,8 +59,18 @@ class GapLaw : public AvoidanceLaw {
   /// point within the clearance lies on the side the heading moves towards.
   static double free_length(const std::vector<RangeReading>& readings, const Eigen::Vector2d& heading,
                             const Grasp& grasp, double clearance);
+  /// The same from the hit points already placed in the footprint's frame (footprint_points).
+  static double free_length(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& heading,
+                            const Grasp& grasp, double clearance);
+  /// Each hit reading's point relative to the footprint's centre, in the footprint's frame.
+  static std::vector<Eigen::Vector2d> footprint_points(const std::vector<RangeReading>& readings, const Grasp& grasp);
+  static void footprint_points(const std::vector<RangeReading>& readings, const Grasp& grasp,
+                               std::vector<Eigen::Vector2d>& points);
 
  private:
+  // The choice of heading and speed from this scan's points: mode_, want_, speed_fraction_, side_.
+  void decide(const AvoidanceInput& in, const Eigen::Vector2d& d, double v, double home, const Grasp& grasp);
+
   GapGains gains_;
   double step_ = 0.0;    // between candidate headings [rad]
   int candidates_ = 1;   // on each side of d
@@ -66,6 +80,12 @@ class GapLaw : public AvoidanceLaw {
   double free_for_ = 0.0; // time the way home has been free [s]
   double t_prev_ = 0.0;
   bool started_ = false;
+  bool decided_ = false;
+  double t_decided_ = 0.0;      // [s]
+  int mode_ = Free;             // of the last decision
+  double want_ = 0.0;           // the heading decided, relative to d [rad] (Free: home, as it moves)
+  double speed_fraction_ = 1.0; // of v decided
+  std::vector<Eigen::Vector2d> points_;  // scratch: this tick's sensed points in the footprint's frame
 };
 
 }  // namespace carry::agents

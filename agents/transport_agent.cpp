@@ -163,6 +163,7 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
     const double turn = m.has_heading ? std::remainder(m.heading - heading_start_, 2.0 * M_PI) : 0.0;
     AvoidanceInput in;
     in.readings = config_.avoidance.self_filter ? &without_team(m.ranges, turn) : &m.ranges;
+    in.new_scan = m.range_age == 0.0;
     in.velocity = v;
     in.target_velocity = target_velocity_;
     in.line_offset = line_offset();
@@ -195,7 +196,8 @@ const std::vector<RangeReading>& TransportAgent::without_team(const std::vector<
   constexpr double kSelfMargin = 0.05;  // [m]
   own_readings_ = readings;
   if (!grasp_.known) return own_readings_;
-  const Eigen::Rotation2Dd to_payload(-(grasp_.angle + turn));
+  // As a matrix: an Eigen::Rotation2Dd times a vector takes a sine and a cosine each time.
+  const Eigen::Matrix2d to_payload = Eigen::Rotation2Dd(-(grasp_.angle + turn)).toRotationMatrix();
   const Eigen::Vector2d arm = Eigen::Rotation2Dd(turn) * grasp_.offset;
   const Eigen::Vector2d limit = grasp_.half_extents + Eigen::Vector2d::Constant(kSelfMargin);
   for (auto& r : own_readings_) {

@@ -176,6 +176,31 @@ TEST_CASE("agents: with nothing sensed the gap law tracks the way home", "[agent
   CHECK(law.act(in).target_velocity.isZero());
 }
 
+TEST_CASE("agents: between scans the gap law keeps the choice of the last scan", "[agents][gap]") {
+  GapLaw law(avoidance_law_params(gains("gap")));
+  const Grasp grasp = grasp_at({1.0, 0.5});
+  // A point 2 m ahead of the robot (1.9 m in front of the footprint, lookahead 3 m): it turns.
+  const auto blocked = ring(24, {{0.0, 2.0}});
+  const auto clear = ring(24);
+  AvoidanceInput in = input(blocked, grasp, 0.0);
+  const int turned = law.act(in).mode;
+  REQUIRE(turned != GapLaw::Free);
+  // The scanner holds its last scan: what the robot is handed between scans is not a new
+  // decision, even if it differs (here it is empty), and the turn towards the choice goes on.
+  in = input(clear, grasp, 0.01);
+  in.new_scan = false;
+  const AvoidanceCommand held = law.act(in);
+  CHECK(held.mode == turned);
+  CHECK(held.target_velocity.y() != 0.0);
+  // The next scan, clear: free, and on its way back towards the task's heading.
+  in = input(clear, grasp, 0.02);
+  CHECK(law.act(in).mode == GapLaw::Free);
+  // With every tick a scan (sensing.rate 0) the same clear readings free it at once.
+  GapLaw every(avoidance_law_params(gains("gap")));
+  CHECK(every.act(input(blocked, grasp, 0.0)).mode == turned);
+  CHECK(every.act(input(clear, grasp, 0.01)).mode == GapLaw::Free);
+}
+
 TEST_CASE("agents: avoidance laws over random readings", "[agents][vortex][gap][property]") {
   std::mt19937_64 rng(GENERATE(1u, 2u, 3u, 4u, 5u));
   std::uniform_real_distribution<double> dist(0.0, 4.0), coin(0.0, 1.0), angle(-M_PI, M_PI);
