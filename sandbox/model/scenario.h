@@ -71,7 +71,15 @@ struct SimulationDef {
   Attachment attachment = Attachment::Weld;
   int velocity_iterations = 8;  ///< Box2D solver iterations, >= 1
   int position_iterations = 3;  ///< Box2D solver iterations, >= 0
+  /// End the run once the team has been still (speed under kStallSpeedFraction of v_des(t))
+  /// this long [s]: a stall that will not end, in a benchmark; 0: never, else >= kStallTime.
+  double stop_on_stall = 0.0;
 };
+
+/// Under this fraction of v_des(t) the team counts as not moving (summary's stall).
+inline constexpr double kStallSpeedFraction = 0.1;
+/// Not moving this long at the end of a run is a stall [s] (summary.h).
+inline constexpr double kStallTime = 10.0;
 
 struct OutputsDef {
   std::string telemetry = "telemetry.csv";  ///< file name in the output folder, "" for none

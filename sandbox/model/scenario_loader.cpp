@@ -304,6 +304,10 @@ void read_simulation(Section sec, SimulationDef& s) {
                           attachment_names());
   s.velocity_iterations = sec.integer("velocity_iterations", s.velocity_iterations, 1, 1000);
   s.position_iterations = sec.integer("position_iterations", s.position_iterations, 0, 1000);
+  s.stop_on_stall = sec.number("stop_on_stall", s.stop_on_stall, {0.0, 1e7, false, false});
+  if (s.stop_on_stall > 0.0 && s.stop_on_stall < kStallTime)
+    sec.fail("stop_on_stall", "must be 0 (never) or at least " + std::to_string(static_cast<int>(kStallTime)) +
+                                  " s, the stall a summary reports");
   sec.finish();
 }
 

@@ -271,7 +271,9 @@ std::string scenario_yaml(const Scenario& s) {
   e << YAML::Key << "seed" << YAML::Value << sim.seed;
   e << YAML::Key << "attachment" << YAML::Value << name_of(sim.attachment, attachment_names());
   e << YAML::Key << "velocity_iterations" << YAML::Value << sim.velocity_iterations << YAML::Key
-    << "position_iterations" << YAML::Value << sim.position_iterations << YAML::EndMap;
+    << "position_iterations" << YAML::Value << sim.position_iterations;
+  if (sim.stop_on_stall > 0.0) e << YAML::Key << "stop_on_stall" << YAML::Value << sim.stop_on_stall;
+  e << YAML::EndMap;
   e << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "telemetry" << YAML::Value << s.outputs.telemetry << YAML::Key << "summary" << YAML::Value
     << s.outputs.summary << YAML::Key << "telemetry_interval" << YAML::Value << s.outputs.telemetry_interval

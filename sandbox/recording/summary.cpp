@@ -13,8 +13,6 @@ namespace carry::sandbox {
 
 namespace {
 constexpr double kSettleBand = 0.05;  // the 5 % band of v_des
-constexpr double kStallFraction = 0.1;  // under this fraction of v_des(t) counts as not moving
-constexpr double kStallTime = 10.0;     // [s] not moving this long at the end is a stall
 }
 
 void SummaryRecorder::end(const Simulation& sim, const RunInfo&) {
@@ -35,7 +33,7 @@ void SummaryRecorder::step(const Simulation& sim) {
   if (w.obstacle_count() > 0) min_clearance_ = std::min(min_clearance_, w.clearance(std::min(2.0, min_clearance_)));
   const double vd = desired_speed(sim.scenario(), w.time());
   const double speed = w.com_velocity().norm();
-  if (vd <= 0.0 || speed >= kStallFraction * vd) last_moving_ = w.time();
+  if (vd <= 0.0 || speed >= kStallSpeedFraction * vd) last_moving_ = w.time();
   outside_now_ = std::abs(speed - vd) > kSettleBand * std::max(vd, 1e-12);
   if (outside_now_) {
     last_outside_ = w.time();

@@ -137,6 +137,11 @@ void Simulation::step() {
   const GoalDef& goal = scenario().task.goal;
   if (goal.enabled && goal_time_ < 0.0 && (world_.com_position() - goal.position).norm() <= goal.tolerance)
     goal_time_ = world_.time();
+  if (const double still = scenario().simulation.stop_on_stall; still > 0.0) {
+    const double t = world_.time(), vd = desired_speed(scenario(), t);
+    if (vd <= 0.0 || world_.com_velocity().norm() >= kStallSpeedFraction * vd) moving_at_ = t;
+    stopped_still_ = t - moving_at_ >= still - 1e-9;
+  }
 }
 
 TrackingErrors Simulation::tracking() const {

@@ -57,8 +57,11 @@ class Simulation {
 
   /// One physics step, preceded by a control tick when one is due.
   void step();
-  /// At the duration, or at the goal when the scenario stops there.
-  bool finished() const { return steps_ >= total_steps_ || (scenario().task.goal.stop && goal_time_ >= 0.0); }
+  /// At the duration, at the goal when the scenario stops there, or still for
+  /// simulation.stop_on_stall seconds when it asks for that.
+  bool finished() const {
+    return steps_ >= total_steps_ || (scenario().task.goal.stop && goal_time_ >= 0.0) || stopped_still_;
+  }
   /// When the centre of mass first entered the goal region [s]; < 0 if not (yet).
   double goal_time() const { return goal_time_; }
   /// Robot i's latest range rays (empty without a range scan), for drawing.
@@ -121,6 +124,8 @@ class Simulation {
   std::vector<double> line_arc_;             // the plan's arc length at each corner [m]
   double route_length_ = 0.0;                // [m]
   double goal_time_ = -1.0;
+  double moving_at_ = 0.0;      // last time the team moved, with stop_on_stall [s]
+  bool stopped_still_ = false;  // still for stop_on_stall
   Eigen::Vector2d heading_, normal_, com0_;
   double angle0_ = 0.0;
   long long steps_ = 0, total_steps_ = 0;
