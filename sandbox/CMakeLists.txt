@@ -86,6 +86,7 @@ add_library(carry_experiments
   experiments/aggregate.cpp
   experiments/aggregate_plots.cpp
   experiments/slurm.cpp
+  experiments/sweep_table.cpp
   experiments/sweep.cpp
   experiments/sweep_folder.cpp
   experiments/sweep_runner.cpp

@@ -114,7 +114,9 @@ int sweep_command(const SweepArgs& a, StopFlag& stop) {
   if (!a.aggregate_dir.empty()) {
     const AggregateReport g = aggregate_sweep(a.aggregate_dir, &video_drawing());
     std::cerr << g.complete << " of " << g.points << " runs complete; wrote " << g.results_path << " and "
-              << g.aggregate_path << "\n";
+              << g.aggregate_path;
+    if (!g.table_paths.empty()) std::cerr << " and " << g.table_paths.back();
+    std::cerr << "\n";
     say_missing(g, false);
     return 0;
   }
@@ -167,6 +169,7 @@ int sweep_command(const SweepArgs& a, StopFlag& stop) {
   std::cerr << "wrote " << g.results_path << " and " << g.aggregate_path << " (" << g.complete << " of " << g.points
             << " runs complete)";
   if (!g.plots.empty()) std::cerr << " and " << g.plots.size() << " plots in " << out << "/plots";
+  if (!g.table_paths.empty()) std::cerr << "; the table: " << g.table_paths.back();
   std::cerr << "\n";
   say_missing(g, o.shards > 1);
   if (r.interrupted) {

@@ -15,6 +15,7 @@
 #include "sandbox/experiments/aggregate_plots.h"
 #include "sandbox/experiments/sweep.h"
 #include "sandbox/experiments/sweep_runner.h"
+#include "sandbox/experiments/sweep_table.h"
 #include "sandbox/model/atomic_file.h"
 #include "sandbox/recording/summary_json.h"
 #include "sandbox/run/drawing.h"
@@ -240,6 +241,39 @@ AggregateReport aggregate_sweep(const std::string& dir, const Drawing* drawing) 
   }
   report.aggregate_path = (fs::path(dir) / "aggregate.csv").string();
   write_file_atomically(report.aggregate_path, ag.str());
+
+  if (sweep.contains("table")) {
+    const Json& def = sweep.at("table");
+    SweepTable table;
+    for (std::size_t a : cell_axes) table.axes.push_back(axes[a]);
+    for (const auto& c : def.at("counts")) {
+      table.count_names.push_back(c.at("name").get<std::string>());
+      table.count_conditions.push_back(c.at("text").get<std::string>());
+    }
+    table.median_fields = def.at("medians").get<std::vector<std::string>>();
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const auto& rs = members[cells[i]];
+      SweepTableRow row;
+      row.cell = cells[i];
+      row.runs = rate[i].runs;
+      row.successes = static_cast<int>(std::lround(rate[i].rate * rate[i].runs));
+      row.wilson_lo = rate[i].lo;
+      row.wilson_hi = rate[i].hi;
+      for (const auto& c : def.at("counts")) {
+        int n = 0;
+        for (const Row* r : rs)
+          n += holds(lookup(r->summary, c.at("field").get<std::string>()), c.at("op").get<std::string>(),
+                     c.at("value").get<std::string>());
+        row.counts.push_back(n);
+      }
+      for (const auto& f : table.median_fields) row.medians.push_back(stats(rs, f).median);
+      table.rows.push_back(row);
+    }
+    report.table_paths = write_sweep_table(table, dir);
+  } else {
+    fs::remove(fs::path(dir) / "table.csv");
+    fs::remove(fs::path(dir) / "table.md");
+  }
   if (cells.empty() || !drawing) return report;
 
   AggregatedCells data;

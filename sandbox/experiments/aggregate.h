@@ -6,6 +6,8 @@
 //   aggregate.csv  per cell of the axes (every axis but the seed) and metric: count, mean,
 //                  standard deviation, median, min, max, a 95 % interval of the mean
 //                  (Student's t), and the cell's success rate with its Wilson interval
+//   table.csv/.md  when the sweep file asks for a table: one row per cell, its success
+//                  rate with the Wilson interval, counts of runs meeting conditions, medians
 //   missing.csv    only while some point has no complete run: run, folder, state (why:
 //                  not started, unfinished, interrupted, ...) and its axis values
 //
@@ -29,6 +31,7 @@ struct AggregateReport {
   std::vector<MissingRun> missing;  ///< the points without a complete run, in point order
   std::string results_path, aggregate_path, missing_path;
   std::vector<std::string> plots;  ///< PNG and SVG files under DIR/plots
+  std::vector<std::string> table_paths;  ///< DIR/table.csv and table.md, when the sweep has a table
 };
 
 /// Reads DIR/sweep.json and DIR/runs/; writes DIR/results.csv and DIR/aggregate.csv, and

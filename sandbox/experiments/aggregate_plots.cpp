@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "sandbox/experiments/sweep_table.h"
 #include "sandbox/model/law_docs.h"
 #include "sandbox/run/drawing.h"
 #include "video/plot_data.h"
@@ -15,23 +16,6 @@ namespace carry::sandbox {
 namespace fs = std::filesystem;
 
 namespace {
-
-// A summary metric's name with its unit, for a plot's axis: "max_drift [m]" (summary.h).
-std::string with_unit(const std::string& metric) {
-  static const std::vector<std::pair<std::string, std::string>> units = {
-      {"final_drift", "m"}, {"max_drift", "m"}, {"final_sigma_x", "m"}, {"path_length", "m"},
-      {"obstacles.min_clearance", "m"}, {"route.max_deviation", "m"}, {"route.final_deviation", "m"},
-      {"prediction.error_norm", "m"}, {"prediction.simulated_error_norm", "m"}, {"max_attachment_error", "m"},
-      {"total_rotation", "rad"}, {"max_rotation", "rad"}, {"total_rotation_deg", "deg"},
-      {"prediction.theta_ss_deg", "deg"}, {"prediction.simulated_theta_deg", "deg"},
-      {"final_speed", "m/s"}, {"final_speed_error", "m/s"}, {"final_velocity_error", "m/s"}, {"final_v_des", "m/s"},
-      {"final_angular_velocity", "rad/s"}, {"time_within_5pct", "s"}, {"goal.time", "s"}, {"stalled_since", "s"},
-      {"simulated_time", "s"}, {"wall_seconds", "s"}, {"obstacles.contact_impulse", "N s"},
-      {"estimates.coulomb_sum_norm", "N"}, {"estimates.viscous_sum", "N s/m"}};
-  for (const auto& [name, unit] : units)
-    if (name == metric) return metric + " [" + unit + "]";
-  return metric;
-}
 
 // A sweep axis with the units its law or sensor tables declare: "controller.k [N s/m]";
 // zipped keys each with theirs, "controller.k [N s/m], controller.k_i [N/m]".
@@ -113,7 +97,7 @@ std::vector<std::string> draw_sweep_plots(const AggregatedCells& data, const std
     const std::string& axis = plot_axes[0];
     for (const auto& m : data.metrics) {
       video::BandPlot plot{title + ": " + m + " against " + axis + " (mean, 95 % interval)", axis_label(axis),
-                           with_unit(m), {{}}};
+                           metric_with_unit(m), {{}}};
       bool any = false;
       for (std::size_t c = 0; c < cells.size(); ++c) {
         const CellStats& st = data.band.at(m)[c];
@@ -138,7 +122,7 @@ std::vector<std::string> draw_sweep_plots(const AggregatedCells& data, const std
         if (std::find(values.begin(), values.end(), key[other]) == values.end()) values.push_back(key[other]);
       for (const auto& m : data.metrics) {
         video::BandPlot plot{title + ": " + m + " against " + axis + " (mean, 95 % interval)", axis_label(axis),
-                             with_unit(m), {}};
+                             metric_with_unit(m), {}};
         bool any = false;
         for (const auto& v : values) {
           // "noise = 0.02"; of zipped keys "k, k_i = 0.2, 0.01"

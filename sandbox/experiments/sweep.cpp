@@ -20,11 +20,16 @@ namespace {
 
 constexpr int kMaxPoints = 1000000;
 
-// One axis group: its keys and, per value index, one YAML value per key.
+// One axis group: its keys and, per value index, one YAML value per key. A group of
+// named variants has, per row, each axis's label and the overrides (and base) they stand for.
 struct Group {
   std::vector<std::string> keys;
   std::vector<YAML::Node> at;                     // where each key stands, for messages
   std::vector<std::vector<std::string>> rows;     // rows[i][k]: value i of key k
+  bool named = false;                             // variants: the rows are labels
+  std::vector<std::vector<std::string>> sets;     // per row: "key=value" of its variants
+  std::vector<std::string> bases;                 // per row: the base a variant names, or ""
+  std::vector<std::vector<YAML::Node>> origins;   // per row: each variant's entry, for messages
 };
 
 std::string yaml_text(const YAML::Node& n) {
@@ -134,6 +139,75 @@ Group random_group(Section& top) {
   return g;
 }
 
+// variants: {axis: {label: {key: value, ..., base: FILE}}}: each axis a set of named
+// variants, the product of the axes in file order, the last fastest.
+Group variants(Section& top, const std::string& folder) {
+  Group g;
+  g.named = true;
+  const YAML::Node n = top.node("variants");
+  if (!n.IsMap() || n.size() == 0)
+    top.fail("variants", "expected a map of axis names to maps of labels to overrides");
+  struct Variant {
+    std::string label, base;
+    std::vector<std::string> set;
+    YAML::Node at;
+  };
+  std::vector<std::vector<Variant>> axes;
+  for (const auto& axis : n) {
+    const std::string name = axis.first.as<std::string>();
+    if (!axis.second.IsMap() || axis.second.size() == 0)
+      top.fail_at(axis.second, "variants." + name, "expected a map of labels to overrides ({key: value, ...})");
+    g.keys.push_back(name);
+    g.at.push_back(axis.second);
+    axes.emplace_back();
+    for (const auto& v : axis.second) {
+      Variant var;
+      var.label = v.first.as<std::string>();
+      var.at = v.second;
+      const std::string where = "variants." + name + "." + var.label;
+      if (!v.second.IsMap()) top.fail_at(v.second, where, "expected a map of key paths to values (and base: FILE)");
+      for (const auto& kv : v.second) {
+        const std::string key = kv.first.as<std::string>();
+        if (key == "base") {
+          var.base = (std::filesystem::path(folder) / kv.second.as<std::string>()).lexically_normal().string();
+          if (!std::filesystem::is_regular_file(var.base))
+            top.fail_at(kv.second, where + ".base", "no scenario file at " + var.base);
+        } else {
+          var.set.push_back(key + "=" + yaml_text(kv.second));
+        }
+      }
+      axes.back().push_back(var);
+    }
+  }
+  std::vector<std::size_t> index(axes.size(), 0);
+  for (;;) {
+    std::vector<std::string> row, set;
+    std::vector<YAML::Node> origins;
+    std::string base;
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      const Variant& v = axes[k][index[k]];
+      row.push_back(v.label);
+      set.insert(set.end(), v.set.begin(), v.set.end());
+      origins.push_back(v.at);
+      if (!v.base.empty()) {
+        if (!base.empty())
+          top.fail_at(v.at, "variants." + g.keys[k] + "." + v.label,
+                      "names a base, and so does another variant of the same point");
+        base = v.base;
+      }
+    }
+    g.rows.push_back(row);
+    g.sets.push_back(set);
+    g.bases.push_back(base);
+    g.origins.push_back(origins);
+    if (g.rows.size() > static_cast<std::size_t>(kMaxPoints)) top.fail("variants", "more than a million points");
+    std::size_t k = axes.size();
+    while (k > 0 && ++index[k - 1] == axes[k - 1].size()) index[--k] = 0;
+    if (k == 0) break;
+  }
+  return g;
+}
+
 Group seeds(Section& top) {
   Group g;
   g.keys = {"simulation.seed"};
@@ -164,15 +238,16 @@ Group seeds(Section& top) {
   return g;
 }
 
-Condition condition(Section& top, const YAML::Node& n, const std::vector<std::string>& fields) {
+Condition condition(Section& top, const YAML::Node& n, const std::vector<std::string>& fields,
+                    const std::string& where = "success") {
   Condition c;
   c.text = n.IsScalar() ? n.as<std::string>() : "";
   std::istringstream in(c.text);
   static const std::vector<std::string> ops = {"==", "!=", "<", "<=", ">", ">="};
   if (!(in >> c.field >> c.op >> c.value) || !in.eof() || std::find(ops.begin(), ops.end(), c.op) == ops.end())
-    top.fail_at(n, "success", "expected 'field op value', e.g. 'obstacles.contacts == 0', got '" + c.text + "'");
+    top.fail_at(n, where, "expected 'field op value', e.g. 'obstacles.contacts == 0', got '" + c.text + "'");
   if (std::find(fields.begin(), fields.end(), c.field) == fields.end())
-    top.fail_at(n, "success", "unknown summary field '" + c.field + "'");
+    top.fail_at(n, where, "unknown summary field '" + c.field + "'");
   return c;
 }
 
@@ -206,10 +281,12 @@ Sweep load_sweep(const std::string& path) {
   Sweep sweep;
   SweepDef& d = sweep.def;
   d.file = path;
+  const std::string folder = std::filesystem::path(path).parent_path().string();
   const std::string base = top.text("base", "");
-  if (base.empty()) top.fail_here("needs 'base': the scenario file the points vary");
-  d.base = (std::filesystem::path(path).parent_path() / base).lexically_normal().string();
-  if (!std::filesystem::is_regular_file(d.base)) top.fail("base", "no scenario file at " + d.base);
+  if (!base.empty()) {
+    d.base = (std::filesystem::path(folder) / base).lexically_normal().string();
+    if (!std::filesystem::is_regular_file(d.base)) top.fail("base", "no scenario file at " + d.base);
+  }
   std::vector<YAML::Node> set_at;
   if (top.has("set")) {
     const YAML::Node n = top.node("set");
@@ -220,6 +297,7 @@ Sweep load_sweep(const std::string& path) {
     }
   }
   std::vector<Group> groups;
+  if (top.has("variants")) groups.push_back(variants(top, folder));
   if (top.has("grid")) groups.push_back(grid(top, "grid"));
   if (top.has("zip")) groups.push_back(zip(top));
   if (top.has("random")) groups.push_back(random_group(top));
@@ -245,12 +323,38 @@ Sweep load_sweep(const std::string& path) {
       top.fail("success", "expected a condition or a list of them");
     }
   }
+  if (top.has("table")) {
+    Section t = top.section("table");
+    d.table.present = true;
+    if (t.has("counts")) {
+      const YAML::Node n = t.node("counts");
+      if (!n.IsMap() || n.size() == 0) t.fail("counts", "expected a map of column names to conditions");
+      for (const auto& kv : n)
+        d.table.counts.emplace_back(kv.first.as<std::string>(),
+                                    condition(top, kv.second, fields, "table.counts." + kv.first.as<std::string>()));
+    }
+    if (t.has("medians")) {
+      const YAML::Node n = t.node("medians");
+      if (!n.IsSequence() || n.size() == 0) t.fail("medians", "expected a non-empty list of summary fields");
+      for (const auto& m : n) {
+        const std::string f = m.IsScalar() ? m.as<std::string>() : "";
+        if (std::find(fields.begin(), fields.end(), f) == fields.end())
+          top.fail_at(m, "table.medians", "unknown summary field '" + f + "'");
+        d.table.medians.push_back(f);
+      }
+    }
+    t.finish();
+  }
   Section out = top.section("outputs");
   d.telemetry = out.boolean("telemetry", false);
   d.video = out.boolean("video", false);
   d.figures = out.boolean("figures", false);
   out.finish();
   top.finish();
+  if (d.base.empty() && !(groups.size() && groups.front().named &&
+                          std::all_of(groups.front().bases.begin(), groups.front().bases.end(),
+                                      [](const std::string& b) { return !b.empty(); })))
+    top.fail_here("needs 'base': the scenario file the points vary (or a base in every variant of one axis)");
 
   std::vector<const YAML::Node*> where;  // per axis, for messages
   for (const auto& g : groups)
@@ -266,16 +370,32 @@ Sweep load_sweep(const std::string& path) {
     SweepPoint p;
     p.id = id;
     std::vector<std::string> overrides = d.set;
-    for (std::size_t gi = 0; gi < groups.size(); ++gi)
-      for (std::size_t k = 0; k < groups[gi].keys.size(); ++k) {
-        p.values.emplace_back(groups[gi].keys[k], groups[gi].rows[index[gi]][k]);
-        overrides.push_back(groups[gi].keys[k] + "=" + groups[gi].rows[index[gi]][k]);
+    std::string point_base = d.base;
+    const std::vector<YAML::Node>* variant_at = nullptr;  // the point's variants, for messages
+    for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+      const Group& g = groups[gi];
+      if (g.named) {
+        for (std::size_t k = 0; k < g.keys.size(); ++k) p.values.emplace_back(g.keys[k], g.rows[index[gi]][k]);
+        overrides.insert(overrides.end(), g.sets[index[gi]].begin(), g.sets[index[gi]].end());
+        if (!g.bases[index[gi]].empty()) point_base = g.bases[index[gi]];
+        variant_at = &g.origins[index[gi]];
+        continue;
       }
+      for (std::size_t k = 0; k < g.keys.size(); ++k) {
+        p.values.emplace_back(g.keys[k], g.rows[index[gi]][k]);
+        overrides.push_back(g.keys[k] + "=" + g.rows[index[gi]][k]);
+      }
+    }
     try {
-      p.scenario = load_scenario(d.base, overrides);
+      p.scenario = load_scenario(point_base, overrides);
     } catch (const InputError& e) {
       // Blame the sweep file: the axis (or set key) whose value the scenario refused.
       const std::string msg = e.what();
+      if (variant_at)  // a variant's key: its entry, variants.AXIS.LABEL
+        for (std::size_t k = 0; k < variant_at->size(); ++k)
+          for (const auto& kv : (*variant_at)[k])
+            if (msg.find("--set " + kv.first.as<std::string>()) != std::string::npos)
+              origin->fail((*variant_at)[k], "variants." + d.axes[k] + "." + p.values[k].second, msg);
       for (std::size_t a = 0; a < d.axes.size(); ++a)
         if (msg.find("--set " + d.axes[a]) != std::string::npos ||
             msg.find(d.axes[a] + ":") != std::string::npos)

@@ -5,6 +5,8 @@
 //
 //   base: ../scenarios/paper_n6.yaml    # relative to the sweep file
 //   set: {simulation.duration: 100}     # applied to every point
+//   variants: {law: {firas: {avoidance.law: firas}, gap: {...}}, family: {dense: {base: F}}}
+//                                       # named axes: a label stands for its overrides
 //   grid: {robots.count: [2, 4, 8]}     # cartesian product of its keys
 //   zip: {controller.k: [0.1, 0.2], controller.k_i: [0.005, 0.01]}  # parallel lists
 //   random: {samples: 20, seed: 7, ranges: {controller.k: [0.1, 0.5]}}  # uniform samples
@@ -12,6 +14,7 @@
 //   metrics: [final_drift, total_rotation_deg]   # summary fields; default every scalar
 //   success: ["goal.reached == true", "obstacles.contacts == 0"]  # all must hold
 //   outputs: {telemetry: false, video: false, figures: false}
+//   table: {counts: {contact: "obstacles.contacts > 0"}, medians: [goal.time]}
 //
 // Errors name the sweep file's line, column and key (exit 2 in the CLI).
 
@@ -32,6 +35,15 @@ struct Condition {
   std::string text;   ///< as written
 };
 
+/// The sweep's table (DIR/table.csv and table.md): one row per cell, its runs and success
+/// rate with the Wilson interval, then how many runs meet each count's condition, then
+/// the median of each field.
+struct TableDef {
+  bool present = false;
+  std::vector<std::pair<std::string, Condition>> counts;  ///< (column name, condition)
+  std::vector<std::string> medians;                        ///< summary fields
+};
+
 struct SweepDef {
   std::string file;                  ///< the sweep file
   std::string base;                  ///< the base scenario, resolved against the file's folder
@@ -39,6 +51,7 @@ struct SweepDef {
   std::vector<std::string> axes;     ///< the key paths that vary, in file order (seed last when seeded)
   std::vector<std::string> metrics;  ///< empty: every scalar of the summary
   std::vector<Condition> success;    ///< empty: a run succeeds when it completed
+  TableDef table;
   bool telemetry = false, video = false, figures = false;
 };
 

@@ -107,6 +107,12 @@ Json sweep_manifest(const Sweep& sweep, const std::string& command_line) {
   Json success = Json::array();
   for (const auto& c : sweep.def.success) success.push_back({{"field", c.field}, {"op", c.op}, {"value", c.value}});
   j["success"] = success;
+  if (sweep.def.table.present) {
+    Json counts = Json::array();
+    for (const auto& [name, c] : sweep.def.table.counts)
+      counts.push_back({{"name", name}, {"field", c.field}, {"op", c.op}, {"value", c.value}, {"text", c.text}});
+    j["table"] = {{"counts", counts}, {"medians", sweep.def.table.medians}};
+  }
   Json points = Json::array();
   for (const auto& p : sweep.points) {
     Json values = Json::object();
@@ -118,7 +124,7 @@ Json sweep_manifest(const Sweep& sweep, const std::string& command_line) {
 }
 
 void remove_sweep_files(const fs::path& dir) {
-  for (const char* name : {"runs", "plots", "slurm", "sweep.json", "results.csv", "aggregate.csv", "missing.csv",
+  for (const char* name : {"runs", "plots", "slurm", "sweep.json", "results.csv", "aggregate.csv", "missing.csv", "table.csv", "table.md",
                            "sweep.sbatch"})
     fs::remove_all(dir / name);
 }

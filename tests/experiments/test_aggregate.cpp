@@ -112,6 +112,59 @@ TEST_CASE("experiments: aggregate.csv is results.csv summed up by hand", "[exper
   CHECK(checked == 4 * 4);  // 4 points x 4 metrics
 }
 
+TEST_CASE("experiments: table.csv is results.csv counted and its medians taken by hand", "[experiments][aggregate]") {
+  const std::string dir = temp_dir("table");
+  const auto r = run_carry("sweep '" + source_path("tests/data/sweeps/variants.yaml") + "' --out '" + dir + "' -j 2");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const auto results = csv(read_text(dir + "/results.csv"));
+  const auto table = csv(read_text(dir + "/table.csv"));
+  const auto& head = results.front();
+  const auto rcol = [&](const std::string& name) {
+    const auto c = static_cast<std::size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+    REQUIRE(c < head.size());
+    return c;
+  };
+  REQUIRE(table.front() == std::vector<std::string>{"law", "team", "runs", "successes", "success_rate", "wilson_lo",
+                                                    "wilson_hi", "slow", "settled", "median final_drift",
+                                                    "median time_within_5pct"});
+  REQUIRE(table.size() == 1 + 4);
+  for (std::size_t t = 1; t < table.size(); ++t) {
+    const auto& row = table[t];
+    INFO("cell " << row[0] << " " << row[1]);
+    int runs = 0, successes = 0, slow = 0, settled = 0;
+    std::vector<double> drift, settle;
+    for (std::size_t k = 1; k < results.size(); ++k) {
+      const auto& x = results[k];
+      if (x[rcol("law")] != row[0] || x[rcol("team")] != row[1]) continue;
+      ++runs;
+      successes += x.back() == "true";
+      slow += number(x[rcol("final_speed_error_fraction")]) > 0.005;
+      if (!x[rcol("time_within_5pct")].empty()) ++settled, settle.push_back(number(x[rcol("time_within_5pct")]));
+      drift.push_back(number(x[rcol("final_drift")]));
+    }
+    REQUIRE(runs == 2);
+    CHECK(std::stoi(row[2]) == runs);
+    CHECK(std::stoi(row[3]) == successes);
+    double lo = 0, hi = 0;
+    carry::sandbox::wilson_interval(successes, runs, lo, hi);
+    check_close(row[5], lo, "wilson_lo");
+    check_close(row[6], hi, "wilson_hi");
+    CHECK(std::stoi(row[7]) == slow);
+    CHECK(std::stoi(row[8]) == settled);
+    check_close(row[9], 0.5 * (drift[0] + drift[1]), "median final_drift");  // two runs: their mean
+    if (settle.empty())
+      CHECK(row[10].empty());
+    else
+      check_close(row[10], settle.size() == 1 ? settle[0] : 0.5 * (settle[0] + settle[1]), "median settle");
+  }
+  // The Markdown table: a header, its rule and one line per cell, with the labels.
+  const std::string md = read_text(dir + "/table.md");
+  CHECK(md.find("| law | team | runs | success [95 % Wilson] | slow | settled |") == 0);
+  CHECK(md.find("| composite | six | 2 |") != std::string::npos);
+  CHECK(md.find("slow: `final_speed_error_fraction > 0.005`") != std::string::npos);
+}
+
 TEST_CASE("experiments: the core aggregates without drawing, the same tables, and plots with the video component",
           "[experiments][aggregate]") {
   namespace fs = std::filesystem;

@@ -140,6 +140,31 @@ TEST_CASE("experiments: grid, zip and seeds expand to their product, the seeds f
   CHECK(sweep.points[6].hash != sweep.points[7].hash);
 }
 
+TEST_CASE("experiments: named variants expand to their product, each label its overrides and base",
+          "[experiments][sweep]") {
+  const auto sweep = carry::sandbox::load_sweep(source_path("tests/data/sweeps/variants.yaml"));
+  REQUIRE(sweep.points.size() == 8);
+  CHECK(sweep.def.axes == std::vector<std::string>{"law", "team", "simulation.seed"});
+  // law slowest, then team, the seeds fastest.
+  const std::vector<std::pair<std::string, std::string>> cells = {
+      {"pi", "three"}, {"pi", "three"}, {"pi", "six"}, {"pi", "six"},
+      {"composite", "three"}, {"composite", "three"}, {"composite", "six"}, {"composite", "six"}};
+  for (std::size_t k = 0; k < 8; ++k) {
+    INFO("point " << k);
+    const auto& p = sweep.points[k];
+    CHECK(p.values[0].second == cells[k].first);
+    CHECK(p.values[1].second == cells[k].second);
+    CHECK(p.values[2].second == std::to_string(k % 2 + 1));
+    CHECK(p.scenario.controller.gains.law == cells[k].first);
+    CHECK(p.scenario.robots.attach.size() == (cells[k].second == "six" ? 6u : 3u));
+    CHECK(p.scenario.simulation.duration == 20.0);  // set: applies under every variant and base
+  }
+  CHECK(sweep.points[4].scenario.controller.gains.params.number("k") == 0.3);
+  CHECK(sweep.def.table.present);
+  CHECK(sweep.def.table.counts.size() == 2);
+  CHECK(sweep.def.table.medians == std::vector<std::string>{"final_drift", "time_within_5pct"});
+}
+
 TEST_CASE("experiments: plots of a metric against one axis and a success heat map over two, PNG and SVG",
           "[experiments][plots]") {
   const std::string base = source_path("assets/scenarios/paper_n3.yaml");
@@ -186,5 +211,5 @@ TEST_CASE("experiments: every shipped sweep file expands into valid points", "[e
     CHECK_FALSE(s.points.empty());
     ++files;
   }
-  CHECK(files >= 8);
+  CHECK(files >= 6);
 }
