@@ -11,7 +11,7 @@ struct RangeSensorDef {
   double range = 1.0;  ///< [m], > 0
   double noise = 0.0;  ///< standard deviation of Gaussian noise on each hit distance [m], >= 0
   double rate = 0.0;   ///< scans per second [Hz], the last held between them; 0: one per control tick
-  bool occlusion = false;  ///< rays stop at the payload and the teammates too (not at the robot itself)
+  bool occlusion = true;  ///< rays stop at the payload and the teammates too (not at the robot itself)
   double fov_deg = 360.0;  ///< the ring's width [deg], (0, 360]; narrower: centred outward from the payload
 };
 

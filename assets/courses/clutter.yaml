@@ -1,5 +1,9 @@
 # Sparse clutter: twelve random boxes and discs (seeded) over the first 22 m
 # of the straight path. No map, no plan: each robot only feels what it senses.
+# The benchmark's "sparse" family (--set simulation.seed=N for another course), with the
+# realistic sensor and the gap law with each robot's compass: 11 of 100 held-out courses,
+# within the interval of the best (FIRAS, 15, whose runs diverge in a third of the courses
+# with this sensor: docs/obstacles.md, "The benchmark"). Seed 9 is the README's course.
 name: clutter
 description: sparse seeded clutter across the straight path
 
@@ -23,11 +27,16 @@ course:
       size: [0.3, 0.6]
       shapes: [box, circle]
 
-sensing: {rays: 24, range: 2.0, noise: 0.0}
-avoidance:
-  enabled: true
-  windup: freeze
-  firas: {gain: 1.0, influence: 1.5, max_force: 0}
-  vortex: {gain: 1.0, influence: 1.5, max_force: 0}  # for sweeps over avoidance.law
+# The realistic sensor (docs/obstacles.md): an occluded 72-ray ring over 4 m at 20 Hz with
+# 1 cm of range noise; each robot's own compass with 1 deg noise, a bias drawn with 2 deg
+# spread and a drift of 0.1 deg/sqrt(s); each robot's grasp known to 5 %.
+sensing:
+  rays: 72
+  range: 4.0
+  rate: 20
+  noise: 0.01
+  occlusion: true
+  heading: {enabled: true, noise_deg: 1.0, bias_deg: 2.0, drift_deg: 0.1}
+avoidance: {enabled: true, law: gap, grasp_error: 0.05, gap: {lookahead: 4.5, heading_hold: 0.6}}
 
 simulation: {dt: 0.002, duration: 400, seed: 9}

@@ -1,7 +1,8 @@
 # The dense course: clutter.yaml's region and sizes with 25 obstacles instead of 12, drawn
-# from the seed (--set simulation.seed=N for another course). The gap law with each robot's
-# compass and the 8 m, 144-ray ring, as gap_compass.yaml (the best law measured so far,
-# with the ideal ring: docs/obstacles.md).
+# from the seed (--set simulation.seed=N for another course): the benchmark's "dense"
+# family, with the realistic sensor and the gap law with each robot's compass. No law
+# does better than 2 of 100 held-out courses there with this sensor (docs/obstacles.md,
+# "The benchmark").
 name: dense
 description: the clutter course twice as dense, 25 obstacles
 
@@ -25,7 +26,16 @@ course:
       size: [0.3, 0.6]
       shapes: [box, circle]
 
-sensing: {rays: 144, range: 8.0, noise: 0.0}
-avoidance: {enabled: true, law: gap, gap: {lookahead: 4.5, heading_hold: 0.3}}
+# The realistic sensor (docs/obstacles.md): an occluded 72-ray ring over 4 m at 20 Hz with
+# 1 cm of range noise; each robot's own compass with 1 deg noise, a bias drawn with 2 deg
+# spread and a drift of 0.1 deg/sqrt(s); each robot's grasp known to 5 %.
+sensing:
+  rays: 72
+  range: 4.0
+  rate: 20
+  noise: 0.01
+  occlusion: true
+  heading: {enabled: true, noise_deg: 1.0, bias_deg: 2.0, drift_deg: 0.1}
+avoidance: {enabled: true, law: gap, grasp_error: 0.05, gap: {lookahead: 4.5, heading_hold: 0.6}}
 
 simulation: {dt: 0.002, duration: 400, seed: 1}

@@ -1,6 +1,8 @@
 # A narrow gap: a wall across the path with a 1.3 m opening whose centre is
 # 0.2 m off the straight line. The team is 0.97 m wide and must find the
-# opening with its own sensors. The hardest course: see docs/obstacles.md.
+# opening with its own sensors. The hardest course: see docs/obstacles.md. A passage
+# by hand: the law that did best on the passage family with the realistic sensor (the gap
+# law with each robot's compass).
 name: gap
 description: a wall across the path with a 1.3 m gap, 0.2 m off the line
 
@@ -21,7 +23,16 @@ course:
     - {type: box, center: [12.0, -3.25], size: [0.4, 5.6]}  # from y = -6.05 to -0.45
     - {type: box, center: [12.0, 3.65], size: [0.4, 5.6]}   # from y = 0.85 to 6.45
 
-sensing: {rays: 24, range: 2.0, noise: 0.0}
-avoidance: {enabled: true, windup: freeze, firas: {gain: 1.0, influence: 1.5, max_force: 0}}
+# The realistic sensor (docs/obstacles.md): an occluded 72-ray ring over 4 m at 20 Hz with
+# 1 cm of range noise; each robot's own compass with 1 deg noise, a bias drawn with 2 deg
+# spread and a drift of 0.1 deg/sqrt(s); each robot's grasp known to 5 %.
+sensing:
+  rays: 72
+  range: 4.0
+  rate: 20
+  noise: 0.01
+  occlusion: true
+  heading: {enabled: true, noise_deg: 1.0, bias_deg: 2.0, drift_deg: 0.1}
+avoidance: {enabled: true, law: gap, grasp_error: 0.05, gap: {lookahead: 4.5, heading_hold: 0.6}}
 
 simulation: {dt: 0.002, duration: 400, seed: 1}

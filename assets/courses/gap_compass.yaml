@@ -24,7 +24,7 @@ course:
     - {type: box, center: [12.0, -3.25], size: [0.4, 5.6]}  # from y = -6.05 to -0.45
     - {type: box, center: [12.0, 3.65], size: [0.4, 5.6]}   # from y = 0.85 to 6.45
 
-sensing: {rays: 144, range: 8.0, noise: 0.0}
+sensing: {rays: 144, range: 8.0, noise: 0.0, occlusion: false}  # the ideal ring: through the team
 # The hold rate and lookahead picked on the clutter tuning seeds 1-40 (docs/obstacles.md).
 avoidance: {enabled: true, law: gap, gap: {lookahead: 4.5, heading_hold: 0.3}}
 

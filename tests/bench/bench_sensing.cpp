@@ -40,6 +40,7 @@ double ns_per_sense(int obstacles, int rays, double range, bool spread) {
   }
   sc.sensing.enabled = true;
   sc.sensing.sensor = {rays, range, 0.0};
+  sc.sensing.sensor.occlusion = false;  // as measured in docs/performance.md: rays through the team
   sandbox::World w(sandbox::world_def(sc));
   obstacles::RangeSensor sensor(sc.sensing.sensor, 1);
   std::vector<obstacles::RangeRay> out;

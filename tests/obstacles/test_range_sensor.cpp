@@ -95,11 +95,11 @@ TEST_CASE("obstacles: rays read the analytic distance to a rotated box within 1 
   CHECK(hits >= 10);
 }
 
-TEST_CASE("obstacles: rays see neither the payload nor the teammates", "[obstacles][sensing]") {
+TEST_CASE("obstacles: without occlusion rays see neither the payload nor the teammates", "[obstacles][sensing]") {
   // Robots around the payload, each sensing: with no obstacle every ray misses,
   // though half of them cross the payload and others cross teammates.
   sandbox::Scenario sc = carry::test::scenario_from("robots: {count: 8, placement: even}\n"
-                                                     "sensing: {rays: 32, range: 3.0}\n");
+                                                     "sensing: {rays: 32, range: 3.0, occlusion: false}\n");
   {
     sandbox::World w(sandbox::world_def(sc));
     obstacles::RangeSensor sensor(sc.sensing.sensor, 1);
@@ -112,7 +112,7 @@ TEST_CASE("obstacles: rays see neither the payload nor the teammates", "[obstacl
   // An obstacle behind the payload is seen through it, at its true distance.
   sc = carry::test::scenario_from("robots: {attach: [[-1.0, 0.0]]}\n"
                                    "course: {obstacles: [{type: circle, center: [3.0, 0.0], radius: 0.5}]}\n"
-                                   "sensing: {rays: 4, range: 5.0}\n");
+                                   "sensing: {rays: 4, range: 5.0, occlusion: false}\n");
   sandbox::World w(sandbox::world_def(sc));
   obstacles::RangeSensor sensor(sc.sensing.sensor, 1);
   std::vector<obstacles::RangeRay> rays;

@@ -99,7 +99,8 @@ TEST_CASE("sandbox: the window's live values are the chosen laws' declared param
   CHECK(s.avoidance.laws.at("gap").number("lookahead") == 5.0);
   CHECK_THAT(set_live_value(s, "max_turn_deg=90"), Catch::Matchers::Contains("must be in (0, 90)"));
   // FIRAS's influence is a distance the sensor must reach: setting it widens the range.
-  Scenario f = load_scenario(source_path("assets/courses/clutter.yaml"));
+  Scenario f = load_scenario(source_path("assets/courses/fig9.yaml"));
+  REQUIRE(f.avoidance.law == "firas");
   REQUIRE(f.sensing.sensor.range == 2.0);
   CHECK(set_live_value(f, "influence=2.5") == "");
   CHECK(f.sensing.sensor.range == 2.5);

@@ -105,7 +105,14 @@ TEST_CASE("sandbox: a saved scenario reads back to the same scenario", "[sandbox
     CHECK(b.course.obstacles[i].angle == a.course.obstacles[i].angle);
     CHECK(b.course.obstacles[i].points == a.course.obstacles[i].points);
   }
-  CHECK(b.avoidance.laws.at("firas").number("gain") == a.avoidance.laws.at("firas").number("gain"));
+  CHECK(b.avoidance.law == a.avoidance.law);
+  for (const auto& [law, params] : a.avoidance.laws) {  // every block the file gives, key by key
+    REQUIRE(b.avoidance.laws.count(law));
+    for (const auto& key : carry::agents::avoidance_law_table(law))
+      if (params.has(key.key)) CHECK(b.avoidance.laws.at(law).values(key.key) == params.values(key.key));
+  }
+  CHECK(b.sensing.sensor.occlusion == a.sensing.sensor.occlusion);
+  CHECK(b.sensing.sensor.rate == a.sensing.sensor.rate);
   CHECK(b.planner.enabled == a.planner.enabled);
   CHECK(b.planner.config.bounds_max == a.planner.config.bounds_max);
   CHECK(b.simulation.seed == a.simulation.seed);

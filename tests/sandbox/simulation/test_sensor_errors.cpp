@@ -108,7 +108,8 @@ TEST_CASE("sensors: the compass's noise, bias and drift have the spreads their k
 TEST_CASE("sensors: the ring the robot is given is turned by its compass's error, the distances are the ring's",
           "[sensors][errors]") {
   const Scenario s = load_scenario(carry::test::source_path("assets/courses/clutter.yaml"),
-                                   {"sensing.heading={bias_deg: 5}", "simulation.duration=20"});
+                                   {"sensing.heading={bias_deg: 5}", "sensing.occlusion=false", "sensing.rate=0",
+                                    "simulation.duration=20"});
   Simulation sim(s);
   for (int k = 0; k < 1000; ++k) sim.step();
   const World& w = sim.world();
@@ -213,7 +214,7 @@ TEST_CASE("sensors: with occlusion rays stop where they meet the payload's box o
   }
   CHECK(at_teammates > 5);  // and some rays by teammates (each disc a few degrees wide), around the edges
   // Without occlusion the same ring sees nothing: no obstacle in the paper's scenario.
-  const Scenario open = paper({"sensing={rays: 360, range: 4}", "simulation.duration=10"});
+  const Scenario open = paper({"sensing={rays: 360, range: 4, occlusion: false}", "simulation.duration=10"});
   for (int i = 0; i < w.robot_count(); ++i) {
     auto scan = std::move(make_sensors(open, i)[2]);
     Measurement m;

@@ -46,7 +46,10 @@ Scenario course(const std::string& name, const std::vector<std::string>& overrid
 }  // namespace
 
 TEST_CASE("sandbox: every robot has one sensor of each kind, the ideal ones read its own truth", "[sandbox][sensors]") {
-  const Scenario s = course("clutter", {"simulation.duration=20"});
+  // The ideal sensors: exact, the ring through the team at every tick.
+  const Scenario s = course("clutter", {"simulation.duration=20",
+                                        "sensing={rays: 24, range: 2.0, noise: 0.0, rate: 0, occlusion: false}",
+                                        "avoidance.grasp_error=0"});
   const auto names = sensor_names();
   REQUIRE(names.size() >= 3);
   CHECK(names[0] == "velocity");
