@@ -14,7 +14,7 @@
 # rays over 8 m seen through the team, exact, with the exact compass and grasp, read at the
 # same 20 Hz (a rate alone changed nothing: sensor_errors.yaml).
 # Seeds 5001-5100 are held out: never run while the laws or gains were tuned (tuning:
-# clutter seeds 1-40; earlier benchmarks used 2001-2100 and 3001-3006).
+# clutter seeds 1-40; earlier benchmarks used 1001-1100 and 2001-2100, sensor_errors.yaml 3001-3020).
 # Success = the goal reached within 400 s without touching an obstacle. A team still (under
 # 10 % of v_des) for 30 s ends its run there, counted as stalled.
 #   carry sweep assets/sweeps/avoidance_benchmark.yaml --out out/benchmark   # 3200 runs; table: out/benchmark/table.md

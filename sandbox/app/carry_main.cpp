@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
                  "Print, for each drawn frame, the status line and HUD lines that changed in it, and on exit the run's time, speed, speed error and status");
 
   auto* sweep = app.add_subcommand(
-      "sweep", "Run an experiment file: every point on every core (or one shard), results.csv and aggregate.csv in --out");
+      "sweep", "Run an experiment file: every point on every core (or one shard), results.csv, aggregate.csv (and table.md when the file has a table) in --out");
   SweepArgs sweep_args;
   sweep->add_option("sweep", sweep_args.sweep_path, "Sweep file (YAML): base scenario, axes, seeds, metrics, success");
   sweep->add_option("--out", sweep_args.out_dir, "Output folder (created if missing); default out/<sweep name>");
@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
   sweep->add_option("--tasks", sweep_args.tasks, "Array tasks for --emit-slurm (default: one per 10 runs)")
       ->check(CLI::PositiveNumber);
   sweep->add_option("--aggregate", sweep_args.aggregate_dir,
-                    "Only merge: write results.csv and aggregate.csv of a sweep folder (after shards)");
+                    "Only merge: write results.csv, aggregate.csv (and the table) of a sweep folder (after shards)");
 
   auto* validate = app.add_subcommand("validate", "Check a scenario file without running it");
   validate->add_option("scenario", scenario_path, "Scenario file (YAML)")->required();
