@@ -49,19 +49,8 @@ std::string cell(const Json* v) {
   return v->dump();
 }
 
-std::string csv(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-std::string number(double x) {
-  if (!std::isfinite(x)) return "";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", x);
-  return buf;
-}
+const auto& csv = csv_field;
+const auto& number = table_number;
 
 struct Stats {
   std::size_t n = 0;

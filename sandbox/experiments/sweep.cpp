@@ -251,6 +251,21 @@ Condition condition(Section& top, const YAML::Node& n, const std::vector<std::st
   return c;
 }
 
+// A list of summary fields at `key` of `sec` (`where` in messages, located in the sweep file).
+std::vector<std::string> field_list(Section& top, Section& sec, const std::string& key, const std::string& where,
+                                    const std::vector<std::string>& fields) {
+  const YAML::Node n = sec.node(key);
+  if (!n.IsSequence() || n.size() == 0) sec.fail(key, "expected a non-empty list of summary fields");
+  std::vector<std::string> out;
+  for (const auto& m : n) {
+    const std::string f = m.IsScalar() ? m.as<std::string>() : "";
+    if (std::find(fields.begin(), fields.end(), f) == fields.end())
+      top.fail_at(m, where, "unknown summary field '" + f + "'");
+    out.push_back(f);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string text_hash(const std::string& text) {
@@ -303,16 +318,7 @@ Sweep load_sweep(const std::string& path) {
   if (top.has("random")) groups.push_back(random_group(top));
   if (top.has("seeds")) groups.push_back(seeds(top));
   const std::vector<std::string> fields = summary_fields();
-  if (top.has("metrics")) {
-    const YAML::Node n = top.node("metrics");
-    if (!n.IsSequence() || n.size() == 0) top.fail("metrics", "expected a non-empty list of summary fields");
-    for (const auto& m : n) {
-      const std::string f = m.IsScalar() ? m.as<std::string>() : "";
-      if (std::find(fields.begin(), fields.end(), f) == fields.end())
-        top.fail_at(m, "metrics", "unknown summary field '" + f + "'");
-      d.metrics.push_back(f);
-    }
-  }
+  if (top.has("metrics")) d.metrics = field_list(top, top, "metrics", "metrics", fields);
   if (top.has("success")) {
     const YAML::Node n = top.node("success");
     if (n.IsScalar()) {
@@ -333,16 +339,7 @@ Sweep load_sweep(const std::string& path) {
         d.table.counts.emplace_back(kv.first.as<std::string>(),
                                     condition(top, kv.second, fields, "table.counts." + kv.first.as<std::string>()));
     }
-    if (t.has("medians")) {
-      const YAML::Node n = t.node("medians");
-      if (!n.IsSequence() || n.size() == 0) t.fail("medians", "expected a non-empty list of summary fields");
-      for (const auto& m : n) {
-        const std::string f = m.IsScalar() ? m.as<std::string>() : "";
-        if (std::find(fields.begin(), fields.end(), f) == fields.end())
-          top.fail_at(m, "table.medians", "unknown summary field '" + f + "'");
-        d.table.medians.push_back(f);
-      }
-    }
+    if (t.has("medians")) d.table.medians = field_list(top, t, "medians", "table.medians", fields);
     t.finish();
   }
   Section out = top.section("outputs");

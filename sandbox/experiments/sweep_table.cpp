@@ -12,22 +12,24 @@ namespace carry::sandbox {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string csv(const std::string& s) {
+std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string q = "\"";
   for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
 }
 
-// As the other tables write numbers: 10 significant digits, empty when undefined.
-std::string number(double x) {
+std::string table_number(double x) {
   if (!std::isfinite(x)) return "";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.10g", x);
   return buf;
 }
+
+namespace {
+
+const auto& csv = csv_field;
+const auto& number = table_number;
 
 // For reading: three significant digits, a dash when undefined.
 std::string short_number(double x) {

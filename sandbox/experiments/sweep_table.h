@@ -26,6 +26,11 @@ struct SweepTable {
 /// Writes DIR/table.csv and DIR/table.md (each atomically); returns their paths.
 std::vector<std::string> write_sweep_table(const SweepTable& table, const std::string& dir);
 
+/// A field as RFC 4180 quotes it (only when it holds a comma, a quote or a newline).
+std::string csv_field(const std::string& s);
+/// A number as the tables write it: 10 significant digits, empty when not finite.
+std::string table_number(double x);
+
 /// A summary field with its unit, "goal.time [s]" (summary.h); the field alone without one.
 std::string metric_with_unit(const std::string& metric);
 
