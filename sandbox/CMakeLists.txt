@@ -88,6 +88,7 @@ add_library(carry_experiments
   experiments/slurm.cpp
   experiments/sweep_table.cpp
   experiments/sweep.cpp
+  experiments/sweep_axes.cpp
   experiments/sweep_folder.cpp
   experiments/sweep_runner.cpp
 )
