@@ -199,9 +199,7 @@ Sweep load_sweep(const std::string& path) {
     p.hash = text_hash(p.scenario_yaml);
     sweep.points.push_back(std::move(p));
     if (sweep.points.size() > static_cast<std::size_t>(kMaxPoints)) top.fail_here("more than a million points");
-    std::size_t gi = groups.size();
-    while (gi > 0 && ++index[gi - 1] == groups[gi - 1].rows.size()) index[--gi] = 0;
-    if (gi == 0) break;
+    if (!sweep_axes::next_index(index, [&](std::size_t gi) { return groups[gi].rows.size(); })) break;
   }
   return sweep;
 }

@@ -33,9 +33,7 @@ Group grid(Section& top, const std::string& name) {
     for (std::size_t k = 0; k < values.size(); ++k) row.push_back(values[k][index[k]]);
     g.rows.push_back(row);
     if (g.rows.size() > static_cast<std::size_t>(kMaxPoints)) top.fail(name, "more than a million points");
-    std::size_t k = values.size();
-    while (k > 0 && ++index[k - 1] == values[k - 1].size()) index[--k] = 0;
-    if (k == 0) break;
+    if (!next_index(index, [&](std::size_t k) { return values[k].size(); })) break;
   }
   return g;
 }
@@ -165,9 +163,7 @@ Group variants(Section& top, const std::string& folder) {
     g.bases.push_back(base);
     g.origins.push_back(origins);
     if (g.rows.size() > static_cast<std::size_t>(kMaxPoints)) top.fail("variants", "more than a million points");
-    std::size_t k = axes.size();
-    while (k > 0 && ++index[k - 1] == axes[k - 1].size()) index[--k] = 0;
-    if (k == 0) break;
+    if (!next_index(index, [&](std::size_t k) { return axes[k].size(); })) break;
   }
   return g;
 }

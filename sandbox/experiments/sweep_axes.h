@@ -27,6 +27,15 @@ struct Group {
   std::vector<std::vector<YAML::Node>> origins;   // per row: each variant's entry, for messages
 };
 
+/// Advances a mixed-radix counter, its last digit fastest, digit k counting to size(k);
+/// false once it has wrapped round to all zeros (every combination seen).
+template <class Size>
+bool next_index(std::vector<std::size_t>& index, const Size& size) {
+  std::size_t k = index.size();
+  while (k > 0 && ++index[k - 1] == size(k - 1)) index[--k] = 0;
+  return k > 0;
+}
+
 /// A YAML value in flow style, as an override's value ("key=" + yaml_text(v)).
 std::string yaml_text(const YAML::Node& n);
 
