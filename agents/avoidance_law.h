@@ -22,7 +22,9 @@ namespace carry::agents {
 
 /// What one robot knows at a control tick, for its avoidance law.
 struct AvoidanceInput {
-  const std::vector<RangeReading>* readings = nullptr;  ///< own range readings (never null in act())
+  /// Own range readings (never null in act()); empty at a tick where the law said it does
+  /// not read them (AvoidanceLaw::reads_scan).
+  const std::vector<RangeReading>* readings = nullptr;
   /// The readings were scanned at this tick; false while a scanner holds its last scan (sensing.rate).
   bool new_scan = true;
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();         ///< own measured velocity [m/s]
@@ -59,6 +61,12 @@ class AvoidanceLaw {
   /// Whether the law reads the robot's own compass: AvoidanceInput::rotation and the goal-line
   /// offset of the payload's centre rather than of the robot (gap with heading_hold > 0).
   virtual bool uses_compass() const { return false; }
+  /// Whether act() reads AvoidanceInput::readings at this tick: a law that decides once per
+  /// scan says no between scans, and the robot spares the work of filtering them.
+  virtual bool reads_scan(bool new_scan) const {
+    (void)new_scan;
+    return true;
+  }
 };
 
 using AvoidanceLawFactory = std::function<std::unique_ptr<AvoidanceLaw>(const Params&)>;

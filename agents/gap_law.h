@@ -51,6 +51,7 @@ class GapLaw : public AvoidanceLaw {
   AvoidanceCommand act(const AvoidanceInput& in) override;
   void set_params(const Params& params) override;
   const char* mode_name(int mode) const override;
+  bool reads_scan(bool new_scan) const override { return new_scan || !decided_; }
   bool uses_compass() const override { return gains_.heading_hold > 0.0; }
 
   /// How far the footprint (the payload's at its start pose, grown by `clearance`, or the

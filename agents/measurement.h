@@ -28,6 +28,9 @@ struct Measurement {
   bool has_heading = false;
   std::vector<RangeReading> ranges;  ///< own range readings, the latest scan; empty without a sensor
   double range_age = 0.0;            ///< how long ago that scan was taken [s]
+  /// Which scan `ranges` holds (0: none yet), unique in the process: a scanner holding its
+  /// last scan writes it into a Measurement only once, not at every tick.
+  unsigned long long range_scan = 0;
 };
 
 }  // namespace carry::agents

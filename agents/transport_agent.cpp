@@ -162,8 +162,11 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
     // The payload's turn since the start, as this robot's compass says (0 without one).
     const double turn = m.has_heading ? std::remainder(m.heading - heading_start_, 2.0 * M_PI) : 0.0;
     AvoidanceInput in;
-    in.readings = config_.avoidance.self_filter ? &without_team(m.ranges, turn) : &m.ranges;
     in.new_scan = m.range_age == 0.0;
+    static const std::vector<RangeReading> kUnread;
+    in.readings = !avoidance_->reads_scan(in.new_scan)   ? &kUnread
+                  : config_.avoidance.self_filter ? &without_team(m.ranges, turn)
+                                                  : &m.ranges;
     in.velocity = v;
     in.target_velocity = target_velocity_;
     in.line_offset = line_offset();

@@ -1,8 +1,9 @@
 #pragma once
 // A robot's ring of range rays against obstacle fixtures only: the payload and the
-// teammates are invisible to it. One broadphase query (b2World::QueryAABB) finds
-// the obstacles within reach of the ring; each ray is then cast against those
-// alone, so the cost does not grow with the number of obstacles in the world.
+// teammates are invisible to it unless it is occluded. One broadphase query
+// (b2World::QueryAABB) finds the shapes within reach of the ring, so the cost does not
+// grow with the number of obstacles in the world; each shape is then cast against
+// the few rays whose directions can meet it, not against the whole ring.
 
 #include <box2d/box2d.h>
 
@@ -30,10 +31,21 @@ class RangeSensor {
   const RangeSensorDef& def() const { return def_; }
 
  private:
+  struct Span {
+    int first, count;  // rays first.. first + count - 1, wrapping round a full ring
+  };
+  Span rays_between(double from, double to) const;
+  Span rays_meeting(const b2Shape& shape, const b2Transform& xf, int child, const Eigen::Vector2d& origin,
+                    double turn) const;
+
   RangeSensorDef def_;
   std::vector<Eigen::Vector2d> directions_;
+  double step_ = 0.0, first_angle_ = 0.0;  // between rays, and ray 0's from the ring's turn [rad]
   Rng rng_;
   std::vector<std::pair<b2Fixture*, int>> candidates_;  // scratch: fixtures within reach
+  std::vector<b2Vec2> ends_;                            // scratch: each ray's far end
+  std::vector<float> nearest_;                          // scratch: each ray's nearest hit, as a fraction
+  std::vector<unsigned char> hit_;                      // scratch: whether it met anything
 };
 
 }  // namespace carry::obstacles

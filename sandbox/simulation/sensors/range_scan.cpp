@@ -1,11 +1,13 @@
 // The range scan: robot i's ring of rays against the obstacles (obstacles/range_sensor.h),
 // with its noise from its own stream of the seed (substream 1000 + i). A scanner's rate
-// (sensing.rate): the latest scan is held between scans, with its age. The directions the
+// (sensing.rate): the latest scan is held between scans, with its age, and copied into the
+// robot's Measurement once, not at every tick. The directions the
 // robot is given are the rays' turned by its compass's error (the ring is expressed in the
 // world frame through the compass, heading.cpp). A narrow ring (sensing.fov_deg) looks
 // outward from the payload's centre through the robot; with occlusion the payload and the
 // teammates stop rays, and the ring is mounted 1 cm outward of the robot's centre.
 
+#include <atomic>
 #include <cmath>
 
 #include "obstacles/random.h"
@@ -16,22 +18,28 @@ namespace carry::sandbox {
 namespace {
 
 constexpr double kMount = 0.01;  // [m]
+std::atomic<unsigned long long> last_scan_id{0};  // every scan of the process its own number
 
 class RangeScan : public Sensor {
  public:
   RangeScan(bool enabled, const obstacles::RangeSensorDef& def, std::uint64_t seed)
       : enabled_(enabled), def_(def), sensor_(def, seed) {}
   void read(const World& world, int robot, agents::Measurement& m) override {
-    if (!enabled_) return m.ranges.clear();
+    if (!enabled_) {
+      m.ranges.clear();
+      m.range_scan = 0;
+      return;
+    }
     const double t = world.time();
     if (!scanned_ || def_.rate <= 0.0 || t >= next_scan_ - 1e-9) {
       scan(world, robot, m);
+      scan_id_ = ++last_scan_id;
       scanned_ = true;
       scan_time_ = t;
       if (def_.rate > 0.0)
         while (next_scan_ <= t + 1e-9) next_scan_ += 1.0 / def_.rate;
     }
-    m.ranges = held_;
+    if (m.range_scan != scan_id_) m.ranges = held_, m.range_scan = scan_id_;
     m.range_age = t - scan_time_;
   }
   const std::vector<obstacles::RangeRay>* rays() const override { return &rays_; }
@@ -68,6 +76,7 @@ class RangeScan : public Sensor {
   obstacles::RangeSensor sensor_;
   std::vector<obstacles::RangeRay> rays_;       // as cast, for drawing
   std::vector<agents::RangeReading> held_;      // as the robot reads them
+  unsigned long long scan_id_ = 0;
   bool scanned_ = false;
   double scan_time_ = 0.0, next_scan_ = 0.0;    // [s]
 };

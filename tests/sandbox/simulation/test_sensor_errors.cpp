@@ -138,11 +138,20 @@ TEST_CASE("sensors: at sensing.rate the scan is held between scans, its age grow
   auto scan = std::move(make_sensors(s, 0)[2]);
   std::vector<double> scan_times;
   double max_age = 0.0;
+  Measurement kept;  // one robot's, from tick to tick, as the simulation keeps it
+  std::vector<carry::agents::RangeReading> last;
   for (int step = 0; step < 1000; ++step) {  // 2 s at every 2 ms step
     Measurement m;
     scan->read(w, 0, m);
-    if (m.range_age == 0.0) scan_times.push_back(w.time());
+    scan->read(w, 0, kept);
+    if (m.range_age == 0.0) scan_times.push_back(w.time()), last = m.ranges;
     max_age = std::max(max_age, m.range_age);
+    // Held: a fresh Measurement and the kept one read the same scan at every tick.
+    REQUIRE(m.ranges.size() == last.size());
+    REQUIRE(kept.ranges.size() == last.size());
+    for (std::size_t j = 0; j < last.size(); ++j)
+      REQUIRE((m.ranges[j].distance == last[j].distance && kept.ranges[j].distance == last[j].distance &&
+               kept.ranges[j].hit == last[j].hit && kept.ranges[j].direction == last[j].direction));
     w.step();
   }
   REQUIRE(scan_times.size() == 40);  // 2 s at 20 Hz
