@@ -57,6 +57,7 @@ std::string law_tables_markdown() {
   for (const auto& name : agents::avoidance_law_names())
     out << "Avoidance law `avoidance.law: " << name << "`, its block `avoidance." << name << "`\n\n"
         << rows("avoidance." + name + ".", agents::avoidance_law_table(name)) << "\n";
+  out << "Range ring, its keys at the top of `sensing:`\n\n" << rows("sensing.", range_ring_keys()) << "\n";
   for (const auto& name : sensor_block_names())
     out << "Sensor block `sensing." << name << "`\n\n" << rows("sensing." + name + ".", sensor_keys(name)) << "\n";
   return out.str();
@@ -78,8 +79,8 @@ std::string key_unit(const std::string& path) {
     return unit;
   }
   if (section == "sensing" && second == std::string::npos) {  // the range scan's own keys, at the top of sensing:
-    const std::string key = path.substr(dot + 1);
-    return key == "range" || key == "noise" ? "m" : key == "rate" ? "Hz" : key == "fov_deg" ? "deg" : "";
+    const auto* p = agents::find_param(range_ring_keys(), path.substr(dot + 1));
+    return p ? p->unit : "";
   }
   if (second == std::string::npos) return "";
   const std::string block = path.substr(dot + 1, second - dot - 1), key = path.substr(second + 1);

@@ -14,6 +14,27 @@ std::map<std::string, agents::ParamTable>& tables() {
 
 }  // namespace
 
+const agents::ParamTable& range_ring_keys() {
+  using agents::ParamKind;
+  using agents::ParamRange;
+  static const agents::ParamTable t = {
+      {"rays", "", {1.0, 360.0}, {16.0}, "rays, evenly spaced over fov_deg; a full ring's first along world +x", false,
+       false, ParamKind::Integer},
+      {"range", "m", ParamRange::positive(), {1.0}, "ray length", false, false},
+      {"noise", "m", ParamRange::non_negative(), {0.0},
+       "standard deviation of Gaussian noise on hit distances, each robot from its own stream of the seed", false, false},
+      {"rate", "Hz", {0.0, 1000.0}, {0.0},
+       "scans per second, the latest held between scans (its age given to the law); 0: a scan every control tick",
+       false, false},
+      {"occlusion", "", {0.0, 1.0}, {1.0},
+       "rays stop at the payload and the teammates too (not at the robot itself); each robot drops the readings "
+       "within the footprint it assumes",
+       false, false, ParamKind::Boolean},
+      {"fov_deg", "deg", {0.0, 360.0, true, false}, {360.0},
+       "the ring's width; narrower, centred outward from the payload's centre through the robot", false, false}};
+  return t;
+}
+
 const agents::ParamTable& heading_sensor_keys() {
   static const agents::ParamTable t = {
       {"enabled", "", {0.0, 1.0}, {1.0},

@@ -4,7 +4,7 @@
 // built-in "heading" (the robot's own compass) is entered when the registry is first used;
 // a sensor defined outside carry registers its table with its implementation
 // (sandbox/simulation/sensor.h, SensorRegistrar). The range scan keeps its keys at the top of
-// `sensing:` and the velocity sensor under `robots.velocity_sensor` (per robot overridable).
+// `sensing:`, declared by range_ring_keys(), and the velocity sensor under `robots.velocity_sensor` (per robot overridable).
 
 #include <string>
 #include <vector>
@@ -19,6 +19,10 @@ void register_sensor_keys(const std::string& name, agents::ParamTable table);
 const agents::ParamTable& sensor_keys(const std::string& name);
 /// Every sensor with a block, sorted.
 std::vector<std::string> sensor_block_names();
+
+/// The range ring's keys, at the top of `sensing:` (rays, range, noise, rate, occlusion,
+/// fov_deg): read, documented and given units from this table like a block's.
+const agents::ParamTable& range_ring_keys();
 
 /// The heading sensor's keys: `enabled` (on by default: today's ideal compass, the
 /// reading the gap law's heading_hold needs).

@@ -20,7 +20,7 @@ void read_sensing(Section sec, bool avoidance, SensingDef& d) {
   // `sensing: {}`); a section of other sensors' blocks alone leaves it off.
   bool scan = avoidance || (sec.yaml().IsDefined() && !sec.yaml().IsScalar() && sec.yaml().size() == 0) ||
               (sec.yaml().IsDefined() && sec.yaml().IsNull());
-  for (const char* key : {"rays", "range", "noise", "rate", "occlusion", "fov_deg"}) scan = scan || sec.has(key);
+  for (const auto& spec : range_ring_keys()) scan = scan || sec.has(spec.key);
   d.enabled = scan;
   for (const auto& name : sensor_block_names()) {
     const bool given = sec.has(name);
@@ -30,12 +30,17 @@ void read_sensing(Section sec, bool avoidance, SensingDef& d) {
     d.blocks[name] = read_params(block, table, d.block(name));
     block.finish("the sensor '" + name + "' takes " + agents::param_keys(table));
   }
-  d.sensor.rays = sec.integer("rays", d.sensor.rays, 1, 360);
-  d.sensor.range = sec.number("range", d.sensor.range, Range::positive());
-  d.sensor.noise = sec.number("noise", d.sensor.noise, Range::non_negative());
-  d.sensor.rate = sec.number("rate", d.sensor.rate, limits::between(0.0, 1000.0));
-  d.sensor.occlusion = sec.boolean("occlusion", d.sensor.occlusion);
-  d.sensor.fov_deg = sec.number("fov_deg", d.sensor.fov_deg, Range{0.0, 360.0, true, false});
+  agents::Params ring(range_ring_keys());  // over the values so far (a --set of one key keeps the others)
+  ring.set("rays", d.sensor.rays), ring.set("range", d.sensor.range), ring.set("noise", d.sensor.noise);
+  ring.set("rate", d.sensor.rate), ring.set("occlusion", d.sensor.occlusion ? 1.0 : 0.0);
+  ring.set("fov_deg", d.sensor.fov_deg);
+  ring = read_params(sec, range_ring_keys(), ring);
+  d.sensor.rays = static_cast<int>(ring.number("rays"));
+  d.sensor.range = ring.number("range");
+  d.sensor.noise = ring.number("noise");
+  d.sensor.rate = ring.number("rate");
+  d.sensor.occlusion = ring.flag("occlusion");
+  d.sensor.fov_deg = ring.number("fov_deg");
   sec.finish();
 }
 
