@@ -9,6 +9,9 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# The libraries go into the drawing module (a shared object) as well as the executable;
+# without semantic interposition their calls still inline across files as before.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(CARRY_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
 option(CARRY_BUILD_BENCHMARKS "Build the benchmark executables" ${PROJECT_IS_TOP_LEVEL})
@@ -39,6 +42,7 @@ endif()
 if(PROJECT_IS_TOP_LEVEL)
   add_compile_options(-Wall -Wextra -Wpedantic)
 endif()
+add_compile_options(-fno-semantic-interposition)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(box2d 2.4 REQUIRED)

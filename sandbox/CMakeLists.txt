@@ -110,21 +110,44 @@ carry_library(carry_drawing drawing COMPONENT video HEADERS drawing/video_drawin
 
 carry_component(carry_video_component video LIBRARIES carry::core carry::drawing)
 
-add_library(carry_app
+# The commands (the executable's half that draws nothing), and the window (drawn, as the
+# MP4s are, by video/): the executable loads the drawing side as a module, carry_drawing.so,
+# only in the commands that draw (drawing_module.h), so that the others start in milliseconds.
+add_library(carry_commands
   app/commands.cpp
+  app/drawing_module.cpp
+  app/output_folder.cpp
+)
+target_link_libraries(carry_commands PUBLIC carry::experiments ${CMAKE_DL_LIBS})
+file(RELATIVE_PATH carry_module_dir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/carry)
+target_compile_definitions(carry_commands PRIVATE CARRY_MODULE_DIR="${carry_module_dir}")
+
+add_library(carry_viewer
   app/course_edits.cpp
   app/live_values.cpp
-  app/output_folder.cpp
   app/view_camera.cpp
   app/view_overlay.cpp
   app/view_recording.cpp
   app/view_report.cpp
   app/viewer.cpp
 )
+target_link_libraries(carry_viewer PUBLIC carry::video carry::experiments PRIVATE carry::video_library)
+
+# Both halves linked in, for the tests and benchmarks that call them directly.
+add_library(carry_app INTERFACE)
 add_library(carry::app ALIAS carry_app)
-target_link_libraries(carry_app PUBLIC carry::video carry::experiments PRIVATE carry::video_library)
+target_link_libraries(carry_app INTERFACE carry_commands carry_viewer)
+
+add_library(carry_drawing_module MODULE app/drawing_module_entry.cpp)
+target_link_libraries(carry_drawing_module PRIVATE carry_viewer carry::drawing)
+# Its copies of carry's libraries stay its own: only the entry points are exported.
+target_link_options(carry_drawing_module PRIVATE -Wl,--exclude-libs,ALL -Wl,-Bsymbolic)
+set_target_properties(carry_drawing_module PROPERTIES PREFIX "" OUTPUT_NAME carry_drawing
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+install(TARGETS carry_drawing_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/carry COMPONENT video)
 
 add_executable(carry app/carry_main.cpp)
-target_link_libraries(carry PRIVATE carry::app CLI11::CLI11)
+target_link_libraries(carry PRIVATE carry_commands CLI11::CLI11)
+add_dependencies(carry carry_drawing_module)
 set_target_properties(carry PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 install(TARGETS carry RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT video)

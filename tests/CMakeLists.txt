@@ -41,6 +41,7 @@ carry_tests(planning LIBRARIES carry::planning carry::run carry_test_support SOU
 carry_tests(sandbox LIBRARIES carry::app carry_test_support SOURCES
   sandbox/simulation/reduced_model.cpp
   sandbox/app/test_bad_input.cpp
+  sandbox/app/test_drawing_module.cpp
   sandbox/run/test_courses.cpp
   sandbox/simulation/test_double_precision.cpp
   sandbox/simulation/test_floor_friction.cpp

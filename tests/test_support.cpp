@@ -78,9 +78,13 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
-Exec run_carry(const std::string& args) {
+std::string carry_exe() { return CARRY_EXE; }
+
+Exec run_carry(const std::string& args) { return run_program(CARRY_EXE, args); }
+
+Exec run_program(const std::string& exe, const std::string& args) {
   Exec e;
-  const std::string cmd = std::string("'") + CARRY_EXE + "' " + args + " 2>&1";
+  const std::string cmd = "'" + exe + "' " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return e;
   std::array<char, 4096> buf{};

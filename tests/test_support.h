@@ -22,6 +22,10 @@ struct Exec {
 };
 /// Runs the carry executable with the given argument string (shell-quoted by the caller).
 Exec run_carry(const std::string& args);
+/// The same with another executable (a copy of carry's, say).
+Exec run_program(const std::string& exe, const std::string& args);
+/// The path of the carry executable under test.
+std::string carry_exe();
 
 /// Starts the carry executable in the background (stdout and stderr to `log`); returns its pid.
 int spawn_carry(const std::vector<std::string>& args, const std::string& log);

@@ -9,8 +9,8 @@
 #include <map>
 #include <sstream>
 
+#include "sandbox/app/drawing_module.h"
 #include "sandbox/app/output_folder.h"
-#include "sandbox/drawing/video_drawing.h"
 #include "sandbox/experiments/aggregate.h"
 #include "sandbox/experiments/slurm.h"
 #include "sandbox/experiments/sweep_folder.h"
@@ -47,6 +47,17 @@ void require_mp4(const std::string& path) {
   if (ext != ".mp4") throw InputError("--video " + path + ": the video is an H.264 MP4; give a file name ending in .mp4");
 }
 
+// The plots of a sweep are drawn when the drawing module loads; its results and tables
+// do not need it.
+const Drawing* drawing_for_plots() {
+  try {
+    return &drawing_module();
+  } catch (const std::exception& e) {
+    std::cerr << "note: no plots: " << e.what() << "\n";
+    return nullptr;
+  }
+}
+
 std::string out_dir_of(const CommandArgs& c) {
   if (!c.out_dir.empty()) return c.out_dir;
   return (std::filesystem::path("out") / std::filesystem::path(c.scenario_path).stem()).string();
@@ -77,7 +88,7 @@ int view_command(const CommandArgs& c, ViewArgs v) {
     v.options.has_center = true;
     v.options.center = {x, y};
   }
-  return run_viewer(s, v.options);
+  return view_from_module(s, v.options);
 }
 
 int plan_command(const CommandArgs& c, StopFlag& stop) {
@@ -85,7 +96,7 @@ int plan_command(const CommandArgs& c, StopFlag& stop) {
   if (!s.planner.enabled) throw InputError(c.scenario_path + ": has no planner block (and task.goal) to plan with");
   const planning::Plan p = plan_route(s, &stop.stop);
   std::cout << plan_json(p).dump() << "\n";
-  for (const auto& f : write_plan(s, p, out_dir_of(c), &video_drawing())) std::cerr << "wrote " << f << "\n";
+  for (const auto& f : write_plan(s, p, out_dir_of(c), &drawing_module())) std::cerr << "wrote " << f << "\n";
   return 0;
 }
 
@@ -112,7 +123,7 @@ void say_missing(const AggregateReport& g, bool shard) {
 
 int sweep_command(const SweepArgs& a, StopFlag& stop) {
   if (!a.aggregate_dir.empty()) {
-    const AggregateReport g = aggregate_sweep(a.aggregate_dir, &video_drawing());
+    const AggregateReport g = aggregate_sweep(a.aggregate_dir, drawing_for_plots());
     std::cerr << g.complete << " of " << g.points << " runs complete; wrote " << g.results_path << " and "
               << g.aggregate_path;
     if (!g.table_paths.empty()) std::cerr << " and " << g.table_paths.back();
@@ -131,7 +142,7 @@ int sweep_command(const SweepArgs& a, StopFlag& stop) {
   o.stop = &stop.stop;
   o.command_line = a.command_line;
   o.force = a.force;
-  o.drawing = &video_drawing();
+  if (sweep.def.video || sweep.def.figures) o.drawing = &drawing_module();  // loaded before the workers fork
   if (!a.shard.empty()) {
     char slash = 0, extra = 0;
     if (std::sscanf(a.shard.c_str(), "%d%c%d%c", &o.shard, &slash, &o.shards, &extra) != 3 || slash != '/' ||
@@ -151,6 +162,7 @@ int sweep_command(const SweepArgs& a, StopFlag& stop) {
     RunOptions r;
     r.out_dir = probe;
     r.progress = false;
+    r.drawing = o.drawing;
     const auto t0 = std::chrono::steady_clock::now();
     run_scenario(sweep.points.front().scenario, r);
     job.seconds_per_run = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -165,7 +177,7 @@ int sweep_command(const SweepArgs& a, StopFlag& stop) {
   std::cerr << sweep.points.size() << " points";
   if (o.shards > 1) std::cerr << ", shard " << o.shard << "/" << o.shards << " has " << r.selected;
   std::cerr << ": " << r.ran << " ran, " << r.skipped << " complete already, " << r.failed << " failed\n";
-  const AggregateReport g = aggregate_sweep(out, &video_drawing());
+  const AggregateReport g = aggregate_sweep(out, drawing_for_plots());
   std::cerr << "wrote " << g.results_path << " and " << g.aggregate_path << " (" << g.complete << " of " << g.points
             << " runs complete)";
   if (!g.plots.empty()) std::cerr << " and " << g.plots.size() << " plots in " << out << "/plots";
@@ -185,7 +197,6 @@ int run_command(const CommandArgs& c, const RunArgs& a, StopFlag& stop) {
   options.out_dir = out_dir_of(c);
   refuse_another_run(options.out_dir, s.outputs.summary, c.scenario_path, c.overrides, a.force);
   options.stop = &stop.stop;
-  options.drawing = &video_drawing();
   options.figures = a.figures || a.figures_only;
   if (a.figures_only) {
     s.outputs.telemetry.clear();
@@ -210,6 +221,7 @@ int run_command(const CommandArgs& c, const RunArgs& a, StopFlag& stop) {
     v.charts = !a.no_charts;
     options.video = v;
   }
+  if (options.figures || options.video) options.drawing = &drawing_module();  // only a drawn output loads it
   const RunResult r = run_scenario(s, options);
   if (!a.figures_only) std::cout << r.summary_json;
   if (!r.telemetry_path.empty()) std::cerr << "wrote " << r.telemetry_path << "\n";
