@@ -26,8 +26,10 @@ RotationPrediction predict_rotation(const std::vector<double>& arm, const std::v
     rho2 += arm[i] * arm[i];  // eq. (13)
     c += arm[i] * std::cos(arm_angle[i]);
     s += arm[i] * std::sin(arm_angle[i]);
-    for (std::size_t j = i + 1; j < n; ++j) p.D += 2.0 * arm[i] * arm[j] * std::cos(arm_angle[i] - arm_angle[j]);  // eq. (30)
   }
+  // Eq. (30), D = sum_{i != j} ||r_i|| ||r_j|| cos(theta_i - theta_j), is |sum_i r_i|^2 less
+  // the diagonal terms rho^2: O(N), not a cosine per pair (50 million for 10,000 robots).
+  p.D = c * c + s * s - rho2;
   p.rho = std::sqrt(rho2);
   p.arm_sum = std::hypot(c, s);
   p.b = n ? mu_v * v_des / static_cast<double>(n) * p.arm_sum : 0.0;  // eq. (12) = eq. (14)

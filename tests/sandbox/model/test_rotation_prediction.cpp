@@ -91,6 +91,11 @@ TEST_CASE("prediction: on random placements both roots solve eq. (29), one is st
     }
     const RotationPrediction p = predict_rotation(r, a, 0.3, 0.1);
     INFO("trial " << trial << ", N = " << n);
+    double pairs = 0.0;  // eq. (30) as the paper writes it, every ordered pair i != j
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        if (i != j) pairs += r[i] * r[j] * std::cos(a[i] - a[j]);
+    CHECK_THAT(p.D, WithinAbs(pairs, 1e-9));
     CHECK_THAT(p.rho * p.rho + p.D, WithinAbs(x * x + y * y, 1e-9));
     CHECK_THAT(p.b, WithinRel(0.03 / n * std::hypot(x, y), 1e-12));
     REQUIRE(p.roots.size() == 2);
