@@ -15,11 +15,14 @@ inline Eigen::Vector2d from_b2(const b2Vec2& v) { return Eigen::Vector2d(v.x, v.
 inline double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 /// A fixture of the team (payload or robot): team fixtures share a negative group,
-/// so payload and robots never collide with each other, only with obstacles.
+/// so payload and robots never collide with each other, only with obstacles. No density:
+/// every team body's mass is set whole (set_mass), and a fixture with a density makes Box2D
+/// recompute its body's mass over all its fixtures, which for a rigid team of N robots on
+/// one body is N^2 work at the start (50 million fixtures' masses for 10,000 robots).
 inline b2Fixture* add_team_fixture(b2Body* body, const b2Shape& shape) {
   b2FixtureDef fd;
   fd.shape = &shape;
-  fd.density = 1.0f;
+  fd.density = 0.0f;
   fd.friction = 0.3f;
   fd.filter.groupIndex = -1;
   fd.filter.categoryBits = obstacles::kTeamCategory;
