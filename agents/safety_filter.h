@@ -1,0 +1,51 @@
+#pragma once
+// A safety filter on a robot's commanded velocity from its own range readings: a control
+// barrier function per ray (issue 25's `avoidance.safety`; not yet selectable from a
+// scenario file). Each hit j, at distance d_j along the unit direction u_j, gives the
+// barrier h_j = d_j - margin; a static obstacle point closes at the rate u_j . v, so
+//   dh_j/dt = -u_j . v >= -rate h_j   <=>   u_j . v <= rate (d_j - margin).
+// The scan is `age` seconds old: the robot may have come up to speed * age nearer since,
+// so d_j is taken as d_j - speed * age. The filter returns the velocity nearest to the
+// wanted one that meets every constraint (a quadratic programme in the plane, solved
+// exactly over its active sets), or zero when none does.
+//
+// What it guarantees, and when: for a robot whose velocity is the filtered command, among
+// static obstacles, with readings that are exact and no older than `age`, each ray's
+// clearance h_j(t) >= h_j(0) e^{-rate t}: it never falls below the margin along the rays. It
+// says nothing of points between two rays (a ring of R rays at distance d misses up to
+// d (1 - cos(pi / R)) of an obstacle's nearer side), of a velocity that lags the command (a
+// welded team's robot follows the team), nor of noise beyond the margin.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "agents/measurement.h"
+
+namespace carry::agents {
+
+struct SafetyGains {
+  double margin = 0.1;  ///< clearance kept along each ray [m], >= 0
+  double rate = 1.0;    ///< how fast the barrier may close, alpha [1/s], > 0
+};
+
+/// The constraint of one hit: u . v <= bound.
+struct VelocityConstraint {
+  Eigen::Vector2d u = Eigen::Vector2d::UnitX();
+  double bound = 0.0;  ///< [m/s]
+};
+
+/// The constraints of the readings' hits that can bind a velocity within |wanted| of
+/// `wanted` (farther ones cannot); `speed` bounds the robot's speed since the scan [m/s].
+std::vector<VelocityConstraint> safety_constraints(const std::vector<RangeReading>& readings,
+                                                   const Eigen::Vector2d& wanted, double age, double speed,
+                                                   const SafetyGains& g);
+
+/// The velocity nearest to `wanted` meeting every constraint; zero if none does.
+Eigen::Vector2d nearest_safe_velocity(const std::vector<VelocityConstraint>& constraints,
+                                      const Eigen::Vector2d& wanted);
+
+/// Both steps: the filtered command.
+Eigen::Vector2d safe_velocity(const std::vector<RangeReading>& readings, const Eigen::Vector2d& wanted, double age,
+                              double speed, const SafetyGains& g);
+
+}  // namespace carry::agents

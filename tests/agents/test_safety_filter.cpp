@@ -1,0 +1,137 @@
+// The safety filter (agents/safety_filter.h): a constraint worked by hand, a point robot
+// driven at a wall, and random scans against a brute-force search.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "agents/safety_filter.h"
+
+using namespace carry::agents;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+
+// A ring of `rays` over `range` from x (world, first ray along +x) against the wall x = wall.
+std::vector<RangeReading> ring_at_wall(const Eigen::Vector2d& at, double wall, int rays, double range) {
+  std::vector<RangeReading> out(rays);
+  for (int j = 0; j < rays; ++j) {
+    const double a = 2.0 * M_PI * j / rays;
+    out[j].direction = {std::cos(a), std::sin(a)};
+    const double d = out[j].direction.x() > 1e-12 ? (wall - at.x()) / out[j].direction.x() : INFINITY;
+    out[j].hit = d <= range;
+    out[j].distance = out[j].hit ? d : range;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("safety: one hit ahead bounds the speed towards it at rate (d - margin), by hand", "[agents][safety]") {
+  SafetyGains g;
+  g.margin = 0.2;
+  g.rate = 0.5;
+  RangeReading ahead;
+  ahead.direction = {1.0, 0.0};
+  ahead.distance = 0.3;
+  ahead.hit = true;
+  // u . v <= 0.5 (0.3 - 0.2) = 0.05: of (0.1, 0.04) the x part is cut to 0.05, the y part kept.
+  const Eigen::Vector2d v = safe_velocity({ahead}, {0.1, 0.04}, 0.0, 0.0, g);
+  CHECK_THAT(v.x(), WithinAbs(0.05, 1e-15));
+  CHECK_THAT(v.y(), WithinAbs(0.04, 1e-15));
+  // A scan 0.1 s old, the robot at up to 0.2 m/s since: d taken as 0.3 - 0.02, bound 0.04.
+  CHECK_THAT(safe_velocity({ahead}, {0.1, 0.0}, 0.1, 0.2, g).x(), WithinAbs(0.04, 1e-15));
+  // Away from it, or clear of it: untouched.
+  CHECK(safe_velocity({ahead}, {-0.1, 0.03}, 0.0, 0.0, g) == Eigen::Vector2d(-0.1, 0.03));
+  ahead.hit = false;
+  CHECK(safe_velocity({ahead}, {0.1, 0.0}, 0.0, 0.0, g) == Eigen::Vector2d(0.1, 0.0));
+}
+
+TEST_CASE("safety: a robot driven at a wall stops at the margin, and one heading along it keeps going",
+          "[agents][safety]") {
+  SafetyGains g;
+  g.margin = 0.2;
+  g.rate = 1.0;
+  const double wall = 2.0, dt = 0.002, speed = 0.1;
+  for (const double scan_period : {dt, 0.05}) {  // a scan every tick, or at 20 Hz held between
+    for (const double heading_deg : {0.0, 45.0}) {
+      INFO("scan period " << scan_period << ", heading " << heading_deg << " deg from the wall's normal");
+      const double h = heading_deg * M_PI / 180.0;
+      const Eigen::Vector2d wanted = speed * Eigen::Vector2d(std::cos(h), std::sin(h));
+      Eigen::Vector2d at(0.0, 0.0), v = Eigen::Vector2d::Zero();
+      std::vector<RangeReading> scan;
+      double scanned_at = -1.0, lowest = INFINITY;
+      for (int k = 0; k * dt < 60.0; ++k) {
+        const double t = k * dt;
+        if (scanned_at < 0.0 || t - scanned_at >= scan_period - 1e-12) scan = ring_at_wall(at, wall, 72, 4.0), scanned_at = t;
+        v = safe_velocity(scan, wanted, t - scanned_at, speed, g);
+        at += dt * v;  // the robot's velocity is its command
+        lowest = std::min(lowest, wall - at.x());
+      }
+      CHECK(lowest >= g.margin - 1e-9);  // never nearer than the margin
+      // No longer approaching; a held scan leaves a cycle in which the robot creeps forward
+      // after each scan and back as the scan ages: |x'| <= rate speed period / 2.
+      CHECK(std::abs(v.x()) <= 1e-3 + g.rate * speed * scan_period / 2.0);
+      if (heading_deg == 0.0) {
+        // By hand: only the ray along the normal binds (an oblique ray's bound, d / cos^2 a -
+        // margin / cos a, is looser while d >= margin), so x' = min(v, rate (d - margin)): from
+        // d = 0.3 m (t = 17 s) the gap to the margin decays as e^{-(t - 17)}, nothing 43 s
+        // later. A scan up to 0.05 s old is taken as up to 5 mm nearer: the stop is that much off.
+        CHECK(wall - at.x() <= g.margin + speed * 0.05 + 1e-6);
+        CHECK(wall - at.x() <= g.margin + (scan_period > dt ? speed * scan_period : 1e-12) + 1e-9);
+      } else {
+        // Along the wall it slows (each hit is taken as an obstacle point of its own, which
+        // sliding would approach) but does not stop.
+        CHECK(v.y() > 0.3 * wanted.y());
+      }
+    }
+  }
+}
+
+TEST_CASE("safety: on random scans the filtered velocity meets every constraint and none is nearer",
+          "[agents][safety]") {
+  std::mt19937_64 rng(25);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int filtered = 0, infeasible = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<RangeReading> scan(1 + trial % 40);
+    for (auto& r : scan) {
+      const double a = 2.0 * M_PI * unit(rng);
+      r.direction = {std::cos(a), std::sin(a)};
+      r.distance = 0.05 + 1.5 * unit(rng);  // some within the margin
+      r.hit = unit(rng) < 0.7;
+    }
+    SafetyGains g;
+    g.margin = 0.1 + 0.2 * unit(rng);
+    g.rate = 0.2 + 2.0 * unit(rng);
+    const double a = 2.0 * M_PI * unit(rng);
+    const Eigen::Vector2d wanted = 0.3 * unit(rng) * Eigen::Vector2d(std::cos(a), std::sin(a));
+    const double age = 0.05 * unit(rng), speed = 0.2 * unit(rng);
+    const Eigen::Vector2d v = safe_velocity(scan, wanted, age, speed, g);
+    INFO("trial " << trial);
+    // Every hit's constraint, pruned or not.
+    std::vector<VelocityConstraint> all;
+    for (const auto& r : scan)
+      if (r.hit) all.push_back({r.direction, g.rate * (r.distance - speed * age - g.margin)});
+    const auto safe = [&](const Eigen::Vector2d& x) {
+      for (const auto& c : all)
+        if (c.u.dot(x) > c.bound + 1e-9) return false;
+      return true;
+    };
+    if (v.isZero() && !safe(v)) {  // none is safe: then no sample may be either
+      ++infeasible;
+    } else {
+      REQUIRE(safe(v));
+    }
+    filtered += v != wanted;
+    // No safe sample near wanted is nearer to it than the answer.
+    const double best = (v - wanted).norm();
+    for (int k = 0; k < 3000; ++k) {
+      const double r = (best + 0.3) * std::sqrt(unit(rng)), b = 2.0 * M_PI * unit(rng);
+      const Eigen::Vector2d x = wanted + r * Eigen::Vector2d(std::cos(b), std::sin(b));
+      if (safe(x)) REQUIRE((x - wanted).norm() >= best - 1e-9);
+    }
+  }
+  CHECK(filtered > 100);  // the constraints bound in many trials, not only in a few
+}
