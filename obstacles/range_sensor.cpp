@@ -130,14 +130,14 @@ RangeSensor::Span RangeSensor::rays_meeting(const b2Shape& shape, const b2Transf
   double len[b2_maxPolygonVertices], nearest = 1e300;
   for (int k = 0; k < count; ++k) v[k] = world(local[k]) - o, mean += v[k], len[k] = v[k].norm(), nearest = std::min(nearest, len[k]);
   mean /= count;
-  if (nearest - slack > def_.range && count > 2) {
-    // every vertex out of reach; a polygon's edges may still pass near: keep it unless its
-    // bounding circle is out of reach too
+  const double dist = mean.norm();
+  if (nearest - slack > def_.range) {
+    // Every vertex out of reach, but a side may still pass near: out only if its bounding
+    // circle is too.
     double r = 0.0;
     for (int k = 0; k < count; ++k) r = std::max(r, (v[k] - mean).norm());
-    if (mean.norm() - r - slack > def_.range) return {0, 0};
+    if (dist - r - slack > def_.range) return {0, 0};
   }
-  const double dist = mean.norm();
   if (dist <= slack) return {0, n};
   const double at = rough_atan2(mean.y(), mean.x());
   double from = 0.0, to = 0.0;
@@ -167,8 +167,7 @@ void RangeSensor::sense(const b2World& world, const Eigen::Vector2d& origin, std
   box.upperBound = o + b2Vec2(r, r);
   world.QueryAABB(&query, box);
   ends_.resize(n);
-  nearest_.assign(n, 1.0f);
-  hit_.assign(n, 0);
+  nearest_.assign(n, 1.0f);  // a ray's nearest hit as a fraction of its length; 1: none (hits are < 1)
   for (int j = 0; j < n; ++j) {
     RangeRay& ray = out[j];
     const Eigen::Vector2d& u = directions_[j];
@@ -186,12 +185,12 @@ void RangeSensor::sense(const b2World& world, const Eigen::Vector2d& origin, std
       in.p2 = ends_[j];
       in.maxFraction = nearest_[j];
       b2RayCastOutput hit;
-      if (f->RayCast(&hit, in, child) && hit.fraction < nearest_[j]) nearest_[j] = hit.fraction, hit_[j] = 1;
+      if (f->RayCast(&hit, in, child) && hit.fraction < nearest_[j]) nearest_[j] = hit.fraction;
     }
   }
   for (int j = 0; j < n; ++j) {
     RangeRay& ray = out[j];
-    ray.hit = hit_[j] != 0;
+    ray.hit = nearest_[j] < 1.0f;
     ray.distance = ray.hit ? nearest_[j] * def_.range : def_.range;
     if (ray.hit && def_.noise > 0.0) ray.distance = std::clamp(ray.distance + def_.noise * normal(rng_), 0.0, def_.range);
   }

@@ -45,7 +45,6 @@ class RangeSensor {
   std::vector<std::pair<b2Fixture*, int>> candidates_;  // scratch: fixtures within reach
   std::vector<b2Vec2> ends_;                            // scratch: each ray's far end
   std::vector<float> nearest_;                          // scratch: each ray's nearest hit, as a fraction
-  std::vector<unsigned char> hit_;                      // scratch: whether it met anything
 };
 
 }  // namespace carry::obstacles

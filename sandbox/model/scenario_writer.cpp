@@ -231,11 +231,7 @@ std::string scenario_yaml(const Scenario& s) {
   }
   if (s.sensing.enabled || !s.sensing.blocks.empty()) {
     e << YAML::Key << "sensing" << YAML::Value << YAML::BeginMap;
-    if (s.sensing.enabled)
-      e << YAML::Key << "rays" << YAML::Value << s.sensing.sensor.rays << YAML::Key << "range" << YAML::Value
-        << s.sensing.sensor.range << YAML::Key << "noise" << YAML::Value << s.sensing.sensor.noise << YAML::Key
-        << "rate" << YAML::Value << s.sensing.sensor.rate << YAML::Key << "occlusion" << YAML::Value
-        << s.sensing.sensor.occlusion << YAML::Key << "fov_deg" << YAML::Value << s.sensing.sensor.fov_deg;
+    if (s.sensing.enabled) write_params(e, range_ring_keys(), range_ring_params(s.sensing.sensor));
     for (const auto& [name, params] : s.sensing.blocks) {
       e << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginMap;
       write_params(e, sensor_keys(name), params);

@@ -17,22 +17,45 @@ std::map<std::string, agents::ParamTable>& tables() {
 const agents::ParamTable& range_ring_keys() {
   using agents::ParamKind;
   using agents::ParamRange;
+  static const obstacles::RangeSensorDef d;
   static const agents::ParamTable t = {
-      {"rays", "", {1.0, 360.0}, {16.0}, "rays, evenly spaced over fov_deg; a full ring's first along world +x", false,
+      {"rays", "", {1.0, 360.0}, {double(d.rays)}, "rays, evenly spaced over fov_deg; a full ring's first along world +x", false,
        false, ParamKind::Integer},
-      {"range", "m", ParamRange::positive(), {1.0}, "ray length", false, false},
-      {"noise", "m", ParamRange::non_negative(), {0.0},
+      {"range", "m", ParamRange::positive(), {d.range}, "ray length", false, false},
+      {"noise", "m", ParamRange::non_negative(), {d.noise},
        "standard deviation of Gaussian noise on hit distances, each robot from its own stream of the seed", false, false},
-      {"rate", "Hz", {0.0, 1000.0}, {0.0},
+      {"rate", "Hz", {0.0, 1000.0}, {d.rate},
        "scans per second, the latest held between scans (its age given to the law); 0: a scan every control tick",
        false, false},
-      {"occlusion", "", {0.0, 1.0}, {1.0},
+      {"occlusion", "", {0.0, 1.0}, {d.occlusion ? 1.0 : 0.0},
        "rays stop at the payload and the teammates too (not at the robot itself); each robot drops the readings "
        "within the footprint it assumes",
        false, false, ParamKind::Boolean},
-      {"fov_deg", "deg", {0.0, 360.0, true, false}, {360.0},
+      {"fov_deg", "deg", {0.0, 360.0, true, false}, {d.fov_deg},
        "the ring's width; narrower, centred outward from the payload's centre through the robot", false, false}};
   return t;
+}
+
+agents::Params range_ring_params(const obstacles::RangeSensorDef& d) {
+  agents::Params p(range_ring_keys());
+  p.set("rays", d.rays);
+  p.set("range", d.range);
+  p.set("noise", d.noise);
+  p.set("rate", d.rate);
+  p.set("occlusion", d.occlusion ? 1.0 : 0.0);
+  p.set("fov_deg", d.fov_deg);
+  return p;
+}
+
+obstacles::RangeSensorDef range_ring_def(const agents::Params& p) {
+  obstacles::RangeSensorDef d;
+  d.rays = static_cast<int>(p.number("rays"));
+  d.range = p.number("range");
+  d.noise = p.number("noise");
+  d.rate = p.number("rate");
+  d.occlusion = p.flag("occlusion");
+  d.fov_deg = p.number("fov_deg");
+  return d;
 }
 
 const agents::ParamTable& heading_sensor_keys() {

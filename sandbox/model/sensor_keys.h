@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "agents/parameters.h"
+#include "obstacles/range_scan.h"
 
 namespace carry::sandbox {
 
@@ -21,8 +22,12 @@ const agents::ParamTable& sensor_keys(const std::string& name);
 std::vector<std::string> sensor_block_names();
 
 /// The range ring's keys, at the top of `sensing:` (rays, range, noise, rate, occlusion,
-/// fov_deg): read, documented and given units from this table like a block's.
+/// fov_deg): read, written, documented and given units from this table like a block's; its
+/// defaults are RangeSensorDef's.
 const agents::ParamTable& range_ring_keys();
+/// A ring's values as the table's parameters, and back.
+agents::Params range_ring_params(const obstacles::RangeSensorDef& d);
+obstacles::RangeSensorDef range_ring_def(const agents::Params& p);
 
 /// The heading sensor's keys: `enabled` (on by default: today's ideal compass, the
 /// reading the gap law's heading_hold needs).

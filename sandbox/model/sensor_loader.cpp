@@ -30,17 +30,8 @@ void read_sensing(Section sec, bool avoidance, SensingDef& d) {
     d.blocks[name] = read_params(block, table, d.block(name));
     block.finish("the sensor '" + name + "' takes " + agents::param_keys(table));
   }
-  agents::Params ring(range_ring_keys());  // over the values so far (a --set of one key keeps the others)
-  ring.set("rays", d.sensor.rays), ring.set("range", d.sensor.range), ring.set("noise", d.sensor.noise);
-  ring.set("rate", d.sensor.rate), ring.set("occlusion", d.sensor.occlusion ? 1.0 : 0.0);
-  ring.set("fov_deg", d.sensor.fov_deg);
-  ring = read_params(sec, range_ring_keys(), ring);
-  d.sensor.rays = static_cast<int>(ring.number("rays"));
-  d.sensor.range = ring.number("range");
-  d.sensor.noise = ring.number("noise");
-  d.sensor.rate = ring.number("rate");
-  d.sensor.occlusion = ring.flag("occlusion");
-  d.sensor.fov_deg = ring.number("fov_deg");
+  // Over the values so far: a --set of one key keeps the others.
+  d.sensor = range_ring_def(read_params(sec, range_ring_keys(), range_ring_params(d.sensor)));
   sec.finish();
 }
 

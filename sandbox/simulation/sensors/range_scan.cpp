@@ -31,10 +31,9 @@ class RangeScan : public Sensor {
       return;
     }
     const double t = world.time();
-    if (!scanned_ || def_.rate <= 0.0 || t >= next_scan_ - 1e-9) {
+    if (scan_id_ == 0 || def_.rate <= 0.0 || t >= next_scan_ - 1e-9) {  // 0: not scanned yet
       scan(world, robot, m);
       scan_id_ = ++last_scan_id;
-      scanned_ = true;
       scan_time_ = t;
       if (def_.rate > 0.0)
         while (next_scan_ <= t + 1e-9) next_scan_ += 1.0 / def_.rate;
@@ -76,8 +75,7 @@ class RangeScan : public Sensor {
   obstacles::RangeSensor sensor_;
   std::vector<obstacles::RangeRay> rays_;       // as cast, for drawing
   std::vector<agents::RangeReading> held_;      // as the robot reads them
-  unsigned long long scan_id_ = 0;
-  bool scanned_ = false;
+  unsigned long long scan_id_ = 0;              // the latest scan's number; 0: none yet
   double scan_time_ = 0.0, next_scan_ = 0.0;    // [s]
 };
 
