@@ -43,6 +43,15 @@ std::vector<std::vector<std::string>> csv(const std::string& text) {
 
 double number(const std::string& x) { return x == "true" ? 1.0 : x == "false" ? 0.0 : std::stod(x); }
 
+// The sweep file (relative to the source tree) run on two cores into a fresh folder `name`; the folder.
+std::string swept(const std::string& file, const std::string& name) {
+  const std::string dir = temp_dir(name);
+  const auto r = run_carry("sweep '" + source_path(file) + "' --out '" + dir + "' -j 2");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  return dir;
+}
+
 void check_close(const std::string& printed, double expected, const std::string& what) {
   INFO(what << ": printed " << printed << ", recomputed " << expected);
   CHECK(std::abs(number(printed) - expected) <= 1e-8 * std::max(1.0, std::abs(expected)));
@@ -51,10 +60,7 @@ void check_close(const std::string& printed, double expected, const std::string&
 }  // namespace
 
 TEST_CASE("experiments: aggregate.csv is results.csv summed up by hand", "[experiments][aggregate]") {
-  const std::string dir = temp_dir("aggregate");
-  const auto r = run_carry("sweep '" + source_path("tests/data/sweeps/small.yaml") + "' --out '" + dir + "' -j 2");
-  INFO(r.output);
-  REQUIRE(r.exit_code == 0);
+  const std::string dir = swept("tests/data/sweeps/small.yaml", "aggregate");
   const auto results = csv(read_text(dir + "/results.csv"));
   const auto aggregate = csv(read_text(dir + "/aggregate.csv"));
   const auto& head = results.front();
@@ -113,10 +119,7 @@ TEST_CASE("experiments: aggregate.csv is results.csv summed up by hand", "[exper
 }
 
 TEST_CASE("experiments: table.csv is results.csv counted and its medians taken by hand", "[experiments][aggregate]") {
-  const std::string dir = temp_dir("table");
-  const auto r = run_carry("sweep '" + source_path("tests/data/sweeps/variants.yaml") + "' --out '" + dir + "' -j 2");
-  INFO(r.output);
-  REQUIRE(r.exit_code == 0);
+  const std::string dir = swept("tests/data/sweeps/variants.yaml", "table");
   const auto results = csv(read_text(dir + "/results.csv"));
   const auto table = csv(read_text(dir + "/table.csv"));
   const auto& head = results.front();
@@ -168,10 +171,7 @@ TEST_CASE("experiments: table.csv is results.csv counted and its medians taken b
 TEST_CASE("experiments: the core aggregates without drawing, the same tables, and plots with the video component",
           "[experiments][aggregate]") {
   namespace fs = std::filesystem;
-  const std::string dir = temp_dir("aggregate_core");
-  const auto r = run_carry("sweep '" + source_path("tests/data/sweeps/small.yaml") + "' --out '" + dir + "' -j 2");
-  INFO(r.output);
-  REQUIRE(r.exit_code == 0);
+  const std::string dir = swept("tests/data/sweeps/small.yaml", "aggregate_core");
   const std::string results = read_text(dir + "/results.csv"), aggregate = read_text(dir + "/aggregate.csv");
   fs::remove_all(dir + "/plots");
   const carry::sandbox::AggregateReport core = carry::sandbox::aggregate_sweep(dir);
@@ -210,10 +210,7 @@ struct KeptPlots : carry::sandbox::Drawing {
 
 TEST_CASE("experiments: the plots' axes carry the units of the laws' tables and of the metrics",
           "[experiments][aggregate][plots]") {
-  const std::string dir = temp_dir("aggregate_units");
-  const auto r = run_carry("sweep '" + source_path("tests/data/sweeps/small.yaml") + "' --out '" + dir + "' -j 2");
-  INFO(r.output);
-  REQUIRE(r.exit_code == 0);
+  const std::string dir = swept("tests/data/sweeps/small.yaml", "aggregate_units");
   KeptPlots kept;
   carry::sandbox::aggregate_sweep(dir, &kept);
   // Two axes (robots; k and k_i zipped): each metric against each, and the success heat map.
