@@ -49,9 +49,12 @@ struct AvoidanceGains {
   /// Relative error of the grasp a robot assumes (its arm, the payload's size), the spread of
   /// a normal draw per robot and quantity; 0: each robot knows its grasp.
   double grasp_error = 0.0;
-  /// Readings that end within the robot's assumed footprint are its own team, not obstacles
-  /// (a scan that the payload and the teammates stop: sensing.occlusion).
+  /// The robot's scan sees its own team (sensing.occlusion): the hits at the distances its
+  /// first scans met the team are dropped (team_silhouette.h).
   bool self_filter = false;
+  /// How much nearer than the learnt distance a hit may end and still be the team [m]: the
+  /// welds' give and five times the ring's range noise (the sensor's specification).
+  double self_tolerance = 0.03;
 };
 
 /// One goal line of a planned route: head along `heading` for `length` metres.

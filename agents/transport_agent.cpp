@@ -34,7 +34,8 @@ TransportAgent::TransportAgent(const AgentConfig& config, const Grasp& grasp)
       law_(make_control_law(config.gains)),
       direction_(config.task.route.empty() ? config.task.heading : config.task.route.front().heading),
       speed_(config.task.profile.at(config.task.v_des, 0.0)),
-      target_velocity_(speed_ * direction_) {
+      target_velocity_(speed_ * direction_),
+      silhouette_(config.avoidance.self_tolerance) {
   check_task(config.task);
   set_avoidance();
 }
@@ -58,7 +59,9 @@ TransportAgent::TransportAgent(const TransportAgent& o)
       frozen_(o.frozen_),
       started_(o.started_),
       heading_start_(o.heading_start_),
-      heading_known_(o.heading_known_) {}
+      heading_known_(o.heading_known_),
+      silhouette_(o.silhouette_),
+      learnt_scan_(o.learnt_scan_) {}
 
 TransportAgent& TransportAgent::operator=(const TransportAgent& o) {
   if (this != &o) *this = TransportAgent(o);
@@ -81,6 +84,8 @@ void TransportAgent::set_config(const AgentConfig& config) {
   if (same_avoidance) avoidance_->set_params(avoidance_law_params(config.avoidance));  // its state carries on
   config_ = config;
   if (!same_avoidance) set_avoidance();
+  silhouette_.set_tolerance(config_.avoidance.self_tolerance);
+  filtered_scan_ = 0;
   const auto& route = config_.task.route;
   direction_ = route.empty() ? config_.task.heading
                : segment_ < route.size() ? route[segment_].heading
@@ -164,9 +169,14 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
     AvoidanceInput in;
     in.new_scan = m.range_age == 0.0;
     static const std::vector<RangeReading> kUnread;
-    in.readings = !avoidance_->reads_scan(in.new_scan)   ? &kUnread
-                  : config_.avoidance.self_filter ? &without_team(m.ranges, turn)
-                                                  : &m.ranges;
+    const bool self_filter = config_.avoidance.self_filter && grasp_.known;
+    if (self_filter && m.range_scan != 0 && m.range_scan != learnt_scan_) {
+      silhouette_.learn(m.ranges, grasp_, turn);
+      learnt_scan_ = m.range_scan;
+    }
+    in.readings = !avoidance_->reads_scan(in.new_scan) ? &kUnread
+                  : self_filter                        ? &own_readings(m, turn)
+                                                       : &m.ranges;
     in.velocity = v;
     in.target_velocity = target_velocity_;
     in.line_offset = line_offset();
@@ -193,22 +203,13 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
   return u;
 }
 
-const std::vector<RangeReading>& TransportAgent::without_team(const std::vector<RangeReading>& readings, double turn) {
-  // The footprint this robot assumes (its grasp), turned by `turn`; a reading ending within
-  // it, or within kSelfMargin of it, is of the team.
-  constexpr double kSelfMargin = 0.05;  // [m]
-  own_readings_ = readings;
-  if (!grasp_.known) return own_readings_;
-  // As a matrix: an Eigen::Rotation2Dd times a vector takes a sine and a cosine each time.
-  const Eigen::Matrix2d to_payload = Eigen::Rotation2Dd(-(grasp_.angle + turn)).toRotationMatrix();
-  const Eigen::Vector2d arm = Eigen::Rotation2Dd(turn) * grasp_.offset;
-  const Eigen::Vector2d limit = grasp_.half_extents + Eigen::Vector2d::Constant(kSelfMargin);
-  for (auto& r : own_readings_) {
-    if (!r.hit) continue;
-    const Eigen::Vector2d q = to_payload * (arm + r.distance * r.direction);
-    if (std::abs(q.x()) <= limit.x() && std::abs(q.y()) <= limit.y()) r.hit = false;
+const std::vector<RangeReading>& TransportAgent::own_readings(const Measurement& m, double turn) {
+  // A held scan is filtered once; while the silhouette learns, the turn matters too.
+  if (m.range_scan == 0 || m.range_scan != filtered_scan_ || !silhouette_.learnt()) {
+    filtered_ = &silhouette_.without_team(m.ranges, grasp_, turn);
+    filtered_scan_ = m.range_scan;
   }
-  return own_readings_;
+  return *filtered_;
 }
 
 }  // namespace carry::agents

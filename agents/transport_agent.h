@@ -26,6 +26,7 @@
 #include "agents/control_law.h"
 #include "agents/controller_config.h"
 #include "agents/measurement.h"
+#include "agents/team_silhouette.h"
 
 namespace carry::agents {
 
@@ -81,9 +82,9 @@ class TransportAgent {
   void follow_route();  // switch goal lines from own odometry
   void set_avoidance();
   void turn_with_steering(const Eigen::Vector2d& tracked);
-  /// The readings with those of the robot's own team (within its assumed footprint, turned by
-  /// the payload's turn [rad] by its compass) no longer hits.
-  const std::vector<RangeReading>& without_team(const std::vector<RangeReading>& readings, double turn);
+  /// The scan of `m` without the robot's own team's hits (team_silhouette.h); `turn`: the
+  /// payload's turn [rad] by its compass.
+  const std::vector<RangeReading>& own_readings(const Measurement& m, double turn);
 
   AgentConfig config_;
   Grasp grasp_;  // kept by set_config: it is the robot's, not the team's
@@ -104,7 +105,10 @@ class TransportAgent {
   bool started_ = false;
   double heading_start_ = 0.0;  // own compass at the first avoidance tick
   bool heading_known_ = false;
-  std::vector<RangeReading> own_readings_;  // scratch of without_team()
+  TeamSilhouette silhouette_;               // which rays meet the team, learnt from the first scans
+  unsigned long long learnt_scan_ = 0;      // the last scan it learnt from
+  unsigned long long filtered_scan_ = 0;    // the scan *filtered_ holds (0: none)
+  const std::vector<RangeReading>* filtered_ = nullptr;  // into silhouette_; not copied with the agent
 };
 
 }  // namespace carry::agents

@@ -29,6 +29,7 @@ carry_tests(agents LIBRARIES carry::agents SOURCES
   agents/test_power_regressor.cpp
   agents/test_repulsive_term.cpp
   agents/test_safety_filter.cpp
+  agents/test_team_silhouette.cpp
   agents/test_transport_agent.cpp)
 
 # Every file here: a shape's own test (obstacles/shapes/) is its file alone.
@@ -54,6 +55,7 @@ carry_tests(sandbox LIBRARIES carry::app carry_test_support SOURCES
   sandbox/model/test_rotation_prediction.cpp
   sandbox/model/test_scenario_loader.cpp
   sandbox/model/test_law_parameters.cpp
+  sandbox/simulation/test_self_filter.cpp
   sandbox/simulation/test_sensors.cpp
   sandbox/simulation/test_sensor_errors.cpp
   sandbox/recording/test_recording.cpp

@@ -38,6 +38,7 @@ agents::AgentConfig agent_config(const Scenario& s, int robot) {
   c.task.heading = Eigen::Vector2d(std::cos(s.task.heading), std::sin(s.task.heading));
   c.avoidance = s.avoidance;
   c.avoidance.self_filter = s.sensing.enabled && s.sensing.sensor.occlusion;  // its scan sees its own team
+  c.avoidance.self_tolerance = 0.03 + 5.0 * s.sensing.sensor.noise;
   for (std::size_t i = 0; i + 1 < s.task.route.size(); ++i) {
     const Eigen::Vector2d d = s.task.route[i + 1] - s.task.route[i];
     if (d.norm() > 1e-9) c.task.route.push_back({d.normalized(), d.norm()});

@@ -3,7 +3,8 @@
 // (sensing.rate): the latest scan is held between scans, with its age, and copied into the
 // robot's Measurement once, not at every tick. The directions the
 // robot is given are the rays' turned by its compass's error (the ring is expressed in the
-// world frame through the compass, heading.cpp). A narrow ring (sensing.fov_deg) looks
+// world frame through the compass, heading.cpp). The ring turns with the robot: its ray j
+// meets the same point of a rigid team all run long (agents/team_silhouette.h). A narrow ring (sensing.fov_deg) looks
 // outward from the payload's centre through the robot; with occlusion the payload and the
 // teammates stop rays, and the ring is mounted 1 cm outward of the robot's centre.
 
@@ -53,8 +54,9 @@ class RangeScan : public Sensor {
   void scan(const World& world, int robot, const agents::Measurement& m) {
     Eigen::Vector2d at = world.robot_position(robot);
     const Eigen::Vector2d out = at - world.payload_position();
-    double turn = 0.0;  // a full ring keeps its rays at fixed world angles
-    if (def_.fov_deg < 360.0) turn = out.norm() > 1e-9 ? std::atan2(out.y(), out.x()) : world.robot_heading(robot);
+    // The ring is mounted on the robot and turns with it (with the payload, for a welded robot).
+    double turn = world.robot_heading(robot);
+    if (def_.fov_deg < 360.0 && out.norm() > 1e-9) turn = std::atan2(out.y(), out.x());
     // Seeing its team, the ring sits kMount off the payload, outward: a ray cast from inside a
     // shape (the robot's centre is on the payload's edge) would not be stopped by it.
     if (def_.occlusion && out.norm() > 1e-9) at += kMount * out.normalized();

@@ -105,7 +105,7 @@ TEST_CASE("sensors: the compass's noise, bias and drift have the spreads their k
   }
 }
 
-TEST_CASE("sensors: the ring the robot is given is turned by its compass's error, the distances are the ring's",
+TEST_CASE("sensors: the ring turns with the robot, the robot is given it turned by its compass's error, the distances are the ring's",
           "[sensors][errors]") {
   const Scenario s = load_scenario(carry::test::source_path("assets/courses/clutter.yaml"),
                                    {"sensing.heading={bias_deg: 5}", "sensing.occlusion=false", "sensing.rate=0",
@@ -120,8 +120,10 @@ TEST_CASE("sensors: the ring the robot is given is turned by its compass's error
     CHECK(std::abs(err) > 0.0);
     carry::obstacles::RangeSensor ring(s.sensing.sensor, carry::obstacles::substream(s.simulation.seed, 1000 + i));
     std::vector<carry::obstacles::RangeRay> rays;
-    ring.sense(w.box2d(), w.robot_position(i), rays);
+    ring.sense(w.box2d(), w.robot_position(i), rays, w.robot_heading(i));  // the ring turns with the robot
     REQUIRE(m.ranges.size() == rays.size());
+    // Ray 0 along the robot's heading as its compass gives it.
+    CHECK((m.ranges[0].direction - Eigen::Vector2d(std::cos(m.heading), std::sin(m.heading))).norm() < 1e-9);
     for (std::size_t j = 0; j < rays.size(); ++j) {
       const Eigen::Vector2d turned = Eigen::Rotation2Dd(err) * rays[j].direction;
       CHECK((m.ranges[j].direction - turned).norm() < 1e-12);
