@@ -18,6 +18,7 @@ constexpr double kLateralTau = 1.0;            // [s] low-pass of the own sidewa
 constexpr double kBand = 0.2;                  // [m] on the goal line for the side rule
 constexpr double kRelease = 2.0;               // [s] free this long: the side is forgotten
 constexpr double kTurnRate = 20.0 * M_PI / 180.0;  // [rad/s] the tracked heading's turn rate
+constexpr double kFollowSpeed = 0.3;           // over v_des: slower, the own velocity's heading is not followed
 
 Eigen::Vector2d rotated(const Eigen::Vector2d& d, double a) {
   const double c = std::cos(a), s = std::sin(a);
@@ -35,13 +36,19 @@ const ParamTable& GapLaw::table() {
       {"heading_hold", "1/s", ParamRange::non_negative(), {0.0},
        "with the robot's own compass: turn the team back to its starting angle at this rate, footprint at the "
        "angle it has, the centre's goal-line offset, the other side when blocked; 0: off"},
+      {"follow", "", {0.0, 1.0, false, true}, {0.0},
+       "a robot whose way home is clear bends it this fraction towards the team's heading from its own "
+       "velocity; 0: off"},
+      {"lead", "1/s", ParamRange::non_negative(), {0.0},
+       "a robot turning the team round an obstacle adds the integral, at this rate, of the team's heading "
+       "falling short of its choice; 0: off"},
   };
   return t;
 }
 
 void GapLaw::set_params(const Params& p) {
   gains_ = {p.number("clearance"), p.number("lookahead"), p.number("max_turn_deg"), p.number("return_gain"),
-            p.number("heading_hold")};
+            p.number("heading_hold"), p.number("follow"), p.number("lead")};
   candidates_ = std::max(1, static_cast<int>(std::floor(gains_.max_turn_deg * M_PI / 180.0 / kStep + 1e-9)));
   step_ = gains_.max_turn_deg * M_PI / 180.0 / candidates_;
 }
@@ -173,11 +180,18 @@ AvoidanceCommand GapLaw::act(const AvoidanceInput& in) {
   started_ = true;
   t_prev_ = in.t;
   // The team's sideways motion as this robot feels it: its own velocity, low-passed.
-  lateral_ += (h > 0.0 ? std::min(1.0, h / kLateralTau) : 1.0) * (in.velocity.dot(n) - lateral_);
+  const double blend = h > 0.0 ? std::min(1.0, h / kLateralTau) : 1.0;
+  lateral_ += blend * (in.velocity.dot(n) - lateral_);
+  forward_ += blend * (in.velocity.dot(d) - forward_);
 
   const double max_turn = candidates_ * step_;
   // The way home: back to the goal line at return_gain, the same for every robot.
-  const double home = std::clamp(std::atan2(-gains_.return_gain * in.line_offset, v), -max_turn, max_turn);
+  double home = std::clamp(std::atan2(-gains_.return_gain * in.line_offset, v), -max_turn, max_turn);
+  // The team's heading as this robot's own velocity shows it (while it moves).
+  const bool moving = std::hypot(forward_, lateral_) > kFollowSpeed * v && forward_ > 0.0;
+  const double team = moving ? std::atan2(lateral_, forward_) : 0.0;
+  if (gains_.follow > 0.0 && moving)  // the way home bent towards it
+    home = std::clamp(home + gains_.follow * (team - home), -max_turn, max_turn);
   // With a compass (heading_hold): the footprint where the payload has turned to.
   const bool hold = gains_.heading_hold > 0.0 && in.has_rotation;
   Grasp grasp = *in.grasp;
@@ -185,8 +199,17 @@ AvoidanceCommand GapLaw::act(const AvoidanceInput& in) {
   if (in.new_scan || !decided_) decide(in, d, v, home, grasp);
   decided_ = true;
   // Between scans the decision stands; free, the way home is followed as it moves.
-  const double want = mode_ == Free ? home : want_, speed = v * speed_fraction_;
+  double want = mode_ == Free ? home : want_;
+  const double speed = v * speed_fraction_;
   c.mode = mode_;
+  // A leader turning the team round an obstacle makes up for the robots that do not see it.
+  if (gains_.lead > 0.0 && (mode_ == Left || mode_ == Right) && moving) {
+    lead_turn_ += gains_.lead * (want - team) * h;
+    lead_turn_ = std::clamp(lead_turn_, -max_turn - want, max_turn - want);
+    want += lead_turn_;
+  } else {
+    lead_turn_ = 0.0;
+  }
   // Turn at a bounded rate: a heading that jumps would jolt the team into rotating.
   chosen_ += std::clamp(want - chosen_, -kTurnRate * h, kTurnRate * h);
   c.target_velocity = speed * rotated(d, chosen_);

@@ -18,7 +18,9 @@
 // within 30 degrees of each other go to the goal line's side (to the right on it); a side
 // once chosen is kept until the way home has been free for 2 s; and a robot whose own
 // velocity shows the team going the other way follows it if it sees that way open.
-// Robots that see nothing that matters track the way home.
+// Robots that see nothing that matters track the way home, or, with `follow`, the way home
+// bent towards the team's heading from their own velocity: with occlusion the payload hides
+// an obstacle from the robots behind it, and those that see it must not be outvoted.
 //
 // The choice is made at each new scan (a robot's planner runs at its scanner's rate,
 // sensing.rate; every tick when 0) and stands until the next; the turn towards it, the way
@@ -38,6 +40,14 @@ struct GapGains {
   /// [1/s], place the footprint at the angle it has, and take the goal-line offset of the
   /// payload's centre rather than of the robot; >= 0, 0: off (the fixed-angle law).
   double heading_hold = 0.0;
+  /// A robot whose way home is clear bends it towards the team's heading, as its own velocity
+  /// shows it, by this fraction, in [0, 1); 0: off. Robots that see an obstacle lead, and those
+  /// that the payload hides it from follow them (a fixed point: with no leader, the way home).
+  double follow = 0.0;
+  /// A robot that turns the team round an obstacle adds to its turn the integral, at this rate
+  /// [1/s], of how far the team's heading (its own velocity's) falls short of the one it chose,
+  /// so that the team takes that heading however few robots see the obstacle; >= 0, 0: off.
+  double lead = 0.0;
 };
 
 class GapLaw : public AvoidanceLaw {
@@ -78,6 +88,8 @@ class GapLaw : public AvoidanceLaw {
   double chosen_ = 0.0;   // the heading tracked, relative to d [rad]
   int side_ = 0;          // +1 passing obstacles to the left, -1 to the right, 0 not chosen
   double lateral_ = 0.0;  // own sideways velocity, low-passed [m/s]
+  double forward_ = 0.0;  // own velocity along d, low-passed [m/s]
+  double lead_turn_ = 0.0;  // the leader's added turn, integrated [rad]
   double free_for_ = 0.0; // time the way home has been free [s]
   double t_prev_ = 0.0;
   bool started_ = false;

@@ -10,6 +10,16 @@ namespace {
 
 constexpr double kSlack = 1e-12;  // [m/s] a constraint met to rounding is met
 
+// Drops the constraints that cannot bind: with every bound >= 0 zero is safe, so the nearest
+// safe velocity lies within |wanted| of wanted and |v| <= 2 |wanted|.
+void prune(std::vector<VelocityConstraint>& cs, const Eigen::Vector2d& wanted) {
+  for (const auto& c : cs)
+    if (c.bound < 0.0) return;
+  const double reach = 2.0 * wanted.norm();
+  cs.erase(std::remove_if(cs.begin(), cs.end(), [&](const VelocityConstraint& c) { return c.bound >= reach; }),
+           cs.end());
+}
+
 bool meets(const std::vector<VelocityConstraint>& cs, const Eigen::Vector2d& v) {
   for (const auto& c : cs)
     if (c.u.dot(v) > c.bound + kSlack) return false;
@@ -18,23 +28,58 @@ bool meets(const std::vector<VelocityConstraint>& cs, const Eigen::Vector2d& v) 
 
 }  // namespace
 
+const ParamTable& safety_filter_table() {
+  static const ParamTable t = {
+      {"enabled", "", {0.0, 1.0}, {0.0}, "wrap the avoidance law: each robot filters the velocity it tracks", false,
+       false, ParamKind::Boolean},
+      {"margin", "m", ParamRange::non_negative(), {0.1}, "clearance kept between the team's footprint and each hit"},
+      {"rate", "1/s", ParamRange::positive(), {1.0}, "how fast a clearance may close towards the margin"},
+      {"brake", "N s/m", ParamRange::non_negative(), {0.0},
+       "force per m/s by which the robot's own velocity breaks a barrier, against it; 0: only the tracked "
+       "velocity is filtered"},
+  };
+  return t;
+}
+
+Params safety_params(const Params& given) {
+  Params p(safety_filter_table());
+  for (const auto& [key, v] : given.entries()) p.set(key, v);
+  check_params(safety_filter_table(), p, "avoidance.safety");
+  return p;
+}
+
+SafetyGains safety_gains(const Params& p) { return {p.number("margin"), p.number("rate"), p.number("brake")}; }
+
 std::vector<VelocityConstraint> safety_constraints(const std::vector<RangeReading>& readings,
                                                    const Eigen::Vector2d& wanted, double age, double speed,
                                                    const SafetyGains& g) {
   std::vector<VelocityConstraint> cs;
-  double lowest = std::numeric_limits<double>::infinity();
+  for (const auto& r : readings)
+    if (r.hit) cs.push_back({r.direction, g.rate * (r.distance - speed * std::max(0.0, age) - g.margin)});
+  prune(cs, wanted);
+  return cs;
+}
+
+std::vector<VelocityConstraint> footprint_constraints(const std::vector<RangeReading>& readings, const Grasp& grasp,
+                                                      double turn, const Eigen::Vector2d& wanted, double age,
+                                                      double speed, const SafetyGains& g) {
+  if (!grasp.known) return safety_constraints(readings, wanted, age, speed, g);
+  const double a = grasp.angle + turn, c = std::cos(a), s = std::sin(a);
+  const double ct = std::cos(turn), st = std::sin(turn);
+  const Eigen::Vector2d arm(ct * grasp.offset.x() - st * grasp.offset.y(), st * grasp.offset.x() + ct * grasp.offset.y());
+  const Eigen::Vector2d& e = grasp.half_extents;
+  std::vector<VelocityConstraint> cs;
   for (const auto& r : readings) {
     if (!r.hit) continue;
-    cs.push_back({r.direction, g.rate * (r.distance - speed * std::max(0.0, age) - g.margin)});
-    lowest = std::min(lowest, cs.back().bound);
+    const Eigen::Vector2d w = arm + r.distance * r.direction;        // from the footprint's centre, world frame
+    const Eigen::Vector2d q(c * w.x() + s * w.y(), -s * w.x() + c * w.y());  // in the footprint's frame
+    const Eigen::Vector2d out(q.x() - std::clamp(q.x(), -e.x(), e.x()), q.y() - std::clamp(q.y(), -e.y(), e.y()));
+    const double h = out.norm();
+    if (h <= 0.0) continue;
+    const Eigen::Vector2d n(c * out.x() - s * out.y(), s * out.x() + c * out.y());  // back to the world frame
+    cs.push_back({n / h, g.rate * (h - speed * std::max(0.0, age) - g.margin)});
   }
-  // With every bound >= 0 zero is safe, so the nearest safe velocity lies within |wanted| of
-  // wanted and |v| <= 2 |wanted|: a constraint whose bound is above that cannot bind.
-  if (lowest >= 0.0) {
-    const double reach = 2.0 * wanted.norm();
-    cs.erase(std::remove_if(cs.begin(), cs.end(), [&](const VelocityConstraint& c) { return c.bound >= reach; }),
-             cs.end());
-  }
+  prune(cs, wanted);
   return cs;
 }
 

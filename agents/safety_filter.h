@@ -1,7 +1,7 @@
 #pragma once
 // A safety filter on a robot's commanded velocity from its own range readings: a control
-// barrier function per ray (issue 25's `avoidance.safety`; not yet selectable from a
-// scenario file). Each hit j, at distance d_j along the unit direction u_j, gives the
+// barrier function per ray (`avoidance.safety` in a scenario file wraps any avoidance law
+// in it). Each hit j, at distance d_j along the unit direction u_j, gives the
 // barrier h_j = d_j - margin; a static obstacle point closes at the rate u_j . v, so
 //   dh_j/dt = -u_j . v >= -rate h_j   <=>   u_j . v <= rate (d_j - margin).
 // The scan is `age` seconds old: the robot may have come up to speed * age nearer since,
@@ -19,14 +19,27 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "agents/controller_config.h"
 #include "agents/measurement.h"
+#include "agents/parameters.h"
 
 namespace carry::agents {
 
 struct SafetyGains {
   double margin = 0.1;  ///< clearance kept along each ray [m], >= 0
   double rate = 1.0;    ///< how fast the barrier may close, alpha [1/s], > 0
+  /// Force per m/s by which the robot's own velocity breaks the barriers [N s/m], >= 0; 0:
+  /// only the tracked velocity is filtered.
+  double brake = 0.0;
 };
+
+/// The keys of `avoidance.safety`: enabled, margin, rate.
+const ParamTable& safety_filter_table();
+/// `given` over the table's defaults, checked: throws std::invalid_argument
+/// "avoidance.safety: <key> must be ..." for an unknown key or a bad value.
+Params safety_params(const Params& given);
+/// The gains of a block of safety_filter_table()'s keys (every key present, checked).
+SafetyGains safety_gains(const Params& p);
 
 /// The constraint of one hit: u . v <= bound.
 struct VelocityConstraint {
@@ -39,6 +52,16 @@ struct VelocityConstraint {
 std::vector<VelocityConstraint> safety_constraints(const std::vector<RangeReading>& readings,
                                                    const Eigen::Vector2d& wanted, double age, double speed,
                                                    const SafetyGains& g);
+
+/// The constraints of the hits on the team's footprint moving as one body at velocity v
+/// without turning: hit j's clearance from the footprint (the grasp's box, turned by `turn`
+/// [rad]), h_j, closes at n_j . v, n_j the unit normal from the box's nearest point; so
+///   n_j . v <= rate (h_j - speed * age - margin).
+/// Hits within the box are skipped (the team's own, if any is left). Without a known grasp,
+/// safety_constraints() of the robot's own point.
+std::vector<VelocityConstraint> footprint_constraints(const std::vector<RangeReading>& readings, const Grasp& grasp,
+                                                      double turn, const Eigen::Vector2d& wanted, double age,
+                                                      double speed, const SafetyGains& g);
 
 /// The velocity nearest to `wanted` meeting every constraint; zero if none does.
 Eigen::Vector2d nearest_safe_velocity(const std::vector<VelocityConstraint>& constraints,

@@ -45,6 +45,7 @@ TransportAgent::TransportAgent(const TransportAgent& o)
       grasp_(o.grasp_),
       law_(o.law_->clone()),
       avoidance_(o.avoidance_ ? o.avoidance_->clone() : nullptr),
+      safety_(o.safety_),
       direction_(o.direction_),
       speed_(o.speed_),
       target_velocity_(o.target_velocity_),
@@ -72,6 +73,9 @@ TransportAgent::~TransportAgent() = default;
 
 void TransportAgent::set_avoidance() {
   avoidance_ = config_.avoidance.enabled ? make_avoidance_law(config_.avoidance) : nullptr;
+  const Params safety = safety_params(config_.avoidance.safety);
+  safety_.reset();
+  if (avoidance_ && safety.flag("enabled")) safety_ = safety_gains(safety);
 }
 
 void TransportAgent::set_config(const AgentConfig& config) {
@@ -83,7 +87,13 @@ void TransportAgent::set_config(const AgentConfig& config) {
   const bool same_avoidance = avoidance_ && config.avoidance.enabled && config.avoidance.law == config_.avoidance.law;
   if (same_avoidance) avoidance_->set_params(avoidance_law_params(config.avoidance));  // its state carries on
   config_ = config;
-  if (!same_avoidance) set_avoidance();
+  if (same_avoidance) {
+    const Params safety = safety_params(config_.avoidance.safety);
+    safety_.reset();
+    if (safety.flag("enabled")) safety_ = safety_gains(safety);
+  } else {
+    set_avoidance();
+  }
   silhouette_.set_tolerance(config_.avoidance.self_tolerance);
   filtered_scan_ = 0;
   const auto& route = config_.task.route;
@@ -191,6 +201,17 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
     }
     in.grasp = &grasp_;
     cmd = avoidance_->act(in);
+    if (safety_) {  // avoidance.safety: the tracked velocity kept within the barriers of the own hits
+      const auto& readings = self_filter ? own_readings(m, turn) : m.ranges;
+      const double speed = std::max(v.norm(), cmd.target_velocity.norm());
+      const auto cs = footprint_constraints(readings, grasp_, turn, cmd.target_velocity, m.range_age, speed, *safety_);
+      cmd.target_velocity = nearest_safe_velocity(cs, cmd.target_velocity);
+      // The team moves as the sum of its robots' forces: a robot that sees the team's own
+      // velocity break a barrier brakes it, whatever its teammates (which may not see the
+      // obstacle) push.
+      brake_ = safety_->brake > 0.0 ? Eigen::Vector2d(nearest_safe_velocity(footprint_constraints(readings, grasp_, turn, v, m.range_age, speed, *safety_), v) - v)
+                                    : Eigen::Vector2d::Zero();
+    }
   }
   turn_with_steering(cmd.target_velocity);
   // The integrators are held over the interval that started with an obstacle near.
@@ -200,6 +221,12 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
   mode_ = cmd.mode;
   frozen_ = avoidance_ && config_.avoidance.windup == Windup::Freeze && cmd.near;
   u += repulsion_;
+  if (!brake_.isZero()) {
+    const Eigen::Vector2d e = brake_.normalized();
+    u -= std::min(0.0, u.dot(e)) * e;  // no push towards the barrier broken
+    u += safety_->brake * brake_;
+    brake_.setZero();
+  }
   return u;
 }
 

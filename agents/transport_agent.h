@@ -21,11 +21,13 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 
 #include "agents/avoidance_law.h"
 #include "agents/control_law.h"
 #include "agents/controller_config.h"
 #include "agents/measurement.h"
+#include "agents/safety_filter.h"
 #include "agents/team_silhouette.h"
 
 namespace carry::agents {
@@ -90,6 +92,8 @@ class TransportAgent {
   Grasp grasp_;  // kept by set_config: it is the robot's, not the team's
   std::unique_ptr<ControlLaw> law_;
   std::unique_ptr<AvoidanceLaw> avoidance_;  // null when avoidance is off
+  std::optional<SafetyGains> safety_;        // avoidance.safety, when enabled
+  Eigen::Vector2d brake_ = Eigen::Vector2d::Zero();  // this tick's: the safe velocity nearest the own, less it
   Eigen::Vector2d direction_;        // d of the current goal line (zero past the last)
   double speed_ = 0.0;               // v_des(t) at the last tick [m/s]
   Eigen::Vector2d target_velocity_;  // v_des(t) d of the current goal line

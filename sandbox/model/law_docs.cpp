@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "agents/avoidance_law.h"
+#include "agents/safety_filter.h"
 #include "agents/control_law.h"
 #include "sandbox/model/sensor_keys.h"
 
@@ -57,6 +58,8 @@ std::string law_tables_markdown() {
   for (const auto& name : agents::avoidance_law_names())
     out << "Avoidance law `avoidance.law: " << name << "`, its block `avoidance." << name << "`\n\n"
         << rows("avoidance." + name + ".", agents::avoidance_law_table(name)) << "\n";
+  out << "Safety filter `avoidance.safety`, around any avoidance law\n\n"
+      << rows("avoidance.safety.", agents::safety_filter_table()) << "\n";
   out << "Range ring, its keys at the top of `sensing:`\n\n" << rows("sensing.", range_ring_keys()) << "\n";
   for (const auto& name : sensor_block_names())
     out << "Sensor block `sensing." << name << "`\n\n" << rows("sensing." + name + ".", sensor_keys(name)) << "\n";
@@ -85,7 +88,9 @@ std::string key_unit(const std::string& path) {
   if (second == std::string::npos) return "";
   const std::string block = path.substr(dot + 1, second - dot - 1), key = path.substr(second + 1);
   try {
-    if (section == "avoidance")
+    if (section == "avoidance" && block == "safety")
+      if (const auto* p = agents::find_param(agents::safety_filter_table(), key)) return p->unit;
+    if (section == "avoidance" && block != "safety")
       if (const auto* p = agents::find_param(agents::avoidance_law_table(block), key)) return p->unit;
     if (section == "sensing")
       if (const auto* p = agents::find_param(sensor_keys(block), key)) return p->unit;

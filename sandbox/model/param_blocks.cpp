@@ -5,6 +5,7 @@
 
 #include "agents/avoidance_law.h"
 #include "agents/control_law.h"
+#include "agents/safety_filter.h"
 #include "sandbox/model/names.h"
 
 namespace carry::sandbox {
@@ -73,6 +74,13 @@ void read_avoidance(Section sec, agents::AvoidanceGains& a) {
   a.law = sec.choice("law", a.law, agents::avoidance_law_names());  // the registered laws
   a.windup = value_of(sec.choice("windup", name_of(a.windup, windup_names()), names(windup_names())), windup_names());
   a.grasp_error = sec.number("grasp_error", a.grasp_error, Range{0.0, 0.5, false, false});
+  {
+    const bool given = sec.has("safety");
+    Section block = sec.section("safety");
+    if (given && !block.yaml().IsMap() && !block.yaml().IsNull()) sec.fail("safety", "expected a map: enabled, margin, rate");
+    a.safety = read_params(block, agents::safety_filter_table(), a.safety);
+    block.finish("the safety filter avoidance.safety takes " + agents::param_keys(agents::safety_filter_table()));
+  }
   for (const auto& name : agents::avoidance_law_names()) {
     const auto& table = agents::avoidance_law_table(name);
     const bool given = sec.has(name);
@@ -106,6 +114,9 @@ void write_avoidance(YAML::Emitter& e, const agents::AvoidanceGains& a) {
   e << YAML::Key << "enabled" << YAML::Value << a.enabled << YAML::Key << "law" << YAML::Value << a.law;
   e << YAML::Key << "windup" << YAML::Value << name_of(a.windup, windup_names());
   e << YAML::Key << "grasp_error" << YAML::Value << a.grasp_error;
+  e << YAML::Key << "safety" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  write_params(e, agents::safety_filter_table(), a.safety);
+  e << YAML::EndMap;
   auto blocks = a.laws;
   blocks[a.law];  // the chosen law's block, every key explicit, even when none was given
   for (const auto& [name, params] : blocks) {

@@ -463,3 +463,51 @@ TEST_CASE("agents: with a compass a gap-law robot blocked on its side goes round
     CHECK(law.act(in).mode == (hold > 0.0 ? GapLaw::Left : GapLaw::Blocked));
   }
 }
+
+TEST_CASE("agents: with follow a free gap-law robot bends its way home towards its own velocity", "[agents][gap]") {
+  const Grasp grasp = grasp_at({1.0, 0.5});
+  const auto r = ring(24);
+  const auto heading_after = [&](double follow, double speed) {
+    AvoidanceGains g = gains("gap");
+    g.laws[g.law].set("follow", follow);
+    GapLaw law(avoidance_law_params(g));
+    AvoidanceInput in = input(r, grasp);
+    in.velocity = speed * Eigen::Vector2d(std::cos(0.2), std::sin(0.2));  // the team heads 0.2 rad left
+    AvoidanceCommand c;
+    for (int k = 0; k <= 1000; ++k) {  // 10 s: the 1 s low-pass of the own velocity has settled
+      in.t = 0.01 * k;
+      c = law.act(in);
+    }
+    REQUIRE(c.mode == GapLaw::Free);
+    return std::atan2(c.target_velocity.y(), c.target_velocity.x());
+  };
+  // On the goal line the way home is 0; bent by half of 0.2 rad.
+  CHECK_THAT(heading_after(0.5, 0.1), WithinAbs(0.1, 1e-4));
+  CHECK_THAT(heading_after(0.0, 0.1), WithinAbs(0.0, 1e-12));
+  // Under 0.3 v_des the own velocity's heading means little: not followed.
+  CHECK_THAT(heading_after(0.5, 0.02), WithinAbs(0.0, 1e-12));
+}
+
+TEST_CASE("agents: with lead a turning gap-law robot turns further while the team lags", "[agents][gap]") {
+  const Grasp grasp = grasp_at({1.0, 0.5});
+  const auto blocked = ring(24, {{0.0, 2.0}});  // a point ahead: the robot turns
+  const auto heading_after = [&](double lead) {
+    AvoidanceGains g = gains("gap");
+    g.laws[g.law].set("lead", lead);
+    GapLaw law(avoidance_law_params(g));
+    AvoidanceInput in = input(blocked, grasp);  // own velocity straight ahead: the team does not turn
+    AvoidanceCommand c;
+    for (int k = 0; k <= 2000; ++k) {
+      in.t = 0.01 * k;
+      c = law.act(in);
+    }
+    REQUIRE(c.mode != GapLaw::Free);
+    return std::atan2(c.target_velocity.y(), c.target_velocity.x());
+  };
+  const double alone = heading_after(0.0), led = heading_after(0.5);
+  REQUIRE(alone != 0.0);
+  // By hand: the team's heading stays 0, so the shortfall is the choice itself and the added
+  // turn grows at lead x choice: after 20 s, choice (1 + 0.5 x 20), within max_turn_deg (80).
+  CHECK_THAT(led, WithinAbs(alone * (1.0 + 0.5 * 20.0), 1e-9));
+  CHECK(std::abs(led) <= 80.0 * M_PI / 180.0);
+}

@@ -135,3 +135,80 @@ TEST_CASE("safety: on random scans the filtered velocity meets every constraint 
   }
   CHECK(filtered > 100);  // the constraints bound in many trials, not only in a few
 }
+
+TEST_CASE("safety: the footprint's constraints are the clearances of the grasp's box, by hand",
+          "[agents][safety]") {
+  SafetyGains g;
+  g.margin = 0.1;
+  g.rate = 2.0;
+  // A 2 m x 1 m box; the robot at its back edge's middle, (-1, 0) from its centre.
+  Grasp grasp;
+  grasp.known = true;
+  grasp.offset = {-1.0, 0.0};
+  grasp.half_extents = {1.0, 0.5};
+  const auto hit = [](double deg, double d) {
+    RangeReading r;
+    r.direction = {std::cos(deg * M_PI / 180.0), std::sin(deg * M_PI / 180.0)};
+    r.distance = d;
+    r.hit = true;
+    return r;
+  };
+  const Eigen::Vector2d fast(5.0, 0.0);  // wanted far beyond every bound: nothing pruned
+  SECTION("unturned: ahead of the front edge, beside the side, and the team's own hit") {
+    // Ahead, 3 m from the robot: 1 m beyond the front edge, normal +x, bound 2 (1 - 0.1).
+    // Left, 1.5 m: (-1, 1.5) from the centre, 1 m beyond the side, normal +y.
+    // Ahead 0.5 m: (-0.5, 0) lies inside the box, the payload itself: skipped.
+    const auto cs = footprint_constraints({hit(0, 3.0), hit(90, 1.5), hit(0, 0.5)}, grasp, 0.0, fast, 0.0, 0.0, g);
+    REQUIRE(cs.size() == 2);
+    CHECK_THAT(cs[0].u.x(), WithinAbs(1.0, 1e-15));
+    CHECK_THAT(cs[0].u.y(), WithinAbs(0.0, 1e-15));
+    CHECK_THAT(cs[0].bound, WithinAbs(1.8, 1e-12));
+    CHECK_THAT(cs[1].u.x(), WithinAbs(0.0, 1e-15));
+    CHECK_THAT(cs[1].u.y(), WithinAbs(1.0, 1e-15));
+    CHECK_THAT(cs[1].bound, WithinAbs(1.8, 1e-12));
+    // A corner: 45 deg, 2 sqrt(2) m: (1, 2) from the centre, (0, 1.5) beyond the corner (1, 0.5).
+    const auto corner = footprint_constraints({hit(45, 2.0 * std::sqrt(2.0))}, grasp, 0.0, fast, 0.0, 0.0, g);
+    REQUIRE(corner.size() == 1);
+    CHECK_THAT(corner[0].u.y(), WithinAbs(1.0, 1e-12));
+    CHECK_THAT(corner[0].bound, WithinAbs(2.0 * (1.5 - 0.1), 1e-12));
+    // (2.5, 1.5) from the centre: (1.5, 1) beyond the corner, along its diagonal.
+    const auto diag = footprint_constraints({hit(std::atan2(1.5, 3.5) * 180.0 / M_PI, std::hypot(3.5, 1.5))}, grasp,
+                                            0.0, fast, 0.0, 0.0, g);
+    REQUIRE(diag.size() == 1);
+    CHECK_THAT(diag[0].u.x(), WithinAbs(1.5 / std::hypot(1.5, 1.0), 1e-12));
+    CHECK_THAT(diag[0].bound, WithinAbs(2.0 * (std::hypot(1.5, 1.0) - 0.1), 1e-12));
+  }
+  SECTION("turned by 90 deg: the arm and the box turn with the team") {
+    // The robot now at (0, -1) from the centre, the box 1 m wide in x, 2 m in y. A hit along
+    // +x at 2.5 m: (2.5, -1) from the centre, 2 m beyond the side x = 0.5, normal +x.
+    const auto cs = footprint_constraints({hit(0, 2.5)}, grasp, M_PI / 2.0, fast, 0.0, 0.0, g);
+    REQUIRE(cs.size() == 1);
+    CHECK_THAT(cs[0].u.x(), WithinAbs(1.0, 1e-12));
+    CHECK_THAT(cs[0].u.y(), WithinAbs(0.0, 1e-12));
+    CHECK_THAT(cs[0].bound, WithinAbs(2.0 * (2.0 - 0.1), 1e-12));
+    // The scan's age at the robot's speed: taken as 0.1 s x 0.5 m/s nearer.
+    const auto old = footprint_constraints({hit(0, 2.5)}, grasp, M_PI / 2.0, fast, 0.1, 0.5, g);
+    CHECK_THAT(old[0].bound, WithinAbs(2.0 * (2.0 - 0.05 - 0.1), 1e-12));
+  }
+  SECTION("without a known grasp: the robot's own point, as safety_constraints") {
+    grasp.known = false;
+    const auto cs = footprint_constraints({hit(0, 3.0)}, grasp, 0.0, fast, 0.0, 0.0, g);
+    REQUIRE(cs.size() == 1);
+    CHECK_THAT(cs[0].bound, WithinAbs(2.0 * (3.0 - 0.1), 1e-12));
+  }
+}
+
+TEST_CASE("safety: avoidance.safety's keys take their defaults and reject bad values", "[agents][safety]") {
+  const Params p = safety_params(Params{});
+  CHECK_FALSE(p.flag("enabled"));
+  const SafetyGains g = safety_gains(p);
+  CHECK(g.margin == 0.1);
+  CHECK(g.rate == 1.0);
+  CHECK(g.brake == 0.0);
+  Params bad;
+  bad.set("rate", 0.0);
+  CHECK_THROWS_WITH(safety_params(bad), Catch::Contains("avoidance.safety") && Catch::Contains("rate"));
+  Params unknown;
+  unknown.set("gain", 1.0);
+  CHECK_THROWS_WITH(safety_params(unknown), Catch::Contains("gain"));
+}

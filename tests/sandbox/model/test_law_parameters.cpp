@@ -6,6 +6,7 @@
 
 #include "agents/avoidance_law.h"
 #include "agents/control_law.h"
+#include "agents/safety_filter.h"
 #include "sandbox/app/live_values.h"
 #include "sandbox/model/law_docs.h"
 #include "sandbox/model/scenario_loader.h"
@@ -66,6 +67,8 @@ TEST_CASE("sandbox: every key of every law round-trips through save and load", "
       s.avoidance.law = avoidance;
       for (const auto& name : carry::agents::avoidance_law_names())
         s.avoidance.laws[name] = off_defaults(carry::agents::avoidance_law_table(name));
+      s.avoidance.safety = off_defaults(carry::agents::safety_filter_table());
+      s.avoidance.safety.set("enabled", 1.0);  // a Boolean: true, not a factor off
       s.sensing.sensor.range = std::max(s.sensing.sensor.range, avoidance_reach(s));
       save_scenario(s, dir + "/saved.yaml");
       const Scenario back = load_scenario(dir + "/saved.yaml");
@@ -81,6 +84,10 @@ TEST_CASE("sandbox: every key of every law round-trips through save and load", "
           REQUIRE(back.avoidance.laws.count(name));
           CHECK(back.avoidance.laws.at(name).values(key) == v);
         }
+      for (const auto& [key, v] : s.avoidance.safety.entries()) {
+        INFO("avoidance.safety." << key);
+        CHECK(back.avoidance.safety.values(key) == v);
+      }
     }
 }
 

@@ -1,0 +1,68 @@
+// avoidance.safety on a welded team (agents/safety_filter.h): paper_n6 driven at a wall
+// across its path (assets/courses/wall.yaml), every robot seeing it (the ideal ring: no
+// occlusion, exact compass and grasp) and no avoidance force to speak of (FIRAS at 1e-9). With the filter the team stops
+// at the margin, by hand from the footprint's corners, and slides along the wall; without
+// it, it runs into the wall.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "sandbox/model/scenario_loader.h"
+#include "sandbox/simulation/simulation.h"
+#include "test_support.h"
+
+using namespace carry::sandbox;
+
+namespace {
+
+constexpr double kFace = 3.8;  // the wall's face: a 0.4 m box centred at x = 4
+constexpr double kMargin = 0.1, kRobotRadius = 0.04;
+
+// assets/courses/wall.yaml with the ideal ring: through the team, exact compass and grasp.
+Scenario wall_ahead(bool safety) {
+  return load_scenario(carry::test::source_path("assets/courses/wall.yaml"),
+                       {"sensing={rays: 144, range: 8.0, rate: 20, noise: 0.0, occlusion: false, "
+                        "heading: {enabled: true, noise_deg: 0.0, bias_deg: 0.0, drift_deg: 0.0}}",
+                        "avoidance.grasp_error=0", std::string("avoidance.safety.enabled=") + (safety ? "true" : "false")});
+}
+
+// The footprint's least clearance from the wall's face: the payload's corners and the robots' discs.
+double clearance(const SimulationState& s, const Eigen::Vector2d& half) {
+  double least = INFINITY;
+  const double c = std::cos(s.payload_angle), sn = std::sin(s.payload_angle);
+  for (const double sx : {-1.0, 1.0})
+    for (const double sy : {-1.0, 1.0})
+      least = std::min(least, kFace - (s.payload_position.x() + c * sx * half.x() - sn * sy * half.y()));
+  for (const auto& r : s.robots) least = std::min(least, kFace - r.position.x() - kRobotRadius);
+  return least;
+}
+
+}  // namespace
+
+TEST_CASE("safety filter: a team driven at a wall stops at the margin and slides along it", "[sensors][safety]") {
+  const Scenario s = wall_ahead(true);
+  Simulation sim(s);
+  const Eigen::Vector2d half = 0.5 * Eigen::Vector2d(2.0, 0.8944);
+  double least = INFINITY;
+  while (!sim.finished()) {
+    sim.step();
+    least = std::min(least, clearance(sim.state(), half));
+  }
+  const auto end = sim.state();
+  CHECK(end.contacts == 0);
+  // The front robots' rays bind at the margin from the box; their discs stick out of it by
+  // their radius. The filter closes the gap as e^{-t} (rate 1/s) and the team lags its command:
+  // at most a few millimetres more.
+  CHECK(least >= kMargin - kRobotRadius - 0.005);
+  CHECK(least <= kMargin + 0.02);  // it did come up to the wall
+  // Stopped towards the wall, still moving along it (the goal line runs up at an angle).
+  CHECK(std::abs(end.com_velocity.x()) < 0.003);
+  CHECK(end.com_velocity.y() > 0.02);
+}
+
+TEST_CASE("safety filter: without it the same team runs into the wall", "[sensors][safety]") {
+  Simulation sim(wall_ahead(false));
+  while (!sim.finished()) sim.step();
+  CHECK(sim.state().contacts > 0);
+}
