@@ -8,6 +8,7 @@ add_library(carry_agents
   team_silhouette.cpp
   vortex_law.cpp
   gap_law.cpp
+  escape_law.cpp
   composite_law.cpp
   speed_profile.cpp
   control_law_registry.cpp
@@ -17,5 +18,5 @@ add_library(carry_agents
 add_library(carry::agents ALIAS carry_agents)
 target_link_libraries(carry_agents PUBLIC Eigen3::Eigen)
 carry_library(carry_agents agents COMPONENT core HEADERS
-  avoidance_law.h composite_law.h control_law.h controller_config.h first_order_filter.h gap_law.h
+  avoidance_law.h composite_law.h control_law.h controller_config.h escape_law.h first_order_filter.h gap_law.h
   measurement.h parameters.h power_regressor.h repulsive_term.h safety_filter.h speed_profile.h team_silhouette.h transport_agent.h vortex_law.h)

@@ -8,6 +8,7 @@
 #include "agents/avoidance_law.h"
 #include "agents/composite_law.h"
 #include "agents/control_law.h"
+#include "agents/escape_law.h"
 #include "agents/gap_law.h"
 #include "agents/repulsive_term.h"
 #include "agents/vortex_law.h"
@@ -87,7 +88,8 @@ AvoidanceLaws& avoidance_laws() {
       "avoidance law",
       {{"firas", {FirasLaw::table(), [](const Params& p) { return std::make_unique<FirasLaw>(p); }}},
        {"vortex", {VortexLaw::table(), [](const Params& p) { return std::make_unique<VortexLaw>(p); }}},
-       {"gap", {GapLaw::table(), [](const Params& p) { return std::make_unique<GapLaw>(p); }}}});
+       {"gap", {GapLaw::table(), [](const Params& p) { return std::make_unique<GapLaw>(p); }}},
+       {"escape", {EscapeLaw::table(), [](const Params& p) { return std::make_unique<EscapeLaw>(p); }}}});
   return r;
 }
 

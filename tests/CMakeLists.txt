@@ -30,6 +30,7 @@ carry_tests(agents LIBRARIES carry::agents SOURCES
   agents/test_repulsive_term.cpp
   agents/test_safety_filter.cpp
   agents/test_team_silhouette.cpp
+  agents/test_escape_law.cpp
   agents/test_transport_agent.cpp)
 
 # Every file here: a shape's own test (obstacles/shapes/) is its file alone.

@@ -1,9 +1,9 @@
 # Tuning runs of the options of issue 25 (docs/obstacles.md): the compass gap law with the
-# realistic sensor, plain, with `follow` and `lead`, and wrapped in the safety filter, with
-# and without its brake. On tuning seeds 1-20 of every family: these are the seeds looked at
+# realistic sensor, plain, with `follow` and `lead`, wrapped in the safety filter (with and
+# without its brake), and the escape law at its defaults. On tuning seeds 1-20 of every family: these are the seeds looked at
 # while the options were built and their values picked; the held-out figures are
 # avoidance_benchmark.yaml's (seeds 5001-5100).
-#   carry sweep assets/sweeps/avoidance_tuning.yaml --out out/tuning   # 320 runs; out/tuning/table.md
+#   carry sweep assets/sweeps/avoidance_tuning.yaml --out out/tuning   # 400 runs; out/tuning/table.md
 set:
   simulation.stop_on_stall: 30   # a team still for 30 s ends its run there: a stall
   avoidance.law: gap
@@ -24,6 +24,7 @@ variants:
              avoidance.safety: {enabled: true, margin: 0.1, rate: 1.0}}
     safety_brake: {avoidance.gap: {lookahead: 4.5, heading_hold: 0.6},
                    avoidance.safety: {enabled: true, margin: 0.1, rate: 1.0, brake: 5}}
+    escape: {avoidance.law: escape, avoidance.escape: {lookahead: 4.5, heading_hold: 0.6}}
 seeds: {from: 1, count: 20}
 metrics: [obstacles.contacts, obstacles.min_clearance, goal.time, stalled]
 success: ["goal.reached == true", "obstacles.contacts == 0"]

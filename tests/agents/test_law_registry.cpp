@@ -72,7 +72,7 @@ AgentConfig config_with(const std::string& law, const std::string& avoidance, in
 TEST_CASE("agents: every registered law depends on its own measurements alone", "[agents][registry]") {
   const std::vector<std::string> laws = control_law_names(), avoidance = avoidance_law_names();
   REQUIRE(laws.size() >= 4);
-  REQUIRE(avoidance.size() >= 3);  // firas, gap, vortex
+  REQUIRE(avoidance.size() >= 4);  // firas, gap, vortex, escape
   for (const auto& law : laws)
     for (const std::string& av : [&] {
            std::vector<std::string> all = {std::string()};  // none, then every registered avoidance law
