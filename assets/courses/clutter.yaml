@@ -1,9 +1,9 @@
 # Sparse clutter: twelve random boxes and discs (seeded) over the first 22 m
 # of the straight path. No map, no plan: each robot only feels what it senses.
 # The benchmark's "sparse" family (--set simulation.seed=N for another course), with the
-# realistic sensor and the gap law with each robot's compass: 11 of 100 held-out courses,
-# within the interval of the best (FIRAS, 15, whose runs diverge in a third of the courses
-# with this sensor: docs/obstacles.md, "The benchmark"). Seed 9 is the README's course.
+# realistic sensor and the gap law with each robot's compass: 13 of 100 held-out courses,
+# within the interval of the best (FIRAS, 19: docs/obstacles.md, "The benchmark"). Seed 9
+# is the README's course.
 name: clutter
 description: sparse seeded clutter across the straight path
 

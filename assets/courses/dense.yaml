@@ -1,7 +1,7 @@
 # The dense course: clutter.yaml's region and sizes with 25 obstacles instead of 12, drawn
 # from the seed (--set simulation.seed=N for another course): the benchmark's "dense"
 # family, with the realistic sensor and the gap law with each robot's compass. No law
-# does better than 2 of 100 held-out courses there with this sensor (docs/obstacles.md,
+# does better than 3 of 100 held-out courses there with this sensor (docs/obstacles.md,
 # "The benchmark").
 name: dense
 description: the clutter course twice as dense, 25 obstacles

@@ -2,7 +2,7 @@
 # footprint's width (the footprint, payload and robots, is 0.97 m across: 1.27-1.94 m), off
 # the line by up to 0.5 m, drawn from the seed (--set simulation.seed=N): the benchmark's
 # "passages" family; gap.yaml is one such wall by hand. The gap law with each robot's
-# compass did best there with the realistic sensor: 38 of 100 held-out courses.
+# compass did best there with the realistic sensor: 35 of 100 held-out courses.
 name: passage
 description: walls across the line, each with one opening
 

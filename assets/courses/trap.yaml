@@ -1,9 +1,10 @@
 # A trap course: two concave obstacles (U or L walls) across the line, open towards the
 # team, mouths 2.5-4 m wide and 1.5-6 m deep (deeper than the 4 m ring in some seeds), drawn
 # from the seed (--set simulation.seed=N for another course): the benchmark's "traps"
-# family, with the realistic sensor and the gap law with each robot's compass. No law of
-# carry backs out of a trap: with this sensor none reached the goal on any of 100 held-out
-# courses (docs/obstacles.md, "The benchmark").
+# family, with the realistic sensor and the gap law with each robot's compass. With this
+# sensor no law reached the goal on any of 100 held-out courses; with the ideal ring the
+# escape law, which backs out of traps, did on 35 (trap_escape.yaml; docs/obstacles.md,
+# "The benchmark").
 name: trap
 description: concave traps across the line, open towards the team
 

@@ -50,3 +50,17 @@ TEST_CASE("courses: the gap course's goal is reached by local avoidance alone wi
   CHECK(compass.contacts == 0);
   CHECK(compass.clearance > 0.05);
 }
+
+TEST_CASE("courses: the escape law backs out of the trap the compass gap law stalls in", "[courses][slow]") {
+  // trap_escape.yaml: the trap family's seed 4 with the ideal ring. The gap law stalls in the
+  // first trap (the run stops after 30 s still); the escape law backs off, goes round and
+  // reaches the goal without a contact.
+  const Pass escape = run("trap_escape");
+  const Pass gap = run("trap_escape", {"avoidance.law=gap", "avoidance.gap={lookahead: 4.5, heading_hold: 0.6}"});
+  INFO("escape: " << escape.contacts << " contacts, clearance " << escape.clearance << " m, goal at "
+                  << escape.goal_time << " s; gap: goal at " << gap.goal_time << " s");
+  CHECK(escape.goal_time > 0.0);
+  CHECK(escape.contacts == 0);
+  CHECK(escape.clearance > 0.0);
+  CHECK(gap.goal_time < 0.0);
+}
