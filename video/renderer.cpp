@@ -217,11 +217,12 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
   cv::fillConvexPoly(view, box, palette::kPayload, cv::LINE_AA);
   cv::polylines(view, box, true, palette::kPayloadEdge, 1, cv::LINE_AA);
 
-  // Range rays that see an obstacle, in the robot's colour.
+  // Range rays that see an obstacle, in the robot's colour: their hit points, and with
+  // full_rays the rays themselves.
   if (sc.draw_rays)
     for (int i = 0; i < static_cast<int>(sc.robots.size()); ++i)
       for (const auto& h : sc.robots[i].ray_hits) {
-        cv::line(view, P(sc.robots[i].position), P(h.to), palette::robot(i), 1, cv::LINE_AA);
+        if (options_.full_rays) cv::line(view, P(sc.robots[i].position), P(h.to), palette::robot(i), 1, cv::LINE_AA);
         cv::circle(view, P(h.to), 2, palette::robot(i), cv::FILLED, cv::LINE_AA);
       }
 

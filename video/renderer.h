@@ -21,6 +21,9 @@ struct RenderOptions {
   bool follow = false;         ///< camera centred on the payload instead of framing the run
   double follow_width = 8.0;   ///< floor shown across the world view when following [m]
   bool charts = true;          ///< strip charts on the right
+  /// Each robot's rays drawn in full, from the robot to the hit; false: the hit points only
+  /// (a clutter course's 6 x 144 rays would hide the team).
+  bool full_rays = false;
   double typical_force = 0.2;  ///< a force drawn as a 35 px arrow [N]
   int bottom_reserved = 0;     ///< pixels kept free at the bottom of the world view (the window's status line)
 };

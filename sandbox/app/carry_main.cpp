@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
       ->default_val(10.0)->check(kPositive);
   run->add_flag("--follow", run_args.follow, "Video camera follows the payload instead of framing the whole run");
   run->add_flag("--no-charts", run_args.no_charts, "Video without the strip charts");
+  run->add_flag("--full-rays", run_args.full_rays,
+                "Video draws each robot's range rays in full, not only the points they hit");
   run->add_flag("--figures", run_args.figures,
                 "Also write the paper-style figures snapshots, timeseries, estimates (PNG, SVG, PDF) into --out");
   run->add_flag("--force", run_args.force, "Replace the outputs of another run (other scenario or --set) in --out");

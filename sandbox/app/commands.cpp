@@ -219,6 +219,7 @@ int run_command(const CommandArgs& c, const RunArgs& a, StopFlag& stop) {
     std::tie(v.width, v.height) = parse_size(a.size);
     v.follow = a.follow;
     v.charts = !a.no_charts;
+    v.full_rays = a.full_rays;
     options.video = v;
   }
   if (options.figures || options.video) options.drawing = &drawing_module();  // only a drawn output loads it

@@ -24,7 +24,7 @@ struct CommandArgs {
 struct RunArgs {
   std::string video_path, size = "1280x720";
   double fps = 30.0, speed = 10.0;
-  bool follow = false, no_charts = false, figures = false;
+  bool follow = false, no_charts = false, full_rays = false, figures = false;
   bool figures_only = false;  ///< `carry figures`: no telemetry, summary or video
   bool force = false;         ///< replace another run's outputs in --out
 };

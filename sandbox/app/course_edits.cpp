@@ -47,7 +47,7 @@ const std::vector<std::pair<std::string, std::string>>& viewer_help() {
     {"r", "reset the run"},                {"+  -", "faster / slower"},
     {"f", "follow camera on / off"},       {"z  x  wheel", "zoom in / out"},
     {"arrows  right-drag", "pan"},         {"g", "charts on / off"},
-    {"v", "sensor rays on / off"},         {"a", "repulsive term on / off"},
+    {"v", "ray hits on / off"},            {"a", "repulsive term on / off"},
     {"b  c", "clicks add boxes / circles"}, {"left-click floor", "add an obstacle"},
     {"left-drag obstacle", "move it"},     {"d  Del  right-click", "delete the obstacle there"},
     {"left-drag green goal", "move it, plan again"}, {"m", "start / stop recording MP4"},

@@ -163,7 +163,7 @@ class Viewer {
     else if (k == 'z') zoom(1.25);
     else if (k == 'x') zoom(0.8);
     else if (k == 'g') charts_ = !charts_, renderer_->set_charts(charts_);
-    else if (k == 'v') rays_ = !rays_, status(rays_ ? "rays shown" : "rays hidden");
+    else if (k == 'v') rays_ = !rays_, status(rays_ ? "ray hits shown" : "ray hits hidden");
     else if (k == 'h') help_ = !help_;
     else if (k == 'b') add_box_ = true, status("clicks add boxes");
     else if (k == 'c') add_box_ = false, status("clicks add circles");

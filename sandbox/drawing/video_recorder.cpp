@@ -16,6 +16,7 @@ struct VideoRecorder::Impl {
     render.size = {o.width, o.height};
     render.follow = o.follow;
     render.charts = o.charts;
+    render.full_rays = o.full_rays;
     render.typical_force = typical_robot_force(sc);
     writer = std::make_unique<video::Mp4Writer>(o.path, render.size, o.fps);
     total = video_frame_count(sc.simulation.duration, o.fps, o.speed);

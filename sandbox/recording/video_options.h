@@ -18,6 +18,7 @@ struct VideoOptions {
   int height = 720;         ///< frame height [px], >= 240
   bool follow = false;      ///< camera centred on the payload instead of framing the run
   bool charts = true;       ///< strip charts on the right
+  bool full_rays = false;   ///< each robot's rays in full; false: their hit points only
 };
 
 /// Frames of a video of `duration` simulated seconds: ceil(duration * fps / speed).

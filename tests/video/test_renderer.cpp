@@ -104,6 +104,36 @@ TEST_CASE("video: friction patches are tinted inside their outline and a failed 
   CHECK(dark > dark_plain + 5);
 }
 
+TEST_CASE("video: a ray is drawn as its hit point, and in full with full_rays", "[video][renderer]") {
+  // The robot at (1, 0) m sees a point at (4, 0) m, 120 px to its right.
+  SceneView sc = one_robot({0.0, 0.0});
+  sc.robots[0].ray_hits.push_back({Eigen::Vector2d(4.0, 0.0)});
+  const auto count_between = [](Renderer& r, const SceneView& scene) {
+    cv::Mat frame;
+    r.draw(scene, frame);
+    const cv::Point2d a = r.camera().to_pixel({1.6, 0.0}), b = r.camera().to_pixel({3.6, 0.0});
+    const cv::Mat m = mask_of(frame, palette::robot(0));
+    int on = 0;  // the robot's colour on the segment between its disc and the hit's dot
+    for (int x = int(a.x); x <= int(b.x); ++x) on += m.at<unsigned char>(int(std::lround(a.y)), x) != 0;
+    const cv::Point2d hit = r.camera().to_pixel({4.0, 0.0});
+    return std::make_pair(on, m.at<unsigned char>(int(std::lround(hit.y)), int(std::lround(hit.x))) != 0);
+  };
+  Renderer points = renderer();
+  const auto [line_px, dot] = count_between(points, sc);
+  CHECK(line_px == 0);
+  CHECK(dot);
+  RenderOptions o;
+  o.size = {1280, 720};
+  o.typical_force = 0.2;
+  o.charts = false;
+  o.full_rays = true;
+  Renderer full(o, {-5, -5}, {5, 5}, 100.0, 1);
+  full.set_camera({0, 0}, 40.0);
+  const auto [full_px, full_dot] = count_between(full, sc);
+  CHECK(full_px > 30);  // of 80 px of line (its antialiased pixels off the colour are not counted)
+  CHECK(full_dot);
+}
+
 TEST_CASE("video: the charts' time axis grows with the run and draws float noise flat", "[video][renderer]") {
   // Through the pixels: the omega chart of a run whose omega is 1e-9 rad/s has its
   // trace on one row (flat), not spread over the chart as noise would be.
