@@ -46,7 +46,7 @@ struct AvoidanceGains {
   std::string law = "firas";  ///< the avoidance law by its registered name (avoidance_law.h)
   std::map<std::string, Params> laws;  ///< parameters by law name; the chosen law's is `laws[law]`
   Windup windup = Windup::None;
-  /// The safety filter's block (safety_filter.h: enabled, margin, rate); keys not given take
+  /// The safety filter's block (safety_filter.h: enabled, margin, rate, brake); keys not given take
   /// its defaults (off).
   Params safety;
   /// Relative error of the grasp a robot assumes (its arm, the payload's size), the spread of

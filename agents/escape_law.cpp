@@ -40,8 +40,6 @@ EscapeLaw::EscapeLaw(const Params& params) : params_(params), gap_(params), leg_
 void EscapeLaw::set_params(const Params& p) {
   gap_.set_params(p);
   gains_ = {p.number("stall_time"), p.number("back"), p.number("sweep"), p.number("pass")};
-  lookahead_ = p.number("lookahead");
-  clearance_ = p.number("clearance");
   params_ = p;
 }
 
@@ -110,7 +108,7 @@ AvoidanceCommand EscapeLaw::act(const AvoidanceInput& in) {
       Grasp grasp = *in.grasp;
       if (gap_.uses_compass() && in.has_rotation)
         grasp.offset = rotated(grasp.offset, in.rotation), grasp.angle += in.rotation;
-      ahead_free = GapLaw::free_length(*in.readings, d, grasp, clearance_) >= lookahead_;
+      ahead_free = GapLaw::free_length(*in.readings, d, grasp, params_.number("clearance")) >= params_.number("lookahead");
     }
     if (ahead_free) {
       phase_ = Passing;

@@ -18,8 +18,8 @@
 //          stalled along the line (Bug's leave and rejoin rule on the goal line); then track.
 //
 // Teammates agree without a message: welded, they stall together (their own progress falls
-// together; one that misses it joins when the team backs), back off and go sideways by their own odometry alike (the same under
-// translation), take the first side from the goal-line offset every robot reads alike (the
+// together; one that misses it joins when the team backs), back off and go sideways by
+// their own odometry alike (the same under translation), take the first side from the goal-line offset every robot reads alike (the
 // payload centre's with a compass; towards the line when more than 0.2 m off it, else to
 // the right), and count their escapes alike. What they do not share is what they see: a
 // robot that sees the way ahead free ends its sideways leg, and a teammate that does not
@@ -64,7 +64,6 @@ class EscapeLaw : public AvoidanceLaw {
   GapLaw gap_;  // tracking and passing
   GapLaw leg_;  // backing off and going sideways, fresh for each leg
   EscapeGains gains_;
-  double lookahead_ = 3.0, clearance_ = 0.15;  // the gap law's, for the way ahead
   Phase phase_ = Track;
   Eigen::Vector2d odometry_ = Eigen::Vector2d::Zero();  // own, integrated from own velocity [m]
   Eigen::Vector2d leg_start_ = Eigen::Vector2d::Zero();

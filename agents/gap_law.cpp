@@ -189,7 +189,7 @@ AvoidanceCommand GapLaw::act(const AvoidanceInput& in) {
   double home = std::clamp(std::atan2(-gains_.return_gain * in.line_offset, v), -max_turn, max_turn);
   // The team's heading as this robot's own velocity shows it (while it moves).
   const bool moving = std::hypot(forward_, lateral_) > kFollowSpeed * v && forward_ > 0.0;
-  const double team = moving ? std::atan2(lateral_, forward_) : 0.0;
+  const double team = moving && (gains_.follow > 0.0 || gains_.lead > 0.0) ? std::atan2(lateral_, forward_) : 0.0;
   if (gains_.follow > 0.0 && moving)  // the way home bent towards it
     home = std::clamp(home + gains_.follow * (team - home), -max_turn, max_turn);
   // With a compass (heading_hold): the footprint where the payload has turned to.

@@ -33,7 +33,7 @@ struct SafetyGains {
   double brake = 0.0;
 };
 
-/// The keys of `avoidance.safety`: enabled, margin, rate.
+/// The keys of `avoidance.safety`: enabled, margin, rate, brake.
 const ParamTable& safety_filter_table();
 /// `given` over the table's defaults, checked: throws std::invalid_argument
 /// "avoidance.safety: <key> must be ..." for an unknown key or a bad value.

@@ -73,6 +73,10 @@ TransportAgent::~TransportAgent() = default;
 
 void TransportAgent::set_avoidance() {
   avoidance_ = config_.avoidance.enabled ? make_avoidance_law(config_.avoidance) : nullptr;
+  set_safety();
+}
+
+void TransportAgent::set_safety() {
   const Params safety = safety_params(config_.avoidance.safety);
   safety_.reset();
   if (avoidance_ && safety.flag("enabled")) safety_ = safety_gains(safety);
@@ -87,13 +91,10 @@ void TransportAgent::set_config(const AgentConfig& config) {
   const bool same_avoidance = avoidance_ && config.avoidance.enabled && config.avoidance.law == config_.avoidance.law;
   if (same_avoidance) avoidance_->set_params(avoidance_law_params(config.avoidance));  // its state carries on
   config_ = config;
-  if (same_avoidance) {
-    const Params safety = safety_params(config_.avoidance.safety);
-    safety_.reset();
-    if (safety.flag("enabled")) safety_ = safety_gains(safety);
-  } else {
+  if (same_avoidance)
+    set_safety();
+  else
     set_avoidance();
-  }
   silhouette_.set_tolerance(config_.avoidance.self_tolerance);
   filtered_scan_ = 0;
   const auto& route = config_.task.route;
@@ -172,6 +173,7 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
   // The avoidance law, from this robot's own readings, velocity and odometry only.
   AvoidanceCommand cmd;
   cmd.target_velocity = target_velocity_;
+  Eigen::Vector2d brake = Eigen::Vector2d::Zero();  // the safe velocity nearest the own, less it
   if (avoidance_) {
     if (m.has_heading && !heading_known_) heading_start_ = m.heading, heading_known_ = true;
     // The payload's turn since the start, as this robot's compass says (0 without one).
@@ -209,8 +211,8 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
       // The team moves as the sum of its robots' forces: a robot that sees the team's own
       // velocity break a barrier brakes it, whatever its teammates (which may not see the
       // obstacle) push.
-      brake_ = safety_->brake > 0.0 ? Eigen::Vector2d(nearest_safe_velocity(footprint_constraints(readings, grasp_, turn, v, m.range_age, speed, *safety_), v) - v)
-                                    : Eigen::Vector2d::Zero();
+      if (safety_->brake > 0.0)
+        brake = nearest_safe_velocity(footprint_constraints(readings, grasp_, turn, v, m.range_age, speed, *safety_), v) - v;
     }
   }
   turn_with_steering(cmd.target_velocity);
@@ -221,11 +223,10 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
   mode_ = cmd.mode;
   frozen_ = avoidance_ && config_.avoidance.windup == Windup::Freeze && cmd.near;
   u += repulsion_;
-  if (!brake_.isZero()) {
-    const Eigen::Vector2d e = brake_.normalized();
+  if (!brake.isZero()) {
+    const Eigen::Vector2d e = brake.normalized();
     u -= std::min(0.0, u.dot(e)) * e;  // no push towards the barrier broken
-    u += safety_->brake * brake_;
-    brake_.setZero();
+    u += safety_->brake * brake;
   }
   return u;
 }

@@ -83,6 +83,7 @@ class TransportAgent {
  private:
   void follow_route();  // switch goal lines from own odometry
   void set_avoidance();
+  void set_safety();  // safety_ from config_.avoidance.safety
   void turn_with_steering(const Eigen::Vector2d& tracked);
   /// The scan of `m` without the robot's own team's hits (team_silhouette.h); `turn`: the
   /// payload's turn [rad] by its compass.
@@ -92,8 +93,7 @@ class TransportAgent {
   Grasp grasp_;  // kept by set_config: it is the robot's, not the team's
   std::unique_ptr<ControlLaw> law_;
   std::unique_ptr<AvoidanceLaw> avoidance_;  // null when avoidance is off
-  std::optional<SafetyGains> safety_;        // avoidance.safety, when enabled
-  Eigen::Vector2d brake_ = Eigen::Vector2d::Zero();  // this tick's: the safe velocity nearest the own, less it
+  std::optional<SafetyGains> safety_;        // avoidance.safety, when enabled (and avoidance is on)
   Eigen::Vector2d direction_;        // d of the current goal line (zero past the last)
   double speed_ = 0.0;               // v_des(t) at the last tick [m/s]
   Eigen::Vector2d target_velocity_;  // v_des(t) d of the current goal line
