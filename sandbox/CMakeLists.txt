@@ -151,3 +151,8 @@ target_link_libraries(carry PRIVATE carry_commands CLI11::CLI11)
 add_dependencies(carry carry_drawing_module)
 set_target_properties(carry PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 install(TARGETS carry RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT video)
+
+# Python (python/): an application layer beside the CLI, on the same API.
+if(CARRY_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

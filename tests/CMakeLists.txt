@@ -126,3 +126,24 @@ add_test(NAME "sandbox: outputs on a full disk are named and exit 1 with whole r
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/app/full_disk.sh $<TARGET_FILE:carry> ${PROJECT_SOURCE_DIR})
 set_tests_properties("sandbox: outputs on a full disk are named and exit 1 with whole rows and no temporary files"
                      PROPERTIES LABELS integration TIMEOUT 120 SKIP_REGULAR_EXPRESSION "^SKIP:")
+
+# The Python package (sandbox/python/), with pytest under Debian's python3, one test per
+# file; carry's executable and source for the comparisons with the CLI.
+if(CARRY_BUILD_PYTHON)
+  set(carry_pytests
+    "test_scenario.py|python: scenarios loaded, changed and written, errors as the CLI gives them"
+    "test_simulation.py|python: a Simulation stepped from Python gives carry run's summary and telemetry"
+    "test_run_sweep.py|python: carry.run and carry.sweep write what carry run and carry sweep write"
+    "test_laws.py|python: laws written in Python run from scenario files, pass the decentralization check, equal the C++ laws"
+    "test_interrupt.py|python: Ctrl-C raises KeyboardInterrupt and leaves the outputs valid"
+    "test_examples.py|python: the examples in examples/python run and write their figures and MP4")
+  foreach(entry IN LISTS carry_pytests)
+    string(REPLACE "|" ";" parts "${entry}")
+    list(GET parts 0 file)
+    list(GET parts 1 name)
+    add_test(NAME "${name}" COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+             ${CMAKE_CURRENT_SOURCE_DIR}/python/${file} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties("${name}" PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/python;CARRY_EXE=$<TARGET_FILE:carry>;CARRY_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()

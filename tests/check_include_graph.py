@@ -5,6 +5,7 @@ include its own layer and the layers below):
 
   agents < obstacles < planning < video < sandbox/model < sandbox/simulation
   < sandbox/recording < sandbox/run < sandbox/experiments < sandbox/drawing < sandbox/app
+  < sandbox/python
 
 video/ may include neither obstacles/ nor planning/ (it draws plain views), and agents/
 only itself (the controllers see only their own Measurement). The core component (every
@@ -17,7 +18,8 @@ from pathlib import Path
 
 root = Path(sys.argv[1])
 layers = ["agents", "obstacles", "planning", "video", "sandbox/model", "sandbox/simulation",
-          "sandbox/recording", "sandbox/run", "sandbox/experiments", "sandbox/drawing", "sandbox/app"]
+          "sandbox/recording", "sandbox/run", "sandbox/experiments", "sandbox/drawing", "sandbox/app",
+          "sandbox/python"]
 forbidden = {"video": {"obstacles", "planning"}}
 video_component = {"video", "sandbox/drawing", "sandbox/app"}
 video_data = {"video/figure_data.h", "video/plot_data.h", "video/scene.h"}

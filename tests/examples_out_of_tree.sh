@@ -38,3 +38,18 @@ if cmake -S "$work/bad" -B "$work/bad/build" -DCMAKE_PREFIX_PATH="$work/prefix" 
   echo "find_package(carry COMPONENTS gui) was accepted"; exit 1
 fi
 grep -q "carry has no component 'gui'" "$work/bad.log" || { cat "$work/bad.log"; exit 1; }
+# The Python package, installed beside them, imports from the prefix with Debian's python3
+# and finds the installed drawing module for a video.
+if [ -d "$build/python/carry" ]; then
+  site=$(find "$work/prefix" -path '*/dist-packages/carry/__init__.py' | head -1)
+  [ -n "$site" ] || { echo "cmake --install put no carry package under $work/prefix"; exit 1; }
+  (cd "$work" && PYTHONPATH=$(dirname "$(dirname "$site")") /usr/bin/python3 - "$src" <<'PY'
+import sys, carry
+assert "/prefix/" in carry.__file__, carry.__file__  # the installed package, not the build tree
+sc = carry.load(sys.argv[1] + "/assets/scenarios/paper_n3.yaml", set={"simulation.duration": 10})
+res = carry.run(sc, out="py_out", video="py_out/n3.mp4", size="640x360")
+assert res.video_frames == 30 and res.summary["completed"], res
+print(f"python: carry {carry.__version__} from {carry.__file__}: {res.video_frames} frames")
+PY
+  )
+fi

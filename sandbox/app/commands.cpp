@@ -191,6 +191,28 @@ int sweep_command(const SweepArgs& a, StopFlag& stop) {
   return r.failed > 0 ? kRuntimeFailure : 0;
 }
 
+std::optional<VideoOptions> video_options(const RunArgs& a, const Scenario& s) {
+  if (a.video_path.empty()) return std::nullopt;
+  require_mp4(a.video_path);
+  if (!std::isfinite(a.fps) || !std::isfinite(a.speed)) throw InputError("--fps and --speed must be finite numbers");
+  const double frames = s.simulation.duration * a.fps / a.speed;
+  if (frames > limits::kMaxFrames) {
+    std::ostringstream msg;
+    msg << "--speed " << a.speed << ", --fps " << a.fps << ": the video would have " << frames
+        << " frames, more than 1e6; raise --speed or lower --fps";
+    throw InputError(msg.str());
+  }
+  VideoOptions v;
+  v.path = a.video_path;
+  v.fps = a.fps;
+  v.speed = a.speed;
+  std::tie(v.width, v.height) = parse_size(a.size);
+  v.follow = a.follow;
+  v.charts = !a.no_charts;
+  v.full_rays = a.full_rays;
+  return v;
+}
+
 int run_command(const CommandArgs& c, const RunArgs& a, StopFlag& stop) {
   Scenario s = load_scenario(c.scenario_path, c.overrides);
   RunOptions options;
@@ -201,26 +223,8 @@ int run_command(const CommandArgs& c, const RunArgs& a, StopFlag& stop) {
   if (a.figures_only) {
     s.outputs.telemetry.clear();
     s.outputs.summary.clear();
-  } else if (!a.video_path.empty()) {
-    require_mp4(a.video_path);
-    if (!std::isfinite(a.fps) || !std::isfinite(a.speed)) throw InputError("--fps and --speed must be finite numbers");
-    const double frames = s.simulation.duration * a.fps / a.speed;
-    if (frames > limits::kMaxFrames)
-    {
-      std::ostringstream msg;
-      msg << "--speed " << a.speed << ", --fps " << a.fps << ": the video would have " << frames
-          << " frames, more than 1e6; raise --speed or lower --fps";
-      throw InputError(msg.str());
-    }
-    VideoOptions v;
-    v.path = a.video_path;
-    v.fps = a.fps;
-    v.speed = a.speed;
-    std::tie(v.width, v.height) = parse_size(a.size);
-    v.follow = a.follow;
-    v.charts = !a.no_charts;
-    v.full_rays = a.full_rays;
-    options.video = v;
+  } else {
+    options.video = video_options(a, s);
   }
   if (options.figures || options.video) options.drawing = &drawing_module();  // only a drawn output loads it
   const RunResult r = run_scenario(s, options);

@@ -5,10 +5,12 @@
 
 #include <atomic>
 #include <csignal>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sandbox/app/viewer.h"
+#include "sandbox/recording/video_options.h"
 
 namespace carry::sandbox {
 
@@ -47,6 +49,10 @@ struct SweepArgs {
   bool force = false;      ///< replace another sweep's folder
   int tasks = 0;           ///< array tasks for --emit-slurm; 0: one per 10 runs
 };
+
+/// The MP4 that `r` asks for (none without a video path), checked: a .mp4 name, finite fps and
+/// speed, a size of even sides, at most 1e6 frames for the scenario's duration. Throws InputError.
+std::optional<VideoOptions> video_options(const RunArgs& r, const Scenario& s);
 
 int run_command(const CommandArgs& c, const RunArgs& r, StopFlag& stop);
 int sweep_command(const SweepArgs& a, StopFlag& stop);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "sandbox/app/drawing_module_abi.h"
 #include "sandbox/model/version.h"
@@ -16,13 +17,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Beside the executable (the build tree), else where `cmake --install` puts it
-// (CARRY_MODULE_DIR: the module folder relative to the executable's).
+std::string& module_path() {
+  static std::string path;
+  return path;
+}
+
+// The path given, else beside the executable (the build tree), else where `cmake --install`
+// puts it (CARRY_MODULE_DIR: the module folder relative to the executable's).
 void* load_module() {
   static void* handle = [] {
     const fs::path exe_dir = fs::read_symlink("/proc/self/exe").parent_path();
-    const fs::path candidates[] = {exe_dir / kDrawingModuleFile,
-                                   (exe_dir / CARRY_MODULE_DIR / kDrawingModuleFile).lexically_normal()};
+    std::vector<fs::path> candidates = {exe_dir / kDrawingModuleFile,
+                                        (exe_dir / CARRY_MODULE_DIR / kDrawingModuleFile).lexically_normal()};
+    if (!module_path().empty()) candidates = {module_path()};
     std::string why;
     for (const auto& path : candidates) {
       if (!fs::exists(path)) continue;
@@ -36,7 +43,10 @@ void* load_module() {
       }
       why = dlerror();
     }
-    if (why.empty()) why = "not found at " + candidates[0].string() + " nor " + candidates[1].string();
+    if (why.empty()) {
+      why = "not found at " + candidates[0].string();
+      if (candidates.size() > 1) why += " nor " + candidates[1].string();
+    }
     throw std::runtime_error("cannot load carry's drawing module, which videos, figures, plots, plans and the "
                              "window need: " + why);
   }();
@@ -51,6 +61,8 @@ F entry(const char* name) {
 }
 
 }  // namespace
+
+void set_drawing_module_path(const std::string& path) { module_path() = path; }
 
 const Drawing& drawing_module() {
   static const Drawing* d = entry<DrawingEntry>(kDrawingSymbol)();

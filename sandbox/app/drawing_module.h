@@ -4,10 +4,16 @@
 // stack they bring (over 250 shared libraries) would otherwise be loaded by every command
 // and cost `carry validate` or `carry run` without a video most of their start-up.
 
+#include <string>
+
 #include "sandbox/app/viewer.h"
 #include "sandbox/run/drawing.h"
 
 namespace carry::sandbox {
+
+/// Loads the module from `path` instead of beside the executable: for a program whose
+/// executable is not carry's (the Python package, run by python3). Before the first use.
+void set_drawing_module_path(const std::string& path);
 
 /// The module's Drawing, loading the module on first use. Throws std::runtime_error
 /// naming the module's path and the loader's reason when it cannot be loaded.

@@ -27,6 +27,29 @@ void append(std::string& row, double x) {
 
 }  // namespace
 
+std::vector<std::string> telemetry_columns(int robots) {
+  std::vector<std::string> c = {"t", "x", "y", "theta", "vx", "vy", "omega", "sigma_x", "sigma_y", "s_x", "s_y"};
+  for (int i = 1; i <= robots; ++i) {
+    const std::string r = "r" + std::to_string(i) + "_";
+    for (const char* name : {"ux", "uy", "m", "afx", "afy", "av"}) c.push_back(r + name);
+  }
+  return c;
+}
+
+void telemetry_values(const Simulation& sim, std::vector<double>& out) {
+  const World& w = sim.world();
+  const Eigen::Vector2d c = w.com_position(), v = w.com_velocity();  // the double pose (world.h)
+  const TrackingErrors e = sim.tracking();
+  out.clear();
+  out.insert(out.end(), {w.time(), c.x(), c.y(), w.payload_angle(), v.x(), v.y(), w.payload_angular_velocity(),
+                         e.sigma.x(), e.sigma.y(), e.s.x(), e.s.y()});
+  for (int i = 0; i < w.robot_count(); ++i) {
+    const Eigen::Vector2d& u = w.robot_force(i);
+    const Eigen::Vector4d& th = sim.agents()[i].estimates();
+    out.insert(out.end(), {u.x(), u.y(), th(0), th(1), th(2), th(3)});
+  }
+}
+
 long long TelemetryCsv::rows_every(double interval, double dt) {
   return interval > 0 ? std::max(1LL, std::llround(interval / dt)) : 1;
 }
@@ -35,11 +58,7 @@ TelemetryCsv::TelemetryCsv(const std::string& path, int robots, long long rows_e
     : path_(path), rows_every_(std::max(1LL, rows_every)) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error(path + ": cannot write telemetry: " + std::strerror(errno));
-  pending_ = "t,x,y,theta,vx,vy,omega,sigma_x,sigma_y,s_x,s_y";
-  for (int i = 1; i <= robots; ++i) {
-    const std::string r = "r" + std::to_string(i) + "_";
-    for (const char* c : {"ux", "uy", "m", "afx", "afy", "av"}) pending_ += "," + r + c;
-  }
+  for (const std::string& c : telemetry_columns(robots)) pending_ += (pending_.empty() ? "" : ",") + c;
   pending_ += '\n';
   flush();
   rows_ = 0;  // the header is not a row
@@ -85,18 +104,9 @@ void TelemetryCsv::flush() {
 
 void TelemetryCsv::write(const Simulation& sim) {
   if (fd_ < 0 || !error_.empty()) return;  // closed, or lost
-  const World& w = sim.world();
-  const Eigen::Vector2d c = w.com_position(), v = w.com_velocity();  // the double pose (world.h)
-  const TrackingErrors e = sim.tracking();
+  telemetry_values(sim, values_);
   row_.clear();
-  for (double x : {w.time(), c.x(), c.y(), w.payload_angle(), v.x(), v.y(),
-                   w.payload_angular_velocity(), e.sigma.x(), e.sigma.y(), e.s.x(), e.s.y()})
-    append(row_, x);
-  for (int i = 0; i < w.robot_count(); ++i) {
-    const Eigen::Vector2d& u = w.robot_force(i);
-    const Eigen::Vector4d& th = sim.agents()[i].estimates();
-    for (double x : {u.x(), u.y(), th(0), th(1), th(2), th(3)}) append(row_, x);
-  }
+  for (double x : values_) append(row_, x);
   row_ += '\n';
   pending_ += row_;
   if (pending_.size() >= 64 * 1024) flush();

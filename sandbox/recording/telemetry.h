@@ -9,10 +9,17 @@
 // goes on and says at its end what was lost.
 
 #include <string>
+#include <vector>
 
 #include "sandbox/simulation/step_observer.h"
 
 namespace carry::sandbox {
+
+/// The CSV's column names for a team of `robots`: t, x, ..., s_y, then r1_ux ... rN_av.
+std::vector<std::string> telemetry_columns(int robots);
+/// One row's values in telemetry_columns() order, in full precision (the CSV writes each
+/// as the shortest text of its float); `out` is resized.
+void telemetry_values(const Simulation& sim, std::vector<double>& out);
 
 class TelemetryCsv : public StepObserver {
  public:
@@ -50,6 +57,7 @@ class TelemetryCsv : public StepObserver {
   long long rows_every_ = 1, since_row_ = 0;
 
   std::string row_;
+  std::vector<double> values_;  // reused each row
   std::string pending_;  // whole rows not yet written
 };
 
