@@ -14,6 +14,7 @@ packages=(
   chromium               # the test that plays an MP4 in a browser
   xvfb xdotool imagemagick  # the test that drives carry view with real X input
   slurm-wlm munge        # the test that runs a sweep as a real Slurm job array
+  valgrind               # tests/bench/instructions.sh counts instructions with callgrind
   pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-matplotlib  # the Python package
 )
 

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Every benchmark in turn, on a machine doing nothing else, and docs/performance.md's
+# figures regenerated from their output: each block between <!-- bench:NAME --> and
+# <!-- /bench:NAME --> is replaced by what NAME printed, with the date, the commit and the
+# machine. About 8 minutes on 2 cores.
+#   tests/bench/all.sh [build] [names...]      (no names: all of them)
+# The outputs are kept in BUILD/bench_outputs/; tests/bench/fill_performance.py puts them
+# into the page again without rerunning anything.
+set -euo pipefail
+build=${1:-build}
+shift || true
+src=$(cd "$(dirname "$0")/../.." && pwd)
+bench=$build/tests/bench carry=$build/carry out=$build/bench_outputs
+mkdir -p "$out"
+scene() { echo "$src/assets/scenarios/$1"; }
+window() {  # frames per second of the window under Xvfb, with and without 100 obstacles
+  for extra in "" clutter; do
+    local args=(view "$(scene paper_n6.yaml)" --quit-after 6 --report-fps)
+    [ -n "$extra" ] && args+=(--set 'course={generators: [{type: clutter, count: 100, region: {min: [3.0, -10.0], max: [40.0, 20.0]}}]}'
+                               --set 'avoidance={enabled: true, firas: {gain: 1.0, influence: 1.0}}'
+                               --set 'sensing={rays: 24, range: 2.0, occlusion: false}')
+    echo "paper_n6${extra:+ with 100 obstacles, sensing and the repulsive term}:"
+    xvfb-run -a -s "-screen 0 1700x1000x24" "$carry" "${args[@]}" 2>&1 | grep -i "frames" || true
+  done
+}
+declare -A command=(
+  [simulation]="for i in 1 2 3; do $bench/carry_bench_simulation; done"
+  [instructions]="$src/tests/bench/instructions.sh $carry"
+  [team_size]="$bench/carry_bench_team_size"
+  [video]="$bench/carry_bench_video"
+  [sensing]="$bench/carry_bench_sensing"
+  [planning]="$bench/carry_bench_planning"
+  [window]="window"
+  [startup]="$src/tests/bench/bench_startup.sh $carry"
+  [sweep]="$src/tests/bench/bench_sweep.sh $carry 200"
+  [python]="PYTHONPATH=$build/python:$src/tests/python /usr/bin/python3 $src/tests/bench/bench_python.py $carry"
+)
+order=(simulation instructions team_size sensing video planning window startup sweep python)
+[ $# -gt 0 ] && order=("$@")
+commit=$(git -C "$src" rev-parse --short HEAD)$(git -C "$src" diff --quiet HEAD -- . ':!docs' || echo "+changes")
+machine="$(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1), $(nproc) cores"
+for name in "${order[@]}"; do
+  [ -n "${command[$name]:-}" ] || { echo "all.sh: no benchmark '$name' (${!command[*]})" >&2; exit 2; }
+  echo "== $name" >&2
+  start=$(date +%s)
+  { echo "$(date +%F) at $commit, $machine"; (cd "$src" && eval "${command[$name]}") 2>&1; } > "$out/$name.txt"
+  echo "   $(( $(date +%s) - start )) s" >&2
+done
+/usr/bin/python3 "$src/tests/bench/fill_performance.py" "$out" "$src/docs/performance.md"
