@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -26,17 +27,52 @@ namespace {
 
 using namespace carry::sandbox;
 
-// The state at one instant, in NumPy arrays that own their data.
+// The state at one instant, copied out in plain C++ numbers; each NumPy array is made on
+// first access (and kept), so that reading the state costs a copy, and an array only when
+// it is used.
 struct State {
-  double time = 0.0;
+  SimulationState st;
   long long steps = 0;
-  py::array_t<double> com, com_velocity, payload_position, sigma, s;
-  double payload_angle = 0.0, payload_angular_velocity = 0.0;
-  long long contacts = 0;
-  py::array_t<double> positions, velocities, forces, estimates, tracked_velocity, repulsion;
-  py::array_t<bool> attached, failed, frozen;
-  py::array_t<int> mode;
-  std::vector<std::string> mode_names;
+  struct Agent {
+    Eigen::Vector2d tracked = Eigen::Vector2d::Zero(), repulsion = Eigen::Vector2d::Zero();
+    Eigen::Vector4d estimates = Eigen::Vector4d::Zero();
+    bool frozen = false;
+    int mode = 0;
+    std::string mode_name;  // copied: a Python law's names live in the law, which the world owns
+  };
+  std::vector<Agent> agents;
+  mutable std::map<std::string, py::object> arrays;  // made so far
+
+  template <class F>
+  py::object cached(const char* name, F make) const {
+    auto it = arrays.find(name);
+    if (it == arrays.end()) it = arrays.emplace(name, make()).first;
+    return it->second;
+  }
+  py::ssize_t n() const { return static_cast<py::ssize_t>(st.robots.size()); }
+  // An (N, 2) array of one vector per robot.
+  template <class Get>
+  py::object per_robot(const char* name, Get get) const {
+    return cached(name, [&] {
+      py::array_t<double> a({n(), py::ssize_t{2}});
+      auto m = a.mutable_unchecked<2>();
+      for (py::ssize_t i = 0; i < n(); ++i) {
+        const Eigen::Vector2d v = get(static_cast<std::size_t>(i));
+        m(i, 0) = v.x();
+        m(i, 1) = v.y();
+      }
+      return py::object(std::move(a));
+    });
+  }
+  template <class T, class Get>
+  py::object flags(const char* name, Get get) const {
+    return cached(name, [&] {
+      py::array_t<T> a(n());
+      auto m = a.template mutable_unchecked<1>();
+      for (py::ssize_t i = 0; i < n(); ++i) m(i) = get(static_cast<std::size_t>(i));
+      return py::object(std::move(a));
+    });
+  }
 };
 
 py::array_t<double> vec(const Eigen::Vector2d& v) {
@@ -47,53 +83,13 @@ py::array_t<double> vec(const Eigen::Vector2d& v) {
 }
 
 State state_of(const Simulation& sim) {
-  const SimulationState st = sim.state();
-  const auto n = static_cast<py::ssize_t>(st.robots.size());
   State out;
-  out.time = st.time;
+  out.st = sim.state();
   out.steps = sim.steps();
-  out.com = vec(st.com);
-  out.com_velocity = vec(st.com_velocity);
-  out.payload_position = vec(st.payload_position);
-  out.payload_angle = st.payload_angle;
-  out.payload_angular_velocity = st.payload_angular_velocity;
-  out.sigma = vec(st.tracking.sigma);
-  out.s = vec(st.tracking.s);
-  out.contacts = st.contacts;
-  out.positions = py::array_t<double>({n, py::ssize_t{2}});
-  out.velocities = py::array_t<double>({n, py::ssize_t{2}});
-  out.forces = py::array_t<double>({n, py::ssize_t{2}});
-  out.tracked_velocity = py::array_t<double>({n, py::ssize_t{2}});
-  out.repulsion = py::array_t<double>({n, py::ssize_t{2}});
-  out.estimates = py::array_t<double>({n, py::ssize_t{4}});
-  out.attached = py::array_t<bool>(n);
-  out.failed = py::array_t<bool>(n);
-  out.frozen = py::array_t<bool>(n);
-  out.mode = py::array_t<int>(n);
-  auto p = out.positions.mutable_unchecked<2>(), v = out.velocities.mutable_unchecked<2>(),
-       f = out.forces.mutable_unchecked<2>(), tv = out.tracked_velocity.mutable_unchecked<2>(),
-       rep = out.repulsion.mutable_unchecked<2>(), e = out.estimates.mutable_unchecked<2>();
-  auto at = out.attached.mutable_unchecked<1>(), fa = out.failed.mutable_unchecked<1>(),
-       fr = out.frozen.mutable_unchecked<1>();
-  auto mo = out.mode.mutable_unchecked<1>();
-  for (py::ssize_t i = 0; i < n; ++i) {
-    const auto& r = st.robots[static_cast<std::size_t>(i)];
-    const auto& agent = sim.agents()[static_cast<std::size_t>(i)];
-    for (int k = 0; k < 2; ++k) {
-      p(i, k) = r.position(k);
-      v(i, k) = r.velocity(k);
-      f(i, k) = r.force(k);
-      tv(i, k) = agent.tracked_velocity()(k);
-      rep(i, k) = agent.repulsion()(k);
-    }
-    const Eigen::Vector4d th = agent.estimates();
-    for (int k = 0; k < 4; ++k) e(i, k) = th(k);
-    at(i) = r.attached;
-    fa(i) = r.failed;
-    fr(i) = agent.frozen();
-    mo(i) = agent.avoidance_mode();
-    out.mode_names.push_back(agent.avoidance_mode_name());
-  }
+  out.agents.reserve(sim.agents().size());
+  for (const auto& a : sim.agents())
+    out.agents.push_back({a.tracked_velocity(), a.repulsion(), a.estimates(), a.frozen(), a.avoidance_mode(),
+                          a.avoidance_mode_name()});
   return out;
 }
 
@@ -249,30 +245,65 @@ own their data; robots in file order, world frame, SI units):
   law tracks), repulsion (its avoidance force); estimates (N x 4): Theta_i^ = [m, a_fx,
   a_fy, a_v]; attached, failed, frozen (its integrators held), mode and mode_names (its
   avoidance law's mode).)")
-      .def_readonly("time", &State::time)
-      .def_readonly("steps", &State::steps)
-      .def_readonly("com", &State::com)
-      .def_readonly("com_velocity", &State::com_velocity)
-      .def_readonly("payload_position", &State::payload_position)
-      .def_readonly("payload_angle", &State::payload_angle)
-      .def_readonly("payload_angular_velocity", &State::payload_angular_velocity)
-      .def_readonly("sigma", &State::sigma)
-      .def_readonly("s", &State::s)
-      .def_readonly("contacts", &State::contacts)
-      .def_readonly("positions", &State::positions)
-      .def_readonly("velocities", &State::velocities)
-      .def_readonly("forces", &State::forces)
-      .def_readonly("estimates", &State::estimates)
-      .def_readonly("tracked_velocity", &State::tracked_velocity)
-      .def_readonly("repulsion", &State::repulsion)
-      .def_readonly("attached", &State::attached)
-      .def_readonly("failed", &State::failed)
-      .def_readonly("frozen", &State::frozen)
-      .def_readonly("mode", &State::mode)
-      .def_readonly("mode_names", &State::mode_names)
+      .def_property_readonly("time", [](const State& s) { return s.st.time; })
+      .def_property_readonly("steps", [](const State& s) { return s.steps; })
+      .def_property_readonly("com", [](const State& s) { return s.cached("com", [&] { return py::object(vec(s.st.com)); }); })
+      .def_property_readonly("com_velocity", [](const State& s) {
+        return s.cached("com_velocity", [&] { return py::object(vec(s.st.com_velocity)); });
+      })
+      .def_property_readonly("payload_position", [](const State& s) {
+        return s.cached("payload_position", [&] { return py::object(vec(s.st.payload_position)); });
+      })
+      .def_property_readonly("payload_angle", [](const State& s) { return s.st.payload_angle; })
+      .def_property_readonly("payload_angular_velocity", [](const State& s) { return s.st.payload_angular_velocity; })
+      .def_property_readonly("sigma", [](const State& s) {
+        return s.cached("sigma", [&] { return py::object(vec(s.st.tracking.sigma)); });
+      })
+      .def_property_readonly("s", [](const State& s) { return s.cached("s", [&] { return py::object(vec(s.st.tracking.s)); }); })
+      .def_property_readonly("contacts", [](const State& s) { return s.st.contacts; })
+      .def_property_readonly("positions", [](const State& s) {
+        return s.per_robot("positions", [&](std::size_t i) { return s.st.robots[i].position; });
+      })
+      .def_property_readonly("velocities", [](const State& s) {
+        return s.per_robot("velocities", [&](std::size_t i) { return s.st.robots[i].velocity; });
+      })
+      .def_property_readonly("forces", [](const State& s) {
+        return s.per_robot("forces", [&](std::size_t i) { return s.st.robots[i].force; });
+      })
+      .def_property_readonly("tracked_velocity", [](const State& s) {
+        return s.per_robot("tracked_velocity", [&](std::size_t i) { return s.agents[i].tracked; });
+      })
+      .def_property_readonly("repulsion", [](const State& s) {
+        return s.per_robot("repulsion", [&](std::size_t i) { return s.agents[i].repulsion; });
+      })
+      .def_property_readonly("estimates", [](const State& s) {
+        return s.cached("estimates", [&] {
+          py::array_t<double> a({s.n(), py::ssize_t{4}});
+          auto m = a.mutable_unchecked<2>();
+          for (py::ssize_t i = 0; i < s.n(); ++i)
+            for (int k = 0; k < 4; ++k) m(i, k) = s.agents[static_cast<std::size_t>(i)].estimates(k);
+          return py::object(std::move(a));
+        });
+      })
+      .def_property_readonly("attached", [](const State& s) {
+        return s.flags<bool>("attached", [&](std::size_t i) { return s.st.robots[i].attached; });
+      })
+      .def_property_readonly("failed", [](const State& s) {
+        return s.flags<bool>("failed", [&](std::size_t i) { return s.st.robots[i].failed; });
+      })
+      .def_property_readonly("frozen", [](const State& s) {
+        return s.flags<bool>("frozen", [&](std::size_t i) { return s.agents[i].frozen; });
+      })
+      .def_property_readonly("mode", [](const State& s) {
+        return s.flags<int>("mode", [&](std::size_t i) { return s.agents[i].mode; });
+      })
+      .def_property_readonly("mode_names", [](const State& s) {
+        std::vector<std::string> names;
+        for (const auto& a : s.agents) names.emplace_back(a.mode_name);
+        return names;
+      })
       .def("__repr__", [](const State& s) {
-        return "<carry.State t = " + std::to_string(s.time) + " s, " + std::to_string(s.positions.shape(0)) +
-               " robots>";
+        return "<carry.State t = " + std::to_string(s.st.time) + " s, " + std::to_string(s.n()) + " robots>";
       });
 
   py::class_<PySimulation>(m, "Simulation", R"(One scenario's simulation, stepped from Python.

@@ -1,9 +1,9 @@
 #!/usr/bin/python3
-"""Benchmark: carry from Python (issue 27, docs/python.md). Best of three of each:
+"""Benchmark: carry from Python (issue 27, docs/python.md). Best of five (1, 2) or three (3):
 
   1. sim.step(150000) of paper_n6 (its 300 s) against `carry run`'s simulation time (the
      summary's wall_seconds: the same loop, observers and telemetry, written to a file);
-  2. the same with sim.state read every 50 steps, against without;
+  2. the same with sim.state read every 50 steps, with five of its arrays, against without;
   3. the cost per robot and control tick of a law written in Python against the same law
      in C++: the PI law of tests/python/laws.py on paper_n6 (30 s) and the FIRAS term
      ray by ray on the Fig. 9 course (30 s, 24 rays).
@@ -42,7 +42,8 @@ def py_step(state_every=0):
     if state_every:
         for _ in range(150000 // state_every):
             sim.step(state_every)
-            sim.state
+            st = sim.state
+            st.com, st.com_velocity, st.positions, st.forces, st.estimates  # what an observer plots
     else:
         sim.step(150000)
     return time.perf_counter() - t0
@@ -55,13 +56,14 @@ def run_time(path, overrides):
     return time.perf_counter() - t0, sim.summary()
 
 
-cli = best(cli_run)
-step = best(py_step)
-state = best(lambda: py_step(50))
+# Interleaved, best of five each: this machine's noise moves single runs by 15 %.
+cli, step, state = float("inf"), float("inf"), float("inf")
+for _ in range(5):
+    cli, step, state = min(cli, cli_run()), min(step, py_step()), min(state, py_step(50))
 print(f"machine: {os.uname().machine}, {os.cpu_count()} cores; carry {carry.__version__}")
 print(f"paper_n6, 150000 steps: carry run {cli:.3f} s, sim.step from Python {step:.3f} s "
       f"({100 * (step / cli - 1):+.1f} %)")
-print(f"sim.state every 50 steps: {state:.3f} s ({100 * (state / step - 1):+.1f} % over sim.step alone; "
+print(f"sim.state and five of its arrays every 50 steps: {state:.3f} s ({100 * (state / step - 1):+.1f} % over sim.step alone; "
       f"{1e6 * (state - step) / 3000:.1f} us per read)")
 
 rows = []
