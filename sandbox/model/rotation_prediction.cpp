@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "agents/control_law.h"
+
 namespace carry::sandbox {
 
 namespace {
@@ -51,15 +53,76 @@ RotationPrediction predict_rotation(const std::vector<double>& arm, const std::v
   return p;
 }
 
-RotationPrediction predict_rotation(const Scenario& s) {
+std::vector<Eigen::Vector2d> task_frame_arms(const Scenario& s) {
   const Eigen::Vector2d com = system_com_local(s);
-  std::vector<double> arm, angle;
+  const double turn = s.payload.angle - s.task.heading;  // payload frame -> task frame
+  const double c = std::cos(turn), sn = std::sin(turn);
+  std::vector<Eigen::Vector2d> arms;
   for (const auto& a : s.robots.attach) {
-    const Eigen::Vector2d r = a - com;  // payload frame; the payload starts at s.payload.angle
+    const Eigen::Vector2d r = a - com;
+    arms.emplace_back(c * r.x() - sn * r.y(), sn * r.x() + c * r.y());
+  }
+  return arms;
+}
+
+RotationPrediction predict_rotation(const Scenario& s) {
+  std::vector<double> arm, angle;
+  for (const auto& r : task_frame_arms(s)) {
     arm.push_back(r.norm());
-    angle.push_back(wrap(std::atan2(r.y(), r.x()) + s.payload.angle - s.task.heading));
+    angle.push_back(std::atan2(r.y(), r.x()));
   }
   return predict_rotation(arm, angle, s.floor.mu_v, nominal_speed(s));
+}
+
+SteadyRotation steady_rotation(const std::vector<Eigen::Vector2d>& arms, double k_i,
+                               const std::vector<Eigen::Vector2d>& shares, const Eigen::Vector2d& resistance) {
+  SteadyRotation out;
+  const double n = static_cast<double>(arms.size());
+  if (arms.empty() || shares.size() != arms.size()) {
+    out.theta_ss = std::numeric_limits<double>::quiet_NaN();
+    out.sigma.setConstant(out.theta_ss);
+    return out;
+  }
+  Eigen::Vector2d sum_arms = Eigen::Vector2d::Zero(), sum_shares = Eigen::Vector2d::Zero();
+  double rho2 = 0.0;
+  for (std::size_t i = 0; i < arms.size(); ++i) {
+    sum_arms += arms[i];
+    sum_shares += shares[i];
+    rho2 += arms[i].squaredNorm();
+  }
+  out.K = k_i * (rho2 - sum_arms.squaredNorm() / n);  // >= 0: |sum r_i|^2 <= N rho^2
+  for (std::size_t i = 0; i < arms.size(); ++i) {
+    const Eigen::Vector2d w = shares[i] - sum_shares / n + resistance / n;
+    out.P += arms[i].x() * w.y() - arms[i].y() * w.x();
+    out.Q += arms[i].dot(w);
+  }
+  const double scale = std::abs(out.K) + std::abs(out.Q) + std::abs(out.P);
+  if (std::hypot(out.K + out.Q, out.P) <= 1e-14 * scale || scale == 0.0) {
+    out.theta_ss = std::numeric_limits<double>::quiet_NaN();
+    out.sigma.setConstant(out.theta_ss);
+    return out;
+  }
+  out.theta_ss = std::atan2(out.P, out.K + out.Q);
+  const double c = std::cos(out.theta_ss), sn = std::sin(out.theta_ss);
+  const Eigen::Vector2d turned(c * sum_arms.x() - sn * sum_arms.y(), sn * sum_arms.x() + c * sum_arms.y());
+  const Eigen::Vector2d unbalanced = k_i > 0 ? Eigen::Vector2d((sum_shares - resistance) / (n * k_i)) : Eigen::Vector2d::Zero();
+  out.sigma = unbalanced - (turned - sum_arms) / n;
+  return out;
+}
+
+SteadyRotation steady_rotation_equal_shares(const Scenario& s) {
+  const agents::Params gains = agents::control_law_params(s.controller.gains);  // with the law's defaults
+  if (!gains.has("k_i")) {
+    SteadyRotation none;
+    none.theta_ss = std::numeric_limits<double>::quiet_NaN();
+    none.sigma.setConstant(none.theta_ss);
+    return none;
+  }
+  const auto arms = task_frame_arms(s);
+  const double f = s.floor.mu_f * system_mass(s) * s.floor.g + s.floor.mu_v * nominal_speed(s);
+  const Eigen::Vector2d resistance(f, 0.0);  // along the task's x axis
+  const std::vector<Eigen::Vector2d> shares(arms.size(), resistance / static_cast<double>(arms.size()));
+  return steady_rotation(arms, gains.number("k_i"), shares, resistance);
 }
 
 }  // namespace carry::sandbox

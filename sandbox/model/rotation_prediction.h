@@ -23,6 +23,7 @@
 // where the residual's slope b cos(theta + beta) - D cos theta is positive is stable (the
 // moment the residual makes turns the payload back towards it); that is theta_oss.
 
+#include <Eigen/Core>
 #include <vector>
 
 #include "sandbox/model/scenario.h"
@@ -46,5 +47,36 @@ RotationPrediction predict_rotation(const std::vector<double>& arm, const std::v
 /// From a scenario: its attachments and masses about the system's centre of mass, its
 /// payload's initial angle, its heading, mu_v and v_des (the nominal speed of a profile).
 RotationPrediction predict_rotation(const Scenario& scenario);
+
+/// The steady state derived here from eqs. (1)-(3) directly (docs/analysis.md, "The steady
+/// state from the model"), for the case eq. (29) cannot describe: each robot i adds a
+/// constant force c_i (its estimates' a_if^ + a_iv^ v_des d at steady state, task frame).
+/// With every s_i = 0 and the payload turned by theta and still, robot i's integral is
+/// sigma + (R(theta) - I) r_i, and the forces and the moment about the centre of mass balance:
+///   force:  sum_i c_i - k_I (N sigma + (R - I) S) = F,   S = sum_i r_i,  F the resistance
+///   moment: -K sin theta + sum_i (R r_i) x w_i = 0,       K = k_I (rho^2 - |S|^2 / N) >= 0,
+///           w_i = c_i - (1/N) sum_j c_j + F / N
+/// which is -(K + Q) sin theta + P cos theta = 0 with P = sum_i r_i x w_i, Q = sum_i r_i . w_i:
+/// one stable root, theta_ss = atan2(P, K + Q), and
+///   sigma = (sum_i c_i - F) / (N k_I) - (R(theta_ss) - I) S / N.
+struct SteadyRotation {
+  double theta_ss = 0.0;       ///< [rad]; NaN when K + Q and P both vanish
+  Eigen::Vector2d sigma = Eigen::Vector2d::Zero();  ///< task frame [m]
+  double K = 0.0, P = 0.0, Q = 0.0;  ///< as above [N m]
+};
+
+/// From the arms r_i (task frame, from the system's centre of mass, at t = 0), k_I, each
+/// robot's constant force c_i and the resistance F (task frame).
+SteadyRotation steady_rotation(const std::vector<Eigen::Vector2d>& arms, double k_i,
+                               const std::vector<Eigen::Vector2d>& shares, const Eigen::Vector2d& resistance);
+
+/// The steady state of a scenario whose robots carry equal shares (any shares, equal for
+/// every robot: then the result depends on the placement, k_I and the resistance
+/// F = (mu_f m g + mu_v v_des) d alone; the PI law, whose integrals end up carrying F,
+/// reaches it too). NaN fields when the control law has no k_i.
+SteadyRotation steady_rotation_equal_shares(const Scenario& scenario);
+
+/// The arms r_i of a scenario, task frame, from the system's centre of mass, at t = 0.
+std::vector<Eigen::Vector2d> task_frame_arms(const Scenario& scenario);
 
 }  // namespace carry::sandbox

@@ -129,7 +129,9 @@ Summary SummaryRecorder::summary(const Simulation& sim, const RunInfo& info) con
   }
   s.max_attachment_error = max_attachment_error_;
   const RotationPrediction p = predict_rotation(sc);
-  s.prediction = {p.theta_ss, p.error_norm, e.sigma.norm(), p.rho, p.b, p.beta, p.D, p.arm_sum};
+  const SteadyRotation steady = steady_rotation_equal_shares(sc);
+  s.prediction = {p.theta_ss, p.error_norm, e.sigma.norm(), p.rho, p.b, p.beta, p.D, p.arm_sum,
+                  steady.theta_ss, steady.sigma.norm()};
   s.wall_seconds = info.wall_seconds;
   return s;
 }

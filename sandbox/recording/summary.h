@@ -73,6 +73,10 @@ struct Summary {
     double error_norm = 0.0;            ///< eq. (31) [m]
     double simulated_error_norm = 0.0;  ///< |sigma| at the end of the run [m]
     double rho = 0.0, b = 0.0, beta = 0.0, D = 0.0, arm_sum = 0.0;
+    /// The steady state with equal shares from eqs. (1)-(3) directly (steady_rotation_equal_shares,
+    /// rotation_prediction.h), which the runs reach: its rotation [rad] and |sigma| [m]; NaN
+    /// for a law without k_i.
+    double steady_theta_ss = 0.0, steady_error_norm = 0.0;
   };
   Prediction prediction;
   double wall_seconds = 0.0;

@@ -90,7 +90,9 @@ Json to_json(const Summary& s) {
                      {"b", p.b},
                      {"beta_deg", p.beta * 180.0 / M_PI},
                      {"D", p.D},
-                     {"arm_sum", p.arm_sum}};
+                     {"arm_sum", p.arm_sum},
+                     {"steady_theta_ss_deg", p.steady_theta_ss * 180.0 / M_PI},
+                     {"steady_error_norm", p.steady_error_norm}};
   j["wall_seconds"] = s.wall_seconds;
   j["realtime_factor"] = s.wall_seconds > 0 ? s.simulated_time / s.wall_seconds : NAN;
   return j;

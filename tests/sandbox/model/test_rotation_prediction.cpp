@@ -120,3 +120,69 @@ TEST_CASE("prediction: carry run's summary holds the prediction beside the simul
   CHECK_THAT(q.at("simulated_error_norm").get<double>(),
              WithinRel(std::hypot(j.at("final_sigma_x").get<double>(), j.at("final_drift").get<double>()), 1e-12));
 }
+
+// The steady state from eqs. (1)-(3) directly (steady_rotation): robots carrying equal
+// shares of the resistance. Worked by hand: arms (1, 0) and (0, 1), k_I = 0.1, F = (1, 0):
+// rho^2 = 2, S = (1, 1), K = 0.1 (2 - 2/2) = 0.1; w_i = F/2 = (0.5, 0), so
+// P = S x w = -0.5 and Q = S . w = 0.5: theta_ss = atan2(-0.5, 0.6).
+TEST_CASE("steady state: two robots with equal shares, worked by hand", "[prediction]") {
+  const std::vector<Eigen::Vector2d> arms = {{1.0, 0.0}, {0.0, 1.0}};
+  const Eigen::Vector2d F(1.0, 0.0);
+  const SteadyRotation s = steady_rotation(arms, 0.1, {F / 2, F / 2}, F);
+  CHECK_THAT(s.K, WithinAbs(0.1, 1e-15));
+  CHECK_THAT(s.P, WithinAbs(-0.5, 1e-15));
+  CHECK_THAT(s.Q, WithinAbs(0.5, 1e-15));
+  const double t = std::atan2(-0.5, 0.6);
+  CHECK_THAT(s.theta_ss, WithinAbs(t, 1e-15));
+  // sigma = -(R(theta) - I) S / 2: the rotation's share of the robots' integrals, averaged.
+  const Eigen::Vector2d turned(std::cos(t) - std::sin(t), std::sin(t) + std::cos(t));
+  CHECK_THAT(s.sigma.x(), WithinAbs(-(turned.x() - 1.0) / 2, 1e-15));
+  CHECK_THAT(s.sigma.y(), WithinAbs(-(turned.y() - 1.0) / 2, 1e-15));
+  // Any equal shares give the same rotation (here none: the PI law's integrals carry F);
+  // sigma then holds the integrals' share, -(F - sum c_i) / (N k_I).
+  const SteadyRotation pi = steady_rotation(arms, 0.1, {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()}, F);
+  CHECK_THAT(pi.theta_ss, WithinAbs(t, 1e-15));
+  CHECK_THAT(pi.sigma.x(), WithinAbs(s.sigma.x() - 1.0 / (2 * 0.1), 1e-12));
+  // A team symmetric about its centre of mass does not turn, whatever the resistance.
+  const SteadyRotation sym = steady_rotation({{1, 0}, {-1, 0}, {0, 0.5}, {0, -0.5}}, 0.1, std::vector<Eigen::Vector2d>(4, F / 4), F);
+  CHECK_THAT(sym.theta_ss, WithinAbs(0.0, 1e-15));
+  CHECK(sym.sigma.norm() < 1e-15);
+}
+
+// The root balances force and moment, each summed robot by robot (not through P and Q),
+// for random placements and random shares; K >= 0 (Cauchy-Schwarz) and the root is stable.
+TEST_CASE("steady state: on random teams the root balances the forces and the moment", "[prediction]") {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 1 + trial % 16;
+    std::vector<Eigen::Vector2d> arms, shares;
+    for (int i = 0; i < n; ++i) arms.emplace_back(u(rng), 0.5 * u(rng)), shares.emplace_back(0.3 * u(rng), 0.3 * u(rng));
+    const Eigen::Vector2d F(1.0 + u(rng), 0.2 * u(rng));
+    const double k_i = 0.01 + 0.1 * (u(rng) + 1.0);
+    const SteadyRotation s = steady_rotation(arms, k_i, shares, F);
+    INFO("trial " << trial << ", N = " << n);
+    REQUIRE(std::isfinite(s.theta_ss));
+    CHECK(s.K >= -1e-15);
+    const double c = std::cos(s.theta_ss), sn = std::sin(s.theta_ss);
+    Eigen::Vector2d force = -F;
+    auto moment = [&](double t) {
+      double m = 0.0;
+      for (int i = 0; i < n; ++i) {
+        const Eigen::Vector2d r(std::cos(t) * arms[i].x() - std::sin(t) * arms[i].y(),
+                                std::sin(t) * arms[i].x() + std::cos(t) * arms[i].y());
+        const Eigen::Vector2d integral = s.sigma + r - arms[i];  // sigma + (R - I) r_i
+        const Eigen::Vector2d ui = -k_i * integral + shares[i];   // eq. (3) at s_i = 0
+        m += r.x() * ui.y() - r.y() * ui.x();
+      }
+      return m;
+    };
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d r(c * arms[i].x() - sn * arms[i].y(), sn * arms[i].x() + c * arms[i].y());
+      force += -k_i * (s.sigma + r - arms[i]) + shares[i];
+    }
+    CHECK(force.norm() < 1e-12);
+    CHECK(std::abs(moment(s.theta_ss)) < 1e-12);
+    CHECK(moment(s.theta_ss + 1e-4) < moment(s.theta_ss - 1e-4));  // the moment turns it back
+  }
+}

@@ -6,8 +6,11 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <sstream>
 
+#include "sandbox/model/rotation_prediction.h"
 #include "sandbox/model/scenario_loader.h"
+#include "sandbox/simulation/reduced_model.h"
 #include "sandbox/simulation/simulation.h"
 #include "sandbox/simulation/world.h"
 #include "test_support.h"
@@ -104,4 +107,39 @@ TEST_CASE("paper: at steady state the forces balance the floor, with no moment, 
     INFO("sigma " << sigma.transpose() << ", expected " << expected.transpose());
     CHECK((sigma - expected).norm() < 0.01 * std::max(sigma.norm(), 0.01));
   }
+}
+
+// The steady state derived from eqs. (1)-(3) (steady_rotation_equal_shares) against both
+// integrators: the double-precision reduced model and the Box2D world, three robots at
+// random on the paper's payload, the PI law with every robot's estimates at an equal share
+// of the floor's resistance. Eq. (29) misses the same runs by tens of degrees.
+TEST_CASE("paper: with equal shares the runs settle where the steady state of eqs. (1)-(3) says", "[paper][slow]") {
+  Scenario sc = load_scenario(source_path("assets/scenarios/paper_n6.yaml"),
+                              {"robots={count: 3, placement: random, mass: 0.05, radius: 0.03}", "simulation.seed=1"});
+  const int n = 3;
+  const double f = sc.floor.mu_f * system_mass(sc) * sc.floor.g;
+  std::ostringstream theta0;
+  theta0.precision(17);
+  theta0 << "controller={kind: pi, k: 0.2, k_i: 0.05, theta0: [" << system_mass(sc) / n << ", "
+         << f / n * std::cos(sc.task.heading) << ", " << f / n * std::sin(sc.task.heading) << ", "
+         << sc.floor.mu_v / n << "]}";
+  sc = load_scenario(source_path("assets/scenarios/paper_n6.yaml"),
+                     {"robots={count: 3, placement: random, mass: 0.05, radius: 0.03}", "simulation.seed=1",
+                      theta0.str(), "simulation.duration=1000"});
+  const SteadyRotation predicted = steady_rotation_equal_shares(sc);
+  const double deg = 180.0 / M_PI;
+  carry::test::ReducedModel reduced(sc);
+  while (!reduced.finished()) reduced.step();
+  Simulation sim(sc);
+  carry::test::run_loop(sim);
+  const double world_theta = sim.world().payload_angle() - sim.initial_angle();
+  const double reduced_theta = reduced.angle() - sc.payload.angle;
+  INFO("predicted " << predicted.theta_ss * deg << " deg, reduced model " << reduced_theta * deg << ", world "
+                    << world_theta * deg << "; eq. (29) " << predict_rotation(sc).theta_ss * deg);
+  CHECK(std::abs(predicted.theta_ss * deg) > 30.0);  // a placement that turns far
+  CHECK_THAT(reduced_theta * deg, Catch::Matchers::WithinAbs(predicted.theta_ss * deg, 0.1));
+  CHECK_THAT(world_theta * deg, Catch::Matchers::WithinAbs(predicted.theta_ss * deg, 0.1));
+  CHECK_THAT(reduced.sigma().norm(), Catch::Matchers::WithinRel(predicted.sigma.norm(), 0.01));
+  CHECK_THAT(sim.tracking().sigma.norm(), Catch::Matchers::WithinRel(predicted.sigma.norm(), 0.01));
+  CHECK(std::abs(predict_rotation(sc).theta_ss - predicted.theta_ss) * deg > 30.0);
 }
