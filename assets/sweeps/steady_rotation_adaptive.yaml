@@ -16,4 +16,4 @@ metrics: [total_rotation_deg, final_sigma_x, final_drift, final_speed_error_frac
           prediction.theta_ss_deg, prediction.error_norm, prediction.simulated_error_norm,
           prediction.steady_theta_ss_deg, prediction.steady_error_norm,
           prediction.rho, prediction.b, prediction.beta_deg, prediction.D, prediction.arm_sum,
-          estimates.coulomb_sum_along_heading, estimates.viscous_sum]
+          prediction.own_steady_theta_deg, estimates.coulomb_sum_along_heading, estimates.viscous_sum]

@@ -110,19 +110,32 @@ SteadyRotation steady_rotation(const std::vector<Eigen::Vector2d>& arms, double 
   return out;
 }
 
-SteadyRotation steady_rotation_equal_shares(const Scenario& s) {
+namespace {
+
+SteadyRotation no_steady_rotation() {
+  SteadyRotation none;
+  none.theta_ss = std::numeric_limits<double>::quiet_NaN();
+  none.sigma.setConstant(none.theta_ss);
+  return none;
+}
+
+}  // namespace
+
+SteadyRotation steady_rotation_with_shares(const Scenario& s, const std::vector<Eigen::Vector2d>& shares) {
   const agents::Params gains = agents::control_law_params(s.controller.gains);  // with the law's defaults
-  if (!gains.has("k_i")) {
-    SteadyRotation none;
-    none.theta_ss = std::numeric_limits<double>::quiet_NaN();
-    none.sigma.setConstant(none.theta_ss);
-    return none;
-  }
-  const auto arms = task_frame_arms(s);
+  if (!gains.has("k_i") || shares.size() != s.robots.attach.size()) return no_steady_rotation();
   const double f = s.floor.mu_f * system_mass(s) * s.floor.g + s.floor.mu_v * nominal_speed(s);
-  const Eigen::Vector2d resistance(f, 0.0);  // along the task's x axis
-  const std::vector<Eigen::Vector2d> shares(arms.size(), resistance / static_cast<double>(arms.size()));
-  return steady_rotation(arms, gains.number("k_i"), shares, resistance);
+  const double c = std::cos(s.task.heading), sn = std::sin(s.task.heading);
+  std::vector<Eigen::Vector2d> task;  // world frame -> task frame (x along the heading)
+  for (const auto& w : shares) task.emplace_back(c * w.x() + sn * w.y(), -sn * w.x() + c * w.y());
+  return steady_rotation(task_frame_arms(s), gains.number("k_i"), task, Eigen::Vector2d(f, 0.0));
+}
+
+SteadyRotation steady_rotation_equal_shares(const Scenario& s) {
+  const double f = s.floor.mu_f * system_mass(s) * s.floor.g + s.floor.mu_v * nominal_speed(s);
+  const double n = static_cast<double>(s.robots.attach.size());
+  const Eigen::Vector2d share = f / n * Eigen::Vector2d(std::cos(s.task.heading), std::sin(s.task.heading));
+  return steady_rotation_with_shares(s, std::vector<Eigen::Vector2d>(s.robots.attach.size(), share));
 }
 
 }  // namespace carry::sandbox

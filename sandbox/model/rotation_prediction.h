@@ -76,6 +76,11 @@ SteadyRotation steady_rotation(const std::vector<Eigen::Vector2d>& arms, double 
 /// reaches it too). NaN fields when the control law has no k_i.
 SteadyRotation steady_rotation_equal_shares(const Scenario& scenario);
 
+/// The same with each robot's own constant force c_i (world frame): the balance that the
+/// estimates where a run ends imply (c_i = a_if^ + a_iv^ v_des d), which a run whose estimates
+/// have settled sits at. NaN fields when the control law has no k_i.
+SteadyRotation steady_rotation_with_shares(const Scenario& scenario, const std::vector<Eigen::Vector2d>& shares);
+
 /// The arms r_i of a scenario, task frame, from the system's centre of mass, at t = 0.
 std::vector<Eigen::Vector2d> task_frame_arms(const Scenario& scenario);
 

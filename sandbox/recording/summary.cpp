@@ -130,8 +130,13 @@ Summary SummaryRecorder::summary(const Simulation& sim, const RunInfo& info) con
   s.max_attachment_error = max_attachment_error_;
   const RotationPrediction p = predict_rotation(sc);
   const SteadyRotation steady = steady_rotation_equal_shares(sc);
+  std::vector<Eigen::Vector2d> own;  // each robot's constant force at v_des, from its estimates
+  for (const auto& a : sim.agents()) {
+    const Eigen::Vector4d th = a.estimates();
+    own.push_back(th.segment<2>(1) + th(3) * nominal_speed(sc) * sim.heading());
+  }
   s.prediction = {p.theta_ss, p.error_norm, e.sigma.norm(), p.rho, p.b, p.beta, p.D, p.arm_sum,
-                  steady.theta_ss, steady.sigma.norm()};
+                  steady.theta_ss, steady.sigma.norm(), steady_rotation_with_shares(sc, own).theta_ss};
   s.wall_seconds = info.wall_seconds;
   return s;
 }

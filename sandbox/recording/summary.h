@@ -77,6 +77,9 @@ struct Summary {
     /// rotation_prediction.h), which the runs reach: its rotation [rad] and |sigma| [m]; NaN
     /// for a law without k_i.
     double steady_theta_ss = 0.0, steady_error_norm = 0.0;
+    /// The same balance with each robot's estimates where the run ends (a_if^ + a_iv^ v_des d):
+    /// where a run whose estimates have settled sits [rad].
+    double own_steady_theta = 0.0;
   };
   Prediction prediction;
   double wall_seconds = 0.0;

@@ -92,7 +92,8 @@ Json to_json(const Summary& s) {
                      {"D", p.D},
                      {"arm_sum", p.arm_sum},
                      {"steady_theta_ss_deg", p.steady_theta_ss * 180.0 / M_PI},
-                     {"steady_error_norm", p.steady_error_norm}};
+                     {"steady_error_norm", p.steady_error_norm},
+                     {"own_steady_theta_deg", p.own_steady_theta * 180.0 / M_PI}};
   j["wall_seconds"] = s.wall_seconds;
   j["realtime_factor"] = s.wall_seconds > 0 ? s.simulated_time / s.wall_seconds : NAN;
   return j;

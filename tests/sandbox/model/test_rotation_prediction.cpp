@@ -117,6 +117,10 @@ TEST_CASE("prediction: carry run's summary holds the prediction beside the simul
   CHECK_THAT(q.at("theta_ss_deg").get<double>(), WithinRel(p.theta_ss * 180.0 / M_PI, 1e-12));
   CHECK_THAT(q.at("error_norm").get<double>(), WithinRel(p.error_norm, 1e-12));
   CHECK(q.at("simulated_theta_deg").get<double>() == j.at("total_rotation_deg").get<double>());
+  const SteadyRotation steady = steady_rotation_equal_shares(load_scenario(file));
+  CHECK_THAT(q.at("steady_theta_ss_deg").get<double>(), WithinRel(steady.theta_ss * 180.0 / M_PI, 1e-12));
+  CHECK_THAT(q.at("steady_error_norm").get<double>(), WithinRel(steady.sigma.norm(), 1e-12));
+  CHECK(std::isfinite(q.at("own_steady_theta_deg").get<double>()));
   CHECK_THAT(q.at("simulated_error_norm").get<double>(),
              WithinRel(std::hypot(j.at("final_sigma_x").get<double>(), j.at("final_drift").get<double>()), 1e-12));
 }
