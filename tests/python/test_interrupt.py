@@ -68,7 +68,8 @@ def test_ctrl_c_during_carry_run_leaves_its_outputs_valid(tmp_path):
 
 def test_ctrl_c_during_a_sweep_keeps_the_complete_runs_and_resumes(tmp_path):
     sweep = tmp_path / "long.yaml"
-    sweep.write_text(f"base: {N6}\nset: {{simulation.duration: 300}}\nseeds: 12\nmetrics: [final_drift]\n")
+    # Runs of about 2 s each: the signal, 0.5 s in, comes while the first two run.
+    sweep.write_text(f"base: {N6}\nset: {{simulation.duration: 2000}}\nseeds: 4\nmetrics: [final_drift]\n")
     code, err, after = interrupt(f"""
         import carry
         print("started", flush=True)
@@ -76,7 +77,7 @@ def test_ctrl_c_during_a_sweep_keeps_the_complete_runs_and_resumes(tmp_path):
         """, tmp_path)
     assert code != 0 and "KeyboardInterrupt" in err, err
     runs = sorted((tmp_path / "out" / "runs").iterdir())
-    assert 0 < len(runs) < 12
+    assert 0 < len(runs) < 4
     states = []
     for r in runs:
         s = json.loads((r / "summary.json").read_text())  # every summary written is whole
@@ -84,4 +85,4 @@ def test_ctrl_c_during_a_sweep_keeps_the_complete_runs_and_resumes(tmp_path):
     assert True in states  # the runs going on when the signal came stopped and said so
     # The same call again resumes: the complete runs are not run again.
     res = carry.sweep(sweep, jobs=2, out=tmp_path / "out")
-    assert res.complete == 12 and res.skipped == states.count(False)
+    assert res.complete == 4 and res.skipped == states.count(False)
