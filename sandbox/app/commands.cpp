@@ -47,17 +47,6 @@ void require_mp4(const std::string& path) {
   if (ext != ".mp4") throw InputError("--video " + path + ": the video is an H.264 MP4; give a file name ending in .mp4");
 }
 
-// The plots of a sweep are drawn when the drawing module loads; its results and tables
-// do not need it.
-const Drawing* drawing_for_plots() {
-  try {
-    return &drawing_module();
-  } catch (const std::exception& e) {
-    std::cerr << "note: no plots: " << e.what() << "\n";
-    return nullptr;
-  }
-}
-
 std::string out_dir_of(const CommandArgs& c) {
   if (!c.out_dir.empty()) return c.out_dir;
   return (std::filesystem::path("out") / std::filesystem::path(c.scenario_path).stem()).string();
@@ -143,12 +132,7 @@ int sweep_command(const SweepArgs& a, StopFlag& stop) {
   o.command_line = a.command_line;
   o.force = a.force;
   if (sweep.def.video || sweep.def.figures) o.drawing = &drawing_module();  // loaded before the workers fork
-  if (!a.shard.empty()) {
-    char slash = 0, extra = 0;
-    if (std::sscanf(a.shard.c_str(), "%d%c%d%c", &o.shard, &slash, &o.shards, &extra) != 3 || slash != '/' ||
-        o.shards < 1 || o.shard < 1 || o.shard > o.shards)
-      throw InputError("--shard " + a.shard + ": expected I/N with 1 <= I <= N, e.g. 2/8");
-  }
+  if (!a.shard.empty()) parse_shard(a.shard, "--shard", o);
   if (a.emit_slurm) {
     const auto lock = lock_sweep_folder(out, 1, 1, true, a.command_line);
     claim_sweep_folder(out, sweep, a.force, a.command_line);
@@ -189,6 +173,13 @@ int sweep_command(const SweepArgs& a, StopFlag& stop) {
     return 128 + static_cast<int>(stop.signal);
   }
   return r.failed > 0 ? kRuntimeFailure : 0;
+}
+
+void parse_shard(const std::string& text, const std::string& what, SweepOptions& o) {
+  char slash = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &o.shard, &slash, &o.shards, &extra) != 3 || slash != '/' ||
+      o.shards < 1 || o.shard < 1 || o.shard > o.shards)
+    throw InputError(what + " " + text + ": expected I/N with 1 <= I <= N, e.g. 2/8");
 }
 
 std::optional<VideoOptions> video_options(const RunArgs& a, const Scenario& s) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sandbox/app/viewer.h"
+#include "sandbox/experiments/sweep_runner.h"
 #include "sandbox/recording/video_options.h"
 
 namespace carry::sandbox {
@@ -49,6 +50,10 @@ struct SweepArgs {
   bool force = false;      ///< replace another sweep's folder
   int tasks = 0;           ///< array tasks for --emit-slurm; 0: one per 10 runs
 };
+
+/// "I/N" (1 <= I <= N) into o.shard and o.shards; `what` names the option in the message.
+/// Throws InputError.
+void parse_shard(const std::string& text, const std::string& what, SweepOptions& o);
 
 /// The MP4 that `r` asks for (none without a video path), checked: a .mp4 name, finite fps and
 /// speed, a size of even sides, at most 1e6 frames for the scenario's duration. Throws InputError.

@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -67,6 +68,15 @@ void set_drawing_module_path(const std::string& path) { module_path() = path; }
 const Drawing& drawing_module() {
   static const Drawing* d = entry<DrawingEntry>(kDrawingSymbol)();
   return *d;
+}
+
+const Drawing* drawing_for_plots() {
+  try {
+    return &drawing_module();
+  } catch (const std::exception& e) {
+    std::cerr << "note: no plots: " << e.what() << "\n";
+    return nullptr;
+  }
 }
 
 int view_from_module(const Scenario& scenario, const ViewOptions& options) {

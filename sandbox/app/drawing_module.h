@@ -19,6 +19,10 @@ void set_drawing_module_path(const std::string& path);
 /// naming the module's path and the loader's reason when it cannot be loaded.
 const Drawing& drawing_module();
 
+/// The module's Drawing for a sweep's plots, or nullptr (saying why on stderr) when it
+/// cannot be loaded: the results and tables do not need it.
+const Drawing* drawing_for_plots();
+
 /// `carry view`'s window, from the module.
 int view_from_module(const Scenario& scenario, const ViewOptions& options);
 

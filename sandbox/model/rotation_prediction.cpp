@@ -15,6 +15,18 @@ double wrap(double a) {
   return a <= -M_PI ? a + 2.0 * M_PI : a;
 }
 
+SteadyRotation no_steady_rotation() {
+  SteadyRotation none;
+  none.theta_ss = std::numeric_limits<double>::quiet_NaN();
+  none.sigma.setConstant(none.theta_ss);
+  return none;
+}
+
+// The floor's resistance at v_des, eq. (1): Coulomb and viscous, along the heading [N].
+double floor_resistance(const Scenario& s) {
+  return s.floor.mu_f * system_mass(s) * s.floor.g + s.floor.mu_v * nominal_speed(s);
+}
+
 }  // namespace
 
 RotationPrediction predict_rotation(const std::vector<double>& arm, const std::vector<double>& arm_angle, double mu_v,
@@ -76,13 +88,9 @@ RotationPrediction predict_rotation(const Scenario& s) {
 
 SteadyRotation steady_rotation(const std::vector<Eigen::Vector2d>& arms, double k_i,
                                const std::vector<Eigen::Vector2d>& shares, const Eigen::Vector2d& resistance) {
+  if (arms.empty() || shares.size() != arms.size()) return no_steady_rotation();
   SteadyRotation out;
   const double n = static_cast<double>(arms.size());
-  if (arms.empty() || shares.size() != arms.size()) {
-    out.theta_ss = std::numeric_limits<double>::quiet_NaN();
-    out.sigma.setConstant(out.theta_ss);
-    return out;
-  }
   Eigen::Vector2d sum_arms = Eigen::Vector2d::Zero(), sum_shares = Eigen::Vector2d::Zero();
   double rho2 = 0.0;
   for (std::size_t i = 0; i < arms.size(); ++i) {
@@ -97,11 +105,7 @@ SteadyRotation steady_rotation(const std::vector<Eigen::Vector2d>& arms, double 
     out.Q += arms[i].dot(w);
   }
   const double scale = std::abs(out.K) + std::abs(out.Q) + std::abs(out.P);
-  if (std::hypot(out.K + out.Q, out.P) <= 1e-14 * scale || scale == 0.0) {
-    out.theta_ss = std::numeric_limits<double>::quiet_NaN();
-    out.sigma.setConstant(out.theta_ss);
-    return out;
-  }
+  if (std::hypot(out.K + out.Q, out.P) <= 1e-14 * scale) return no_steady_rotation();  // also all zero
   out.theta_ss = std::atan2(out.P, out.K + out.Q);
   const double c = std::cos(out.theta_ss), sn = std::sin(out.theta_ss);
   const Eigen::Vector2d turned(c * sum_arms.x() - sn * sum_arms.y(), sn * sum_arms.x() + c * sum_arms.y());
@@ -110,31 +114,18 @@ SteadyRotation steady_rotation(const std::vector<Eigen::Vector2d>& arms, double 
   return out;
 }
 
-namespace {
-
-SteadyRotation no_steady_rotation() {
-  SteadyRotation none;
-  none.theta_ss = std::numeric_limits<double>::quiet_NaN();
-  none.sigma.setConstant(none.theta_ss);
-  return none;
-}
-
-}  // namespace
-
 SteadyRotation steady_rotation_with_shares(const Scenario& s, const std::vector<Eigen::Vector2d>& shares) {
   const agents::Params gains = agents::control_law_params(s.controller.gains);  // with the law's defaults
   if (!gains.has("k_i") || shares.size() != s.robots.attach.size()) return no_steady_rotation();
-  const double f = s.floor.mu_f * system_mass(s) * s.floor.g + s.floor.mu_v * nominal_speed(s);
   const double c = std::cos(s.task.heading), sn = std::sin(s.task.heading);
   std::vector<Eigen::Vector2d> task;  // world frame -> task frame (x along the heading)
   for (const auto& w : shares) task.emplace_back(c * w.x() + sn * w.y(), -sn * w.x() + c * w.y());
-  return steady_rotation(task_frame_arms(s), gains.number("k_i"), task, Eigen::Vector2d(f, 0.0));
+  return steady_rotation(task_frame_arms(s), gains.number("k_i"), task, Eigen::Vector2d(floor_resistance(s), 0.0));
 }
 
 SteadyRotation steady_rotation_equal_shares(const Scenario& s) {
-  const double f = s.floor.mu_f * system_mass(s) * s.floor.g + s.floor.mu_v * nominal_speed(s);
   const double n = static_cast<double>(s.robots.attach.size());
-  const Eigen::Vector2d share = f / n * Eigen::Vector2d(std::cos(s.task.heading), std::sin(s.task.heading));
+  const Eigen::Vector2d share = floor_resistance(s) / n * Eigen::Vector2d(std::cos(s.task.heading), std::sin(s.task.heading));
   return steady_rotation_with_shares(s, std::vector<Eigen::Vector2d>(s.robots.attach.size(), share));
 }
 

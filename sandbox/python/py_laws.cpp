@@ -79,46 +79,65 @@ py::array_t<bool> hits(const std::vector<RangeReading>& r) {
   return a;
 }
 
-class PyControlLaw : public ControlLaw {
+ParamTable table_of(const py::list& specs) {
+  ParamTable t;
+  for (const auto& s : specs) t.push_back(s.cast<ParamSpec>());
+  return t;
+}
+
+// One robot's Python law object: made and copied with the GIL held (in the factory and in
+// clone()), let go with it taken (an agent may be destroyed without it).
+class RobotObject {
  public:
-  explicit PyControlLaw(py::object obj) : obj_(std::move(obj)) {}
-  ~PyControlLaw() override {
+  explicit RobotObject(py::object obj) : obj_(std::move(obj)) {}
+  RobotObject(const RobotObject&) = delete;
+  RobotObject& operator=(const RobotObject&) = delete;
+  ~RobotObject() {
     py::gil_scoped_acquire gil;
     obj_ = py::object();
   }
-  std::unique_ptr<ControlLaw> clone() const override {
-    py::gil_scoped_acquire gil;
-    return std::make_unique<PyControlLaw>(deepcopy(obj_));
-  }
-  Eigen::Vector2d act(const Measurement& m, const Eigen::Vector2d& target, bool hold) override {
-    py::gil_scoped_acquire gil;
-    return vec2(obj_.attr("act")(m, target, hold), "act");
-  }
-  void set_params(const Params& p) override {
+  /// copy.deepcopy of the object: a robot's copy shares no state with it. Needs the GIL.
+  py::object copy() const { return deepcopy(obj_); }
+  void set_params(const Params& p) {
     py::gil_scoped_acquire gil;
     obj_.attr("set_params")(params_dict(p));
   }
-  Eigen::Vector4d estimates() const override {
-    py::gil_scoped_acquire gil;
-    const auto v = obj_.attr("estimates")().cast<std::vector<double>>();
-    if (v.size() != 4) throw py::type_error("estimates: expected four numbers [m, a_fx, a_fy, a_v]");
-    return {v[0], v[1], v[2], v[3]};
-  }
+  const py::object& operator*() const { return obj_; }
 
  private:
   py::object obj_;
 };
 
+class PyControlLaw : public ControlLaw {
+ public:
+  explicit PyControlLaw(py::object obj) : obj_(std::move(obj)) {}
+  std::unique_ptr<ControlLaw> clone() const override {
+    py::gil_scoped_acquire gil;
+    return std::make_unique<PyControlLaw>(obj_.copy());
+  }
+  Eigen::Vector2d act(const Measurement& m, const Eigen::Vector2d& target, bool hold) override {
+    py::gil_scoped_acquire gil;
+    return vec2((*obj_).attr("act")(m, target, hold), "act");
+  }
+  void set_params(const Params& p) override { obj_.set_params(p); }
+  Eigen::Vector4d estimates() const override {
+    py::gil_scoped_acquire gil;
+    const auto v = (*obj_).attr("estimates")().cast<std::vector<double>>();
+    if (v.size() != 4) throw py::type_error("estimates: expected four numbers [m, a_fx, a_fy, a_v]");
+    return {v[0], v[1], v[2], v[3]};
+  }
+
+ private:
+  RobotObject obj_;
+};
+
 class PyAvoidanceLaw : public AvoidanceLaw {
  public:
-  explicit PyAvoidanceLaw(py::object obj) : obj_(std::move(obj)) {}
-  ~PyAvoidanceLaw() override {
-    py::gil_scoped_acquire gil;
-    obj_ = py::object();
-  }
+  // With the GIL held: the class's uses_compass is read once, not at every tick.
+  explicit PyAvoidanceLaw(py::object obj) : obj_(std::move(obj)), compass_((*obj_).attr("uses_compass").cast<bool>()) {}
   std::unique_ptr<AvoidanceLaw> clone() const override {
     py::gil_scoped_acquire gil;
-    return std::make_unique<PyAvoidanceLaw>(deepcopy(obj_));
+    return std::make_unique<PyAvoidanceLaw>(obj_.copy());
   }
   AvoidanceCommand act(const AvoidanceInput& in) override {
     AvoidanceView v;
@@ -132,35 +151,37 @@ class PyAvoidanceLaw : public AvoidanceLaw {
     v.has_rotation = in.has_rotation;
     v.grasp = *in.grasp;
     py::gil_scoped_acquire gil;
-    const py::object r = obj_.attr("act")(std::move(v));
+    const py::object r = (*obj_).attr("act")(std::move(v));
     if (py::isinstance<AvoidanceCommand>(r)) return r.cast<AvoidanceCommand>();
     throw py::type_error("act: expected a carry.AvoidanceCommand, got " + py::repr(r).cast<std::string>());
   }
-  void set_params(const Params& p) override {
-    py::gil_scoped_acquire gil;
-    obj_.attr("set_params")(params_dict(p));
-  }
+  void set_params(const Params& p) override { obj_.set_params(p); }
   const char* mode_name(int mode) const override {
     auto it = names_.find(mode);
     if (it != names_.end()) return it->second.c_str();
     py::gil_scoped_acquire gil;
-    return names_.emplace(mode, obj_.attr("mode_name")(mode).cast<std::string>()).first->second.c_str();
+    return names_.emplace(mode, (*obj_).attr("mode_name")(mode).cast<std::string>()).first->second.c_str();
   }
-  bool uses_compass() const override {
-    py::gil_scoped_acquire gil;
-    return obj_.attr("uses_compass").cast<bool>();
-  }
+  bool uses_compass() const override { return compass_; }
 
  private:
-  py::object obj_;
+  RobotObject obj_;
+  bool compass_;
   mutable std::map<int, std::string> names_;  // the Python names, kept for the const char* returned
 };
 
-ParamTable table_of(const py::list& specs) {
-  ParamTable t;
-  for (const auto& s : specs) t.push_back(s.cast<ParamSpec>());
-  return t;
+// A Python class registered as a law: the registry calls `factory` (the class) with the
+// parameters for each law it makes.
+template <class Law, class Register>
+void register_python_law(Register register_law, const std::string& name, const py::list& specs, py::object factory) {
+  // Never freed: the registry outlives the interpreter, and a py::object let go after it ends crashes.
+  const auto* holder = new py::object(std::move(factory));
+  register_law(name, table_of(specs), [holder](const Params& p) {
+    py::gil_scoped_acquire gil;
+    return std::make_unique<Law>((*holder)(params_dict(p)));
+  });
 }
+
 
 }  // namespace
 
@@ -249,22 +270,13 @@ avoidance.windup freeze the integrators are held) and its mode (0: nothing that 
   m.def(
       "_register_control_law",
       [](const std::string& name, const py::list& specs, py::object factory) {
-        // Never freed: the registry outlives the interpreter, and a py::object let go after it ends crashes.
-        const auto* holder = new py::object(std::move(factory));
-        register_control_law(name, table_of(specs), [holder](const Params& p) -> std::unique_ptr<ControlLaw> {
-          py::gil_scoped_acquire gil;
-          return std::make_unique<PyControlLaw>((*holder)(params_dict(p)));
-        });
+        register_python_law<PyControlLaw>(register_control_law, name, specs, std::move(factory));
       },
       py::arg("name"), py::arg("params"), py::arg("factory"));
   m.def(
       "_register_avoidance_law",
       [](const std::string& name, const py::list& specs, py::object factory) {
-        const auto* holder = new py::object(std::move(factory));  // never freed, as above
-        register_avoidance_law(name, table_of(specs), [holder](const Params& p) -> std::unique_ptr<AvoidanceLaw> {
-          py::gil_scoped_acquire gil;
-          return std::make_unique<PyAvoidanceLaw>((*holder)(params_dict(p)));
-        });
+        register_python_law<PyAvoidanceLaw>(register_avoidance_law, name, specs, std::move(factory));
       },
       py::arg("name"), py::arg("params"), py::arg("factory"));
   m.def("control_laws", &control_law_names, "Every registered control law's name.");

@@ -13,7 +13,6 @@
 #include "sandbox/experiments/aggregate.h"
 #include "sandbox/experiments/sweep.h"
 #include "sandbox/experiments/sweep_runner.h"
-#include "sandbox/model/input_error.h"
 #include "sandbox/run/run.h"
 
 namespace carry::python {
@@ -68,19 +67,9 @@ py::dict sweep(const py::object& path, const py::object& out, int jobs, const st
   o.force = force;
   o.progress = false;
   o.command_line = "python: carry.sweep(" + file + ")";
-  if (!shard.empty()) {
-    char slash = 0, extra = 0;
-    if (std::sscanf(shard.c_str(), "%d%c%d%c", &o.shard, &slash, &o.shards, &extra) != 3 || slash != '/' ||
-        o.shards < 1 || o.shard < 1 || o.shard > o.shards)
-      throw InputError("shard " + shard + ": expected I/N with 1 <= I <= N, e.g. 2/8");
-  }
+  if (!shard.empty()) parse_shard(shard, "shard", o);
   if (sw.def.video || sw.def.figures) o.drawing = &drawing_module();  // loaded before the workers fork
-  const Drawing* plots = nullptr;
-  try {
-    plots = &drawing_module();
-  } catch (const std::exception&) {
-    // no plots; the results and tables do not need them
-  }
+  const Drawing* plots = drawing_for_plots();
   InterruptGuard guard;
   o.stop = guard.flag();
   SweepReport r;
