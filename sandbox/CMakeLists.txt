@@ -127,11 +127,12 @@ add_library(carry_viewer
   app/live_values.cpp
   app/view_camera.cpp
   app/view_overlay.cpp
+  app/view_panels.cpp
   app/view_recording.cpp
   app/view_report.cpp
   app/viewer.cpp
 )
-target_link_libraries(carry_viewer PUBLIC carry::video carry::experiments PRIVATE carry::video_library)
+target_link_libraries(carry_viewer PUBLIC carry::video carry::experiments PRIVATE carry::video_library carry::window)
 
 # Both halves linked in, for the tests and benchmarks that call them directly.
 add_library(carry_app INTERFACE)

@@ -87,6 +87,11 @@ add_test(NAME "sandbox: carry view under Xvfb: pause, step, add, drag, toggle, s
 set_tests_properties("sandbox: carry view under Xvfb: pause, step, add, drag, toggle, save, quit"
                      PROPERTIES LABELS integration TIMEOUT 120)
 
+add_test(NAME "sandbox: carry view under Xvfb: every panel's widgets clicked, typed and saved, no display exits 1"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/app/view_panels_under_xvfb.sh $<TARGET_FILE:carry> ${PROJECT_SOURCE_DIR})
+set_tests_properties("sandbox: carry view under Xvfb: every panel's widgets clicked, typed and saved, no display exits 1"
+                     PROPERTIES LABELS integration TIMEOUT 240)
+
 add_test(NAME "sandbox: carry view under Xvfb keeps the file's values and reports what carry run does"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/app/view_truth_under_xvfb.sh $<TARGET_FILE:carry> ${PROJECT_SOURCE_DIR})
 set_tests_properties("sandbox: carry view under Xvfb keeps the file's values and reports what carry run does"

@@ -225,6 +225,13 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
         if (options_.full_rays) cv::line(view, P(sc.robots[i].position), P(h.to), palette::robot(i), 1, cv::LINE_AA);
         cv::circle(view, P(h.to), 2, palette::robot(i), cv::FILLED, cv::LINE_AA);
       }
+  // The selected robot's whole ring: the rays that reach their range faint, the others in its colour.
+  if (sc.selected_robot >= 0 && sc.selected_robot < static_cast<int>(sc.robots.size())) {
+    const RobotView& rb = sc.robots[sc.selected_robot];
+    for (const auto& ray : rb.rays)
+      cv::line(view, P(rb.position), P(ray.to), ray.hit ? palette::robot(sc.selected_robot) : palette::kGrid, 1,
+               cv::LINE_AA);
+  }
 
   // Robots and their forces.
   const double force_px = kForceArrowPx / std::max(1e-9, options_.typical_force);
@@ -247,6 +254,7 @@ void Renderer::draw_world(cv::Mat& img, const SceneView& sc) const {
       cv::putText(view, rb.failure, c + cv::Point(r + 4, r + 12), kFont, 0.4, palette::kFailed, 1, cv::LINE_AA);
     }
     draw_avoidance_mode(view, rb, c, r, sc);
+    if (i == sc.selected_robot) cv::circle(view, c, r + 4, cv::Scalar(20, 20, 20), 2, cv::LINE_AA);
   }
 
   // The goal's ring on top (the tint is under the team): a goal smaller than the payload stays visible.

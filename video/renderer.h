@@ -43,6 +43,7 @@ class Renderer {
   /// The window's controls: zoom and pan, follow, charts (the view keeps its centre and scale).
   void set_camera(const Eigen::Vector2d& center, double scale);
   void set_follow(bool follow) { options_.follow = follow; }
+  void set_full_rays(bool full) { options_.full_rays = full; }
   void set_charts(bool charts);
   const RenderOptions& options() const { return options_; }
   /// The HUD's lines as drawn in the last frame (what a user reads there).

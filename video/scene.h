@@ -26,12 +26,20 @@ struct RayHitView {
   Eigen::Vector2d to = Eigen::Vector2d::Zero();  ///< the sensed point, world [m]
 };
 
+/// One range ray of the ring: where it ends and whether an obstacle stopped it there.
+struct RayEndView {
+  Eigen::Vector2d to = Eigen::Vector2d::Zero();  ///< world [m]
+  bool hit = false;
+};
+
 struct RobotView {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< [m]
   Eigen::Vector2d force = Eigen::Vector2d::Zero();     ///< applied force u_i [N]
   Eigen::Vector2d repulsion = Eigen::Vector2d::Zero(); ///< the avoidance law's part of it [N]
   Eigen::Vector2d coulomb_error = Eigen::Vector2d::Zero();  ///< a_if^ - a_if, equal shares [N]
   std::vector<RayHitView> ray_hits;  ///< its rays that see an obstacle
+  /// Each of its rays, hit or not: filled for the selected robot only.
+  std::vector<RayEndView> rays;
   double sensor_range = 0.0;         ///< [m]; 0 without a sensor
   /// The avoidance law's mode ("free", "left", "blocked", ...); empty without avoidance.
   std::string avoidance_mode;
@@ -56,6 +64,8 @@ struct SceneView {
   int active_segment = -1;             ///< the goal line robot 1 follows now
   double route_deviation = 0.0;        ///< centre of mass from the planned polyline [m]
   bool draw_rays = true;
+  /// The robot the window's user picked (its rays drawn in full, a ring round it); -1: none.
+  int selected_robot = -1;
 
   // The goal region (task.goal) and when the centre of mass entered it.
   bool has_goal = false;

@@ -1,21 +1,38 @@
 #include "video/window.h"
 
+#define GL_GLEXT_PROTOTYPES  // framebuffer objects (GL 3.0), exported by libGL
+#include <GLFW/glfw3.h>
+#include <GL/glext.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
 #include <dlfcn.h>
-#include <opencv2/highgui.hpp>
+#include <imgui.h>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdlib>
+#include <stdexcept>
 
 namespace carry::video {
 
 namespace {
-constexpr int kControlsWidth = 300;  // [px] the controls window's text panel
+
+// GLFW reports errors through a callback; the last one says why a window could not be made.
+std::string& last_glfw_error() {
+  static std::string e;
+  return e;
 }
+void on_glfw_error(int, const char* text) { last_glfw_error() = text; }
+
+Window* self(GLFWwindow* w) { return static_cast<Window*>(glfwGetWindowUserPointer(w)); }
+
+}  // namespace
 
 std::string Window::display_problem() {
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display) return "no display: DISPLAY is not set (run under X11, or xvfb-run)";
-  // Ask Xlib directly: Qt would abort the whole process on failure.
+  // Ask Xlib directly first: its message names the display, GLFW's does not.
   void* x11 = dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
   if (!x11) return "no display: libX11 is not available";
   using Open = void* (*)(const char*);
@@ -34,98 +51,218 @@ std::string Window::display_problem() {
   return problem;
 }
 
-Window::Window(const std::string& title, const cv::Size& size)
-    : title_(title), controls_(title + " - controls"), width_(size.width) {
-  cv::namedWindow(title_, cv::WINDOW_AUTOSIZE | cv::WINDOW_GUI_NORMAL);
-  cv::resizeWindow(title_, size.width, size.height);
-  cv::setMouseCallback(title_, &Window::on_mouse, this);
+Window::Window(const std::string& title, const cv::Size& scene, int panel_width) : scene_(scene) {
+  glfwSetErrorCallback(&on_glfw_error);
+  if (!glfwInit()) throw WindowError("cannot start GLFW: " + last_glfw_error());
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);  // the scene is drawn pixel for pixel at its size
+  window_ = glfwCreateWindow(scene.width + panel_width, scene.height, title.c_str(), nullptr, nullptr);
+  if (!window_) {
+    const std::string why = last_glfw_error();
+    glfwTerminate();
+    throw WindowError("cannot make an OpenGL window: " + why);
+  }
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(1);  // a real display's refresh; Xvfb has none and draws as fast as it can
+  glfwSetWindowUserPointer(window_, this);
+  // Ours, each passing the event on to ImGui's backend (installed without its own callbacks),
+  // so that a key released in the frame it was pressed reaches ImGui a frame later.
+  glfwSetKeyCallback(window_, &Window::on_key);
+  glfwSetCharCallback(window_, &Window::on_char);
+  glfwSetMouseButtonCallback(window_, &Window::on_button);
+  glfwSetCursorPosCallback(window_, &Window::on_cursor);
+  glfwSetScrollCallback(window_, &Window::on_scroll);
+  glfwSetCursorEnterCallback(window_, &ImGui_ImplGlfw_CursorEnterCallback);
+  glfwSetWindowFocusCallback(window_, &ImGui_ImplGlfw_WindowFocusCallback);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // the layout is the program's, not a file's in the working folder
+  ImGui::StyleColorsLight();
+  ImGui_ImplGlfw_InitForOpenGL(window_, false);
+  if (!ImGui_ImplOpenGL3_Init()) throw WindowError("the OpenGL context cannot run Dear ImGui's OpenGL 3 backend");
+
+  // The scene goes to the screen as a copy, not as a textured quad: Mesa's software GL
+  // copies a framebuffer blit of the same size and format row by row, where drawing the
+  // quad through its shader and converting BGR on upload took half the frame (issue 29).
+  glGenTextures(1, &texture_);
+  glBindTexture(GL_TEXTURE_2D, texture_);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, scene.width, scene.height, 0, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, nullptr);
+  glGenFramebuffers(1, &framebuffer_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+  const GLenum complete = glCheckFramebufferStatus(GL_READ_FRAMEBUFFER);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  if (complete != GL_FRAMEBUFFER_COMPLETE) throw WindowError("the OpenGL context cannot read a framebuffer from a texture");
+  upload_.create(scene.height, scene.width, CV_8UC4);
 }
 
-Window::~Window() { cv::destroyAllWindows(); }
-
-void Window::show(const cv::Mat& frame) { cv::imshow(title_, frame); }
-
-KeyPress Window::wait_key(int ms) {
-  const int code = cv::waitKeyEx(ms);
-  KeyPress k;
-  if (code < 0) return k;
-  using Kind = KeyPress::Kind;
-  switch (code) {  // GTK and Qt codes of the special keys
-    case 65361: case 0x1000012: k.kind = Kind::Left; return k;
-    case 65363: case 0x1000014: k.kind = Kind::Right; return k;
-    case 65362: case 0x1000013: k.kind = Kind::Up; return k;
-    case 65364: case 0x1000015: k.kind = Kind::Down; return k;
-    case 0xFFFF: case 0x1000007: k.kind = Kind::Delete; return k;
-    case 27: k.kind = Kind::Escape; return k;
-    default: break;
-  }
-  const int c = code & 0xFFFF;
-  if (c > 0 && c < 128) {
-    k.kind = Kind::Character;
-    k.character = static_cast<char>(c);
-  }
-  return k;
+Window::~Window() {
+  glDeleteFramebuffers(1, &framebuffer_);
+  glDeleteTextures(1, &texture_);
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window_);
+  glfwTerminate();
 }
 
-std::vector<MouseEvent> Window::take_mouse_events() {
-  std::vector<MouseEvent> out;
-  out.swap(events_);
+void Window::begin_frame() {
+  // Dear ImGui 1.86 reads a key as held or not once a frame: a press and release within one
+  // frame (a quick tap, xdotool) would never be seen. Such a release comes a frame late.
+  for (const auto& [key, scancode, mods] : late_releases_) ImGui_ImplGlfw_KeyCallback(window_, key, scancode, GLFW_RELEASE, mods);
+  late_releases_.clear();
+  pressed_.clear();
+  glfwPollEvents();
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+}
+
+void Window::end_frame(const cv::Mat& scene) {
+  if (scene.type() != CV_8UC3 || scene.size() != scene_ || !scene.isContinuous())
+    throw std::invalid_argument("Window::end_frame: the scene is not a continuous 8-bit BGR frame of the window's size");
+  // BGRA, bottom row first: the layout GL stores, so that the upload is a copy too.
+  for (int r = 0; r < scene_.height; ++r) cv::cvtColor(scene.row(r), upload_.row(scene_.height - 1 - r), cv::COLOR_BGR2BGRA);
+  glBindTexture(GL_TEXTURE_2D, texture_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, scene_.width, scene_.height, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, upload_.data);
+  ImGui::Render();
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  glViewport(0, 0, w, h);
+  glClearColor(0.94f, 0.94f, 0.94f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+  glBlitFramebuffer(0, 0, scene_.width, scene_.height, 0, h - scene_.height, scene_.width, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  glfwSwapBuffers(window_);
+}
+
+std::vector<KeyPress> Window::take_keys() {
+  std::vector<KeyPress> out;
+  out.swap(keys_);
   return out;
 }
 
-void Window::on_mouse(int event, int x, int y, int flags, void* self) {
+bool Window::open() const { return !glfwWindowShouldClose(window_); }
+
+bool Window::in_scene(const cv::Point& p) const {
+  return p.x >= 0 && p.y >= 0 && p.x < scene_.width && p.y < scene_.height;
+}
+
+std::optional<cv::Point> Window::hover() const {
+  if (!in_scene(cursor_) || ImGui::GetIO().WantCaptureMouse) return std::nullopt;
+  return cursor_;
+}
+
+// The toolkit's events are kept as they came and sorted here, after begin_frame(): only then
+// does ImGui know whether the mouse is over one of its windows (a jump from a panel to the
+// scene is one event, and the flag of the frame before would still say "panel").
+std::vector<MouseEvent> Window::take_mouse_events() {
+  using Kind = MouseEvent::Kind;
+  const bool panel = ImGui::GetIO().WantCaptureMouse;
+  std::vector<MouseEvent> out;
+  for (MouseEvent e : raw_) {
+    const bool scene = in_scene(e.position) && !panel;
+    switch (e.kind) {
+      case Kind::LeftDown:
+        if (!scene) continue;  // a press on a panel is the panel's
+        left_ = true;
+        break;
+      case Kind::LeftUp:
+        if (!left_) continue;  // and so is its release
+        left_ = false;
+        break;
+      case Kind::RightDown:
+        if (!scene) continue;
+        right_ = true;
+        break;
+      case Kind::Other:  // the right button let go
+        right_ = false;
+        continue;
+      case Kind::Move:  // a drag that began on the scene goes on over a panel
+        if (!scene && !left_ && !right_) continue;
+        break;
+      case Kind::Wheel:
+        if (!scene) continue;
+        break;
+    }
+    e.left_held = left_;
+    e.right_held = right_;
+    out.push_back(e);
+  }
+  raw_.clear();
+  return out;
+}
+
+// Keys typing a character come through on_char (with the keyboard's layout and shift);
+// here only those that type none, and Enter and Backspace, which the text entry reads.
+void Window::on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
+  Window& me = *self(w);
+  if (action == GLFW_PRESS) me.pressed_.push_back(key);
+  if (action == GLFW_RELEASE && std::find(me.pressed_.begin(), me.pressed_.end(), key) != me.pressed_.end())
+    me.late_releases_.push_back({key, scancode, mods});
+  else
+    ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+  if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
+  KeyPress k;
+  using Kind = KeyPress::Kind;
+  switch (key) {
+    case GLFW_KEY_LEFT: k.kind = Kind::Left; break;
+    case GLFW_KEY_RIGHT: k.kind = Kind::Right; break;
+    case GLFW_KEY_UP: k.kind = Kind::Up; break;
+    case GLFW_KEY_DOWN: k.kind = Kind::Down; break;
+    case GLFW_KEY_DELETE: k.kind = Kind::Delete; break;
+    case GLFW_KEY_ESCAPE: k.kind = Kind::Escape; break;
+    case GLFW_KEY_ENTER: case GLFW_KEY_KP_ENTER: k.kind = Kind::Character, k.character = '\r'; break;
+    case GLFW_KEY_BACKSPACE: k.kind = Kind::Character, k.character = '\b'; break;
+    default: return;
+  }
+  me.keys_.push_back(k);
+}
+
+void Window::on_char(GLFWwindow* w, unsigned int codepoint) {
+  ImGui_ImplGlfw_CharCallback(w, codepoint);
+  if (ImGui::GetIO().WantCaptureKeyboard || codepoint < 32 || codepoint >= 127) return;
+  KeyPress k;
+  k.kind = KeyPress::Kind::Character;
+  k.character = static_cast<char>(codepoint);
+  self(w)->keys_.push_back(k);
+}
+
+void Window::on_button(GLFWwindow* w, int button, int action, int mods) {
+  ImGui_ImplGlfw_MouseButtonCallback(w, button, action, mods);
+  Window& me = *self(w);
+  using Kind = MouseEvent::Kind;
   MouseEvent e;
-  e.position = {x, y};
-  switch (event) {
-    case cv::EVENT_LBUTTONDOWN: e.kind = MouseEvent::Kind::LeftDown; break;
-    case cv::EVENT_LBUTTONUP: e.kind = MouseEvent::Kind::LeftUp; break;
-    case cv::EVENT_RBUTTONDOWN: e.kind = MouseEvent::Kind::RightDown; break;
-    case cv::EVENT_MOUSEMOVE: e.kind = MouseEvent::Kind::Move; break;
-    case cv::EVENT_MOUSEWHEEL: e.kind = MouseEvent::Kind::Wheel; e.wheel = cv::getMouseWheelDelta(flags); break;
-    default: break;
-  }
-  e.left_held = flags & cv::EVENT_FLAG_LBUTTON;
-  e.right_held = flags & cv::EVENT_FLAG_RBUTTON;
-  static_cast<Window*>(self)->events_.push_back(e);
+  e.position = me.cursor_;
+  if (button == GLFW_MOUSE_BUTTON_LEFT) e.kind = action == GLFW_PRESS ? Kind::LeftDown : Kind::LeftUp;
+  else if (button == GLFW_MOUSE_BUTTON_RIGHT) e.kind = action == GLFW_PRESS ? Kind::RightDown : Kind::Other;
+  else return;
+  me.raw_.push_back(e);
 }
 
-void Window::on_slider(int position, void* slider) {
-  auto* s = static_cast<Slider*>(slider);
-  // setTrackbarPos fires this too: placing a slider at the file's value must not write
-  // the slider's rounded position back over that value.
-  if (position == s->position) return;
-  s->position = position;
-  if (s->on_change) s->on_change(position);
+void Window::on_cursor(GLFWwindow* w, double x, double y) {
+  Window& me = *self(w);
+  me.cursor_ = {static_cast<int>(x), static_cast<int>(y)};
+  MouseEvent e;
+  e.kind = MouseEvent::Kind::Move;
+  e.position = me.cursor_;
+  me.raw_.push_back(e);
 }
 
-void Window::add_slider(const std::string& name, int steps, int position, std::function<void(int)> on_change) {
-  if (sliders_.empty()) {
-    cv::namedWindow(controls_, cv::WINDOW_AUTOSIZE | cv::WINDOW_GUI_NORMAL);
-    // Beside the main window: a 1280 px view and these 300 px fit a 1600 px screen.
-    cv::moveWindow(controls_, width_ + 4, 0);
-    set_controls_text({"sliders: drag to change live"});
-  }
-  sliders_.push_back(std::make_unique<Slider>(Slider{std::move(on_change), position}));
-  cv::createTrackbar(name, controls_, nullptr, steps, &Window::on_slider, sliders_.back().get());
-  cv::setTrackbarPos(name, controls_, position);
-}
-
-void Window::set_controls_text(const std::vector<std::string>& lines) {
-  if (lines == controls_text_) return;
-  controls_text_ = lines;
-  cv::Mat img(12 + 18 * static_cast<int>(lines.size()), kControlsWidth, CV_8UC3, cv::Scalar(245, 245, 245));
-  for (std::size_t i = 0; i < lines.size(); ++i)
-    cv::putText(img, lines[i], {6, 20 + 18 * static_cast<int>(i)}, cv::FONT_HERSHEY_SIMPLEX, 0.42,
-                cv::Scalar(40, 40, 40), 1, cv::LINE_AA);
-  cv::imshow(controls_, img);
-}
-
-bool Window::open() const {
-  try {
-    return cv::getWindowProperty(title_, cv::WND_PROP_VISIBLE) >= 1.0;
-  } catch (const cv::Exception&) {
-    return false;
-  }
+void Window::on_scroll(GLFWwindow* w, double dx, double dy) {
+  ImGui_ImplGlfw_ScrollCallback(w, dx, dy);
+  if (dy == 0.0) return;
+  Window& me = *self(w);
+  MouseEvent e;
+  e.kind = MouseEvent::Kind::Wheel;
+  e.position = me.cursor_;
+  e.wheel = dy > 0 ? 1 : -1;
+  me.raw_.push_back(e);
 }
 
 }  // namespace carry::video

@@ -1,25 +1,30 @@
 #pragma once
-// The interactive window: an OpenCV (Qt) window for the frames the renderer
-// draws, a second window for the sliders, and the keys and mouse events.
+// The interactive window: GLFW, OpenGL and Dear ImGui (its OpenGL 3 backend), as in Box2D's samples.
+// The scene is the renderer's frame (the same pixels an MP4 gets), uploaded as a texture
+// each frame and copied to the screen beside the panels; the panels are ImGui widgets the caller makes
+// between begin_frame() and end_frame(). Keys and mouse events that no panel takes are
+// queued for the caller, in scene pixels.
 
 #include <opencv2/core.hpp>
 
-#include <functional>
-#include <memory>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+struct GLFWwindow;
+
 namespace carry::video {
 
-/// A key press, translated from the toolkit's codes (GTK and Qt differ for arrows).
+/// A key press: a typed character, or a key that types none.
 struct KeyPress {
   enum class Kind { None, Character, Left, Right, Up, Down, Delete, Escape };
   Kind kind = Kind::None;
-  char character = 0;  ///< for Kind::Character
+  char character = 0;  ///< for Kind::Character ('\r' for Enter, '\b' for Backspace)
   bool is(char c) const { return kind == Kind::Character && character == c; }
 };
 
-/// A mouse event, translated from OpenCV's event codes and flags.
+/// A mouse event over the scene, in the scene frame's pixels.
 struct MouseEvent {
   enum class Kind { LeftDown, LeftUp, RightDown, Move, Wheel, Other };
   Kind kind = Kind::Other;
@@ -28,43 +33,57 @@ struct MouseEvent {
   int wheel = 0;                               ///< > 0 away from the user, < 0 towards
 };
 
+/// No window could be made (no OpenGL context, GLFW could not start).
+struct WindowError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 class Window {
  public:
-  /// "" when a display can be opened, else why not (checked without touching Qt,
-  /// which aborts the process when it cannot connect).
+  /// "" when a display can be opened, else why not (asked of Xlib before GLFW starts).
   static std::string display_problem();
 
-  Window(const std::string& title, const cv::Size& size);
+  /// A window of the scene's size and a panel column of `panel_width` px right of it.
+  /// Throws WindowError when no OpenGL context can be made.
+  Window(const std::string& title, const cv::Size& scene, int panel_width);
   ~Window();
   Window(const Window&) = delete;
   Window& operator=(const Window&) = delete;
 
-  void show(const cv::Mat& frame);
-  /// The next key, or Kind::None after `ms` milliseconds.
-  KeyPress wait_key(int ms);
+  /// Takes the toolkit's events and starts a frame of ImGui widgets.
+  void begin_frame();
+  /// Draws `scene` (8-bit BGR, the size given) at the top left, the widgets over it, and shows them.
+  void end_frame(const cv::Mat& scene);
+  /// The keys and scene mouse events since the last call that no widget took.
+  std::vector<KeyPress> take_keys();
   std::vector<MouseEvent> take_mouse_events();
-  /// A slider 0..steps in the controls window, placed at `position`; `on_change` gets the
-  /// position when the user moves it (never for the placing itself).
-  void add_slider(const std::string& name, int steps, int position, std::function<void(int)> on_change);
-  /// Text shown in the controls window above the sliders (the values in units); redrawn
-  /// only when it changes.
-  void set_controls_text(const std::vector<std::string>& lines);
+  /// The mouse's scene pixel when it is over the scene and no panel; nothing otherwise.
+  std::optional<cv::Point> hover() const;
   /// False once the user closed the window.
   bool open() const;
+  cv::Size scene_size() const { return scene_; }
 
  private:
-  struct Slider {
-    std::function<void(int)> on_change;
-    int position = 0;
-  };
-  static void on_mouse(int event, int x, int y, int flags, void* self);
-  static void on_slider(int position, void* slider);
+  static void on_key(GLFWwindow* w, int key, int scancode, int action, int mods);
+  static void on_char(GLFWwindow* w, unsigned int codepoint);
+  static void on_button(GLFWwindow* w, int button, int action, int mods);
+  static void on_cursor(GLFWwindow* w, double x, double y);
+  static void on_scroll(GLFWwindow* w, double dx, double dy);
+  bool in_scene(const cv::Point& p) const;
 
-  std::string title_, controls_;
-  int width_ = 0;
-  std::vector<MouseEvent> events_;
-  std::vector<std::unique_ptr<Slider>> sliders_;
-  std::vector<std::string> controls_text_;
+  GLFWwindow* window_ = nullptr;
+  cv::Size scene_;
+  unsigned int texture_ = 0, framebuffer_ = 0;  // the scene's texture, read through a framebuffer
+  cv::Mat upload_;  // the scene as GL stores it
+  std::vector<KeyPress> keys_;
+  std::vector<int> pressed_;  // keys pressed since the last frame began
+  struct Release {
+    int key, scancode, mods;
+  };
+  std::vector<Release> late_releases_;  // of keys pressed in the same frame
+  std::vector<MouseEvent> raw_;  // as the toolkit sent them (Other: the right button let go)
+  cv::Point cursor_;
+  bool left_ = false, right_ = false;  // buttons held, pressed over the scene
 };
 
 }  // namespace carry::video

@@ -47,14 +47,15 @@ const std::vector<std::pair<std::string, std::string>>& viewer_help() {
     {"r", "reset the run"},                {"+  -", "faster / slower"},
     {"f", "follow camera on / off"},       {"z  x  wheel", "zoom in / out"},
     {"arrows  right-drag", "pan"},         {"g", "charts on / off"},
-    {"v", "ray hits on / off"},            {"a", "repulsive term on / off"},
+    {"v", "rays: hit points, in full, off"}, {"a", "local avoidance on / off"},
     {"b  c", "clicks add boxes / circles"}, {"left-click floor", "add an obstacle"},
+    {"left-click robot", "pick it: readings, rays in full"}, {"hover robot", "its readings"},
     {"left-drag obstacle", "move it"},     {"d  Del  right-click", "delete the obstacle there"},
     {"left-drag green goal", "move it, plan again"}, {"m", "start / stop recording MP4"},
     {"s", "save the edited course"},       {"h", "this help"},
-    {"q  Esc", "quit"},                    {"controls window", "sliders: v_des, mu_f, mu_v and"},
-    {"", "every live parameter of the laws"},
-    {"e", "type an exact value: k=0.35 Enter"},
+    {"q  Esc", "quit"},                    {"panels: drag a value", "change it live"},
+    {"double-click a value", "type it exactly, Enter"},
+    {"e", "type NAME=VALUE, Enter"},
 };
   return help;
 }

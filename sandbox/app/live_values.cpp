@@ -12,15 +12,6 @@ namespace carry::sandbox {
 
 namespace {
 
-// A slider spans the allowed range around the value: a twentieth of it to five times it
-// (0 to 1 around a zero), cut to the range.
-void span(const agents::ParamRange& r, double v, double& lo, double& hi) {
-  lo = v > 0.0 ? v / 20.0 : v < 0.0 ? 5.0 * v : 0.0;
-  hi = v > 0.0 ? 5.0 * v : v < 0.0 ? v / 20.0 : 1.0;
-  if (std::isfinite(r.lo)) lo = std::max(lo, r.lo);
-  if (std::isfinite(r.hi)) hi = std::min(hi, r.hi);
-}
-
 // One parameter of a law, where it lives in the scenario.
 struct LawValue {
   std::string path;
@@ -47,15 +38,10 @@ std::string last_part(const std::string& path) { return path.substr(path.rfind('
 
 std::vector<LiveValue> live_values(const Scenario& scenario) {
   Scenario s = scenario;  // law_values fills in defaults
-  std::vector<LiveValue> out = {{"task.v_des", "", "m/s", 0.01, 0.5, s.task.v_des},
-                                {"floor.mu_f", "", "", 0.0, 0.5, s.floor.mu_f},
-                                {"floor.mu_v", "", "N s/m", 0.0, 1.0, s.floor.mu_v}};
-  for (auto& lv : out) lv.lo = std::min(lv.lo, lv.value), lv.hi = std::max(lv.hi, lv.value);
-  for (const auto& v : law_values(s)) {
-    LiveValue lv{v.path, "", v.spec->unit, 0.0, 1.0, v.params->values(v.spec->key).front()};
-    span(v.spec->range, lv.value, lv.lo, lv.hi);
-    out.push_back(lv);
-  }
+  std::vector<LiveValue> out = {{"task.v_des", "", "m/s", s.task.v_des},
+                                {"floor.mu_f", "", "", s.floor.mu_f},
+                                {"floor.mu_v", "", "N s/m", s.floor.mu_v}};
+  for (const auto& v : law_values(s)) out.push_back({v.path, "", v.spec->unit, v.params->values(v.spec->key).front()});
   for (auto& lv : out) {
     const std::string key = last_part(lv.path);
     const bool unique = std::count_if(out.begin(), out.end(), [&](const LiveValue& o) { return last_part(o.path) == key; }) == 1;
@@ -101,28 +87,6 @@ std::string set_live_value(Scenario& s, const std::string& text) {
   const double v = std::strtod(value.c_str(), &end);
   if (value.empty() || *end != '\0' || !std::isfinite(v)) return "not a finite number: '" + value + "'";
   return set_live_value(s, name, v);
-}
-
-std::vector<std::string> live_values_text(const Scenario& s) {
-  // A heading per group, then its values, as many to a line as fit the controls panel.
-  constexpr std::size_t kWidth = 38;  // characters in the 300 px panel
-  std::vector<std::string> lines = {"values (the run's); e types one exactly:"};
-  std::string group, line;
-  for (const auto& lv : live_values(s)) {
-    const std::string g = lv.path.substr(0, lv.path.find('.'));
-    if (g != group) {
-      if (!line.empty()) lines.push_back(line), line.clear();
-      lines.push_back(g + (g == "controller" ? " " + s.controller.gains.law
-                           : g == "avoidance"  ? " " + s.avoidance.law + (s.avoidance.enabled ? "" : " (off)")
-                                               : std::string()) + ":");
-      group = g;
-    }
-    const std::string item = lv.name + " = " + number_text(lv.value) + (lv.unit.empty() ? "" : " " + lv.unit);
-    if (!line.empty() && line.size() + 3 + item.size() > kWidth) lines.push_back(line), line.clear();
-    line += (line.empty() ? "  " : ",  ") + item;
-  }
-  if (!line.empty()) lines.push_back(line);
-  return lines;
 }
 
 }  // namespace carry::sandbox

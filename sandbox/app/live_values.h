@@ -1,8 +1,8 @@
 #pragma once
-// The values the window changes while a run goes on (its sliders, and `e` NAME=VALUE):
-// the task's speed, the floor's coefficients, and every live parameter the chosen control
-// and avoidance laws declare (agents/parameters.h), with their units and the checked change
-// of one. Made from the scenario, so that another law brings its own.
+// The values `e` NAME=VALUE changes in the window while a run goes on: the task's speed, the
+// floor's coefficients, and every live parameter the chosen control and avoidance laws
+// declare (agents/parameters.h), with their units and the checked change of one. Made from
+// the scenario, so that another law brings its own. (The panels edit the tables directly.)
 
 #include <string>
 #include <vector>
@@ -15,11 +15,10 @@ struct LiveValue {
   std::string path;   ///< the scenario key: task.v_des, controller.k, avoidance.firas.gain
   std::string name;   ///< what `e` takes and the status line says: the key alone when no other has it
   std::string unit;   ///< "m/s"; "" for a pure number
-  double lo, hi;      ///< the slider's range: the allowed range around the scenario's value
-  double value;       ///< in the scenario (a vector parameter: its first entry; a slider sets all)
+  double value;       ///< in the scenario (a vector parameter: its first entry; `e` sets all)
 };
 
-/// Every live value of `s`, in the controls window's order: task, floor, controller, avoidance.
+/// Every live value of `s`: task, floor, controller, avoidance.
 std::vector<LiveValue> live_values(const Scenario& s);
 
 /// Sets the live value `name` (its name or path) to v in `s` (a vector parameter: every entry;
@@ -31,8 +30,5 @@ std::string set_live_value(Scenario& s, const std::string& assignment);
 
 /// The names `e` takes, joined by ", ", for prompts and messages.
 std::string live_value_names(const Scenario& s);
-
-/// Each live value of `s` in its units, for the controls window.
-std::vector<std::string> live_values_text(const Scenario& s);
 
 }  // namespace carry::sandbox

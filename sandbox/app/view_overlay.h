@@ -1,6 +1,5 @@
 #pragma once
-// What the window draws over the scene: the status line under the world view and the
-// help panel of keys (h).
+// What the window draws over the scene: the status line under the world view.
 
 #include <opencv2/core.hpp>
 
@@ -13,8 +12,5 @@ constexpr int kStatusLineHeight = 24;  ///< [px] kept free at the bottom of the 
 /// The status line across the bottom of the viewport `view` (clipped there, never over
 /// the charts).
 void draw_status_line(cv::Mat& frame, const cv::Rect& view, const std::string& line);
-
-/// The keys and what they do, in two columns over the world view.
-void draw_help(cv::Mat& frame, const cv::Rect& view);
 
 }  // namespace carry::sandbox

@@ -5,17 +5,29 @@
 
 namespace carry::sandbox {
 
-void ViewReport::controls(const std::vector<LiveValue>& values, std::size_t text_lines) const {
-  std::cout << "controls: " << values.size() << " sliders (";
-  for (std::size_t i = 0; i < values.size(); ++i) std::cout << (i ? " " : "") << values[i].name;
-  std::cout << "), " << text_lines << " text lines" << std::endl;
+void ViewReport::widgets(const std::map<std::string, cv::Rect>& rects) {
+  if (rects == widgets_) return;
+  for (const auto& [name, r] : rects) {
+    const auto was = widgets_.find(name);
+    if (was == widgets_.end() || was->second != r)
+      std::cout << "widget " << name << " " << r.x << " " << r.y << " " << r.width << " " << r.height << "\n";
+  }
+  for (const auto& [name, r] : widgets_)
+    if (!rects.count(name)) std::cout << "widget " << name << " hidden\n";
+  widgets_ = rects;
+  std::cout.flush();
 }
 
 void ViewReport::frame(long frame, const std::string& status, const std::vector<std::string>& hud,
-                       const std::string& entry) {
+                       const std::string& entry, const std::vector<cv::Point>& robots) {
   if (entry != entry_) std::cout << "frame " << frame << " entry: " << entry << "\n";
   entry_ = entry;
-  if (status != status_) std::cout << "frame " << frame << " status: " << status << "\n";
+  if (status != status_) {
+    std::cout << "frame " << frame << " status: " << status << "\n";
+    std::cout << "frame " << frame << " robots:";
+    for (const auto& p : robots) std::cout << " " << p.x << "," << p.y;
+    std::cout << "\n";
+  }
   status_ = status;
   for (std::size_t i = 0; i < hud.size(); ++i)
     if (i >= hud_.size() || hud[i] != hud_[i]) std::cout << "frame " << frame << " HUD: " << hud[i] << "\n";

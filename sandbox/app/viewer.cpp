@@ -4,10 +4,10 @@
 #include "sandbox/app/live_values.h"
 #include "sandbox/app/view_camera.h"
 #include "sandbox/app/view_overlay.h"
+#include "sandbox/app/view_panels.h"
 #include "sandbox/app/view_recording.h"
 #include "sandbox/app/view_report.h"
 
-#include <opencv2/highgui.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <chrono>
@@ -17,6 +17,7 @@
 #include <memory>
 
 #include "planning/planning_problem.h"
+#include "sandbox/model/input_error.h"
 #include "sandbox/model/number_text.h"
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/model/scenario_writer.h"
@@ -39,12 +40,13 @@ constexpr double kNewObstacle = 0.5;  // size of an obstacle added by a click [m
 class Viewer {
  public:
   Viewer(const Scenario& s, const ViewOptions& o)
-      : o_(o), scenario_(s), window_("carry view", {o.width, o.height}), time_scale_(o.time_scale) {
+      : o_(o), scenario_(s), window_("carry view", {o.width, o.height}, kPanelWidth) {
+    ui_.speed = o.time_scale;
+    ui_.save_path = o.save_path.empty() ? scenario_.name + "_edited.yaml" : o.save_path;
     if (scenario_.planner.enabled && scenario_.task.route.empty()) replan();
     restart();
     fit_camera();
-    add_sliders();
-    paused_ = o.start_paused;
+    ui_.paused = o.start_paused;
     user_panned_ = o.has_center || o.scale > 0;  // a camera given on the command line stays put
   }
 
@@ -54,26 +56,42 @@ class Viewer {
     const auto start = last;
     long frames = 0;
     while (window_.open()) {
-      const video::KeyPress key = window_.wait_key(1);
-      if (key.kind != video::KeyPress::Kind::None && !handle_key(key)) break;
+      window_.begin_frame();
+      bool quit = false;
+      for (const auto& key : window_.take_keys())
+        if (!handle_key(key)) quit = true;
+      if (quit) break;
       for (const auto& e : window_.take_mouse_events()) handle_mouse(e);
+      const auto hover = window_.hover();
+      ui_.hovered_robot = hover && dragging_ < 0 && !dragging_goal_ ? robot_at(renderer_->camera().to_world(*hover)) : -1;
       const auto now = clock::now();
       const double wall = std::min(0.1, std::chrono::duration<double>(now - last).count());
       last = now;
-      if (!paused_ && frames > 0) advance(wall * time_scale_);  // the first frame shows t = 0
-      if (o_.pause_at > 0.0 && !paused_ && sim_->world().time() >= o_.pause_at - 1e-9 && !paused_at_) {
-        paused_ = paused_at_ = true;
+      if (!ui_.paused && frames > 0) advance(wall * ui_.speed);  // the first frame shows t = 0
+      if (o_.pause_at > 0.0 && !ui_.paused && sim_->world().time() >= o_.pause_at - 1e-9 && !paused_at_) {
+        ui_.paused = paused_at_ = true;
         status("paused at t = " + number(sim_->world().time()) + " s (--pause-at)");
       }
-      if (sim_->finished() && !paused_) {
-        paused_ = true;
+      if (sim_->finished() && !ui_.paused) {
+        ui_.paused = true;
         status(sim_->goal_time() >= 0.0 ? "goal reached at t = " + number(sim_->goal_time()) + " s: r runs again"
                                         : "run ended at t = " + number(sim_->world().time()) + " s: r runs again");
       }
       draw();
-      window_.show(frame_);
-      if (recording_) recording_->add(frame_, sim_->world().time(), time_scale_);
-      if (o_.report_state) report_.frame(frames, status_, renderer_->hud_text(), entry_.active() ? entry_.text() : "");
+      ui_.scale = renderer_->camera().scale();
+      const bool was_paused = ui_.paused;
+      const PanelRequests asked = panels_.draw(ui_, scenario_, *sim_, o_.width, o_.height);
+      if (ui_.paused != was_paused) status(ui_.paused ? "paused" : "running");
+      if (ui_.hovered_robot >= 0) panels_.robot_tooltip(*sim_, ui_.hovered_robot);
+      window_.end_frame(frame_);
+      if (recording_) recording_->add(frame_, sim_->world().time(), ui_.speed);
+      if (o_.report_state) {
+        std::vector<cv::Point> robots;
+        for (int i = 0; i < sim_->world().robot_count(); ++i) robots.push_back(renderer_->camera().to_pixel(sim_->world().robot_position(i)));
+        report_.frame(frames, status_, renderer_->hud_text(), entry_.active() ? entry_.text() : "", robots);
+        report_.widgets(panels_.rects());
+      }
+      carry_out(asked);
       ++frames;
       if (o_.quit_after > 0 && std::chrono::duration<double>(now - start).count() > o_.quit_after) break;
     }
@@ -86,7 +104,6 @@ class Viewer {
     return 0;
   }
 
- private:
   // --- the run -------------------------------------------------------------
   void restart() {
     loop_.reset();  // it refers to the simulation it steps
@@ -97,8 +114,9 @@ class Viewer {
     capture_ = std::make_unique<SceneCapture>(scenario_);
     video::RenderOptions r;
     r.size = {o_.width, o_.height};
-    r.charts = charts_;
-    r.follow = follow_;
+    r.charts = ui_.charts;
+    r.follow = ui_.follow;
+    r.full_rays = ui_.rays == PanelState::Rays::Full;
     r.typical_force = typical_robot_force(scenario_);
     r.bottom_reserved = kStatusLineHeight;
     const Eigen::Vector2d c = renderer_ ? renderer_->camera().center() : Eigen::Vector2d(scenario_.payload.position);
@@ -119,14 +137,14 @@ class Viewer {
       if (!loop_->step()) break;
     broken_ = loop_->info().diverged || loop_->info().welds_failed;
     if (broken_) {
-      paused_ = true;
+      ui_.paused = true;
       status(std::string(loop_->info().diverged ? "diverged" : "welds torn") + " at t = " + number(w.time()) +
              " s, as carry run would report it: r resets");
     }
   }
 
   void fit_camera() {
-    const video::Camera fit = course_framing(scenario_, {o_.width, o_.height}, charts_);
+    const video::Camera fit = course_framing(scenario_, {o_.width, o_.height}, ui_.charts);
     renderer_->set_camera(o_.has_center ? o_.center : fit.center(), o_.scale > 0 ? o_.scale : fit.scale());
   }
 
@@ -154,19 +172,19 @@ class Viewer {
     if (entry_.active()) return type_entry(key), true;
     if (k == 'e') return entry_.start(), true;
     if (k == 'q' || key.kind == Kind::Escape) return false;
-    if (k == ' ') paused_ = !paused_, status(paused_ ? "paused" : "running");
-    else if (k == '.' || k == 'n') paused_ = true, advance(kStepSeconds), status("stepped 0.1 s");
-    else if (k == 'r') restart(), paused_ = false, status("reset");
-    else if (k == '+' || k == '=') time_scale_ = std::min(1000.0, time_scale_ * 2), status("speed x" + number(time_scale_));
-    else if (k == '-') time_scale_ = std::max(0.125, time_scale_ / 2), status("speed x" + number(time_scale_));
-    else if (k == 'f') follow_ = !follow_, renderer_->set_follow(follow_), status(follow_ ? "camera follows" : "camera fixed");
+    if (k == ' ') ui_.paused = !ui_.paused, status(ui_.paused ? "paused" : "running");
+    else if (k == '.' || k == 'n') step_once();
+    else if (k == 'r') reset();
+    else if (k == '+' || k == '=') ui_.speed = std::min(1000.0, ui_.speed * 2), status("speed x" + number(ui_.speed));
+    else if (k == '-') ui_.speed = std::max(0.125, ui_.speed / 2), status("speed x" + number(ui_.speed));
+    else if (k == 'f') ui_.follow = !ui_.follow;
     else if (k == 'z') zoom(1.25);
     else if (k == 'x') zoom(0.8);
-    else if (k == 'g') charts_ = !charts_, renderer_->set_charts(charts_);
-    else if (k == 'v') rays_ = !rays_, status(rays_ ? "ray hits shown" : "ray hits hidden");
-    else if (k == 'h') help_ = !help_;
-    else if (k == 'b') add_box_ = true, status("clicks add boxes");
-    else if (k == 'c') add_box_ = false, status("clicks add circles");
+    else if (k == 'g') ui_.charts = !ui_.charts;
+    else if (k == 'v') cycle_rays();
+    else if (k == 'h') ui_.help = !ui_.help, ui_.help_changed = true;
+    else if (k == 'b') ui_.add_box = true, status("clicks add boxes");
+    else if (k == 'c') ui_.add_box = false, status("clicks add circles");
     else if (k == 'a') toggle_avoidance();
     else if (k == 'd' || key.kind == Kind::Delete) delete_at(mouse_world_);
     else if (k == 's') save();
@@ -188,7 +206,9 @@ class Viewer {
         moved_ = false;
         dragging_goal_ = scenario_.task.goal.enabled && (w - scenario_.task.goal.position).norm() <= goal_grab_radius();
         dragging_ = dragging_goal_ ? -1 : sim_->world().obstacle_at(w);
-        drag_from_ = w;
+        pressed_robot_ = dragging_goal_ || dragging_ >= 0 ? -1 : robot_at(w);
+        drag_from_ = drag_start_ = w;
+        if (dragging_ >= 0) before_drag_problem_ = file_problem(scenario_);
         break;
       case Kind::Move:
         if (e.left_held) {
@@ -206,12 +226,22 @@ class Viewer {
           if (scenario_.planner.enabled) replan();
           restart();
           status("goal moved: run restarted");
+        } else if (pressed_robot_ >= 0 && !moved_) {
+          ui_.selected_robot = pressed_robot_;
+          status("robot " + std::to_string(pressed_robot_ + 1) + " picked: its readings in the Robot panel");
         } else if (dragging_ < 0 && !moved_) {
           add_obstacle(w);
         } else if (dragging_ >= 0) {
-          status("obstacle moved");
+          // Dropped where a file would not have it (over the team's start): back where it was.
+          const std::string why = file_problem(scenario_);
+          if (!why.empty() && why != before_drag_problem_) {
+            move_obstacle(dragging_, drag_start_ - drag_from_);
+            status("refused: " + why);
+          } else {
+            status("obstacle moved");
+          }
         }
-        dragging_ = -1;
+        dragging_ = pressed_robot_ = -1;
         break;
       case Kind::RightDown:
         panning_from_ = e.position;
@@ -227,9 +257,13 @@ class Viewer {
 
   // --- edits ---------------------------------------------------------------
   void add_obstacle(const Eigen::Vector2d& at) {
-    scenario_.course.obstacles.push_back(new_obstacle(at, add_box_, kNewObstacle));
+    Scenario edited = scenario_;
+    edited.course.obstacles.push_back(new_obstacle(at, ui_.add_box, kNewObstacle));
+    if (const std::string why = file_problem(edited); !why.empty() && why != file_problem(scenario_))
+      return status("refused: " + why);
+    scenario_ = edited;
     apply_obstacles();
-    status(std::string("added a ") + (add_box_ ? "box" : "circle") + " at (" + number(at.x()) + ", " + number(at.y()) + ")");
+    status(std::string("added a ") + (ui_.add_box ? "box" : "circle") + " at (" + number(at.x()) + ", " + number(at.y()) + ")");
   }
 
   void move_obstacle(int i, const Eigen::Vector2d& by) {
@@ -240,6 +274,10 @@ class Viewer {
   void delete_at(const Eigen::Vector2d& at) {
     const int i = sim_->world().obstacle_at(at);
     if (i < 0) return status("no obstacle under the mouse");
+    delete_obstacle(i);
+  }
+
+  void delete_obstacle(int i) {
     scenario_.course.obstacles.erase(scenario_.course.obstacles.begin() + i);
     apply_obstacles();
     status("obstacle deleted");
@@ -255,7 +293,7 @@ class Viewer {
   void start_recording() {
     const std::string prefix = o_.record_prefix.empty() ? scenario_.name + "_view" : o_.record_prefix;
     const std::string path = prefix + "_" + std::to_string(++recordings_) + ".mp4";
-    status(ViewRecording::start(recording_, path, cv::Size(o_.width, o_.height), sim_->world().time(), time_scale_));
+    status(ViewRecording::start(recording_, path, cv::Size(o_.width, o_.height), sim_->world().time(), ui_.speed));
   }
 
   void stop_recording() {
@@ -289,24 +327,84 @@ class Viewer {
     }
   }
 
-  // --- sliders ---------------------------------------------------------------
-  // A slider over each live value's range in 100 steps. A file's value outside the range
-  // widens it (a value is never clamped); the controls window lists every value in its units.
-  void add_sliders() {
-    const auto values = live_values(scenario_);
-    if (o_.report_state) report_.controls(values, live_values_text(scenario_).size());
-    for (const LiveValue& lv : values) {
-      const double lo = lv.lo, hi = lv.hi;
-      const int pos = static_cast<int>(std::lround(100.0 * (lv.value - lo) / (hi - lo)));
-      const std::string name = lv.name;
-      window_.add_slider(lv.name + " " + number(lo) + ".." + number(hi), 100, std::clamp(pos, 0, 100),
-                         [this, name, lo, hi](int p) {
-                           Scenario edited = scenario_;
-                           const double v = lo + (hi - lo) * p / 100.0;
-                           if (const std::string why = set_live_value(edited, name, v); !why.empty()) return status(why);
-                           apply_live(edited, name + " = " + number(v) + " (slider)");
-                         });
+  // --- what the panels asked -------------------------------------------------
+  void carry_out(const PanelRequests& asked) {
+    if (asked.step) step_once();
+    if (asked.reset) reset();
+    if (asked.record) recording_ ? stop_recording() : start_recording();
+    if (asked.save) save();
+    if (asked.fit) user_panned_ = false, fit_camera();
+    if (asked.zoom != 1.0) zoom(asked.zoom);
+    if (asked.add_obstacle) add_obstacle(renderer_->camera().center());
+    if (asked.delete_obstacle >= 0) delete_obstacle(asked.delete_obstacle);
+    if (asked.edited) apply_edit(*asked.edited, asked.what);
+    ui_.recording = recording_ != nullptr;
+    // What the keys and the panels switched: the renderer takes it, the status line says it.
+    if (renderer_->options().follow != ui_.follow)
+      renderer_->set_follow(ui_.follow), status(ui_.follow ? "camera follows" : "camera fixed");
+    if (renderer_->options().charts != ui_.charts)
+      renderer_->set_charts(ui_.charts), status(ui_.charts ? "charts on" : "charts off");
+    renderer_->set_full_rays(ui_.rays == PanelState::Rays::Full);
+  }
+
+  // A scenario changed in a panel runs only if a file with it would load (the same checks,
+  // the same message); a value the law reads only at the start restarts the run.
+  void apply_edit(const Scenario& edited, const std::string& what) {
+    if (const std::string why = file_problem(edited); !why.empty() && why != file_problem(scenario_))
+      return status("refused: " + why);
+    if (needs_restart(scenario_, edited)) {
+      scenario_ = edited;
+      restart();
+      return status(what + ": run restarted");
     }
+    apply_live(edited, what);
+  }
+
+  // "" when a file of the scenario would load, else the loader's message: what Save writes
+  // must be a file carry run accepts.
+  static std::string file_problem(const Scenario& s) {
+    try {
+      Scenario file = s;
+      file.task.route.clear();
+      parse_scenario(scenario_yaml(file), "the window");
+      return "";
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+  }
+
+  static bool needs_restart(const Scenario& a, const Scenario& b) {
+    const auto differs = [](const agents::ParamTable& table, const agents::Params& x, const agents::Params& y) {
+      for (const auto& spec : table)
+        if (!spec.live && x.has(spec.key) && y.has(spec.key) && x.values(spec.key) != y.values(spec.key)) return true;
+      return false;
+    };
+    if (a.controller.gains.law == b.controller.gains.law &&
+        differs(agents::control_law_table(a.controller.gains.law), a.controller.gains.params, b.controller.gains.params))
+      return true;
+    const auto pa = a.avoidance.laws.find(a.avoidance.law), pb = b.avoidance.laws.find(b.avoidance.law);
+    return a.avoidance.law == b.avoidance.law && pa != a.avoidance.laws.end() && pb != b.avoidance.laws.end() &&
+           differs(agents::avoidance_law_table(a.avoidance.law), pa->second, pb->second);
+  }
+
+  void step_once() { ui_.paused = true, advance(kStepSeconds), status("stepped 0.1 s"); }
+  void reset() { restart(), ui_.paused = false, status("reset"); }
+  void cycle_rays() {
+    using Rays = PanelState::Rays;
+    ui_.rays = ui_.rays == Rays::Hits ? Rays::Full : ui_.rays == Rays::Full ? Rays::Off : Rays::Hits;
+    status(ui_.rays == Rays::Hits ? "rays: hit points" : ui_.rays == Rays::Full ? "rays: in full" : "rays: off");
+  }
+
+  // The robot under a scene point: within its disc, or 8 px of it when drawn small.
+  int robot_at(const Eigen::Vector2d& w) const {
+    const double reach = std::max(scenario_.robots.radius, 8.0 / renderer_->camera().scale());
+    int best = -1;
+    double best_d = reach;
+    for (int i = 0; i < sim_->world().robot_count(); ++i) {
+      const double d = (sim_->world().robot_position(i) - w).norm();
+      if (d <= best_d) best = i, best_d = d;
+    }
+    return best;
   }
 
   // --- drawing ----------------------------------------------------------------
@@ -324,14 +422,14 @@ class Viewer {
   // Unless the user panned or follows, the camera re-centres on the payload near the
   // view's edge (the run would otherwise leave the window).
   void keep_payload_in_view() {
-    if (follow_ || user_panned_) return;
+    if (ui_.follow || user_panned_) return;
     renderer_->set_camera(recentred(renderer_->camera(), sim_->world().com_position()), renderer_->camera().scale());
   }
 
   void draw_world() {
     keep_payload_in_view();
-    video::SceneView scene = (*capture_)(*sim_);
-    scene.draw_rays = rays_;
+    video::SceneView scene = (*capture_)(*sim_, ui_.selected_robot);
+    scene.draw_rays = ui_.rays != PanelState::Rays::Off;
     renderer_->draw(scene, frame_);
     const video::Camera& cam = renderer_->camera();
     auto P = [&](const Eigen::Vector2d& w) {
@@ -351,20 +449,17 @@ class Viewer {
   void draw() {
     const cv::Rect v = renderer_->camera().viewport();
     if (!broken_ || frame_.empty()) draw_world();  // a broken state is not drawn: the last frame stays
-    window_.set_controls_text(live_values_text(sim_->scenario()));
     const std::string line = entry_.active() ? "type NAME=VALUE, Enter applies, Esc cancels (" +
                                                    live_value_names(scenario_) + "):  " + entry_.text() + "_"
-                                       : std::string(paused_ ? "PAUSED" : "running") + "  x" + number(time_scale_) +
+                                       : std::string(ui_.paused ? "PAUSED" : "running") + "  x" + number(ui_.speed) +
                              "  repulsive " + (scenario_.avoidance.enabled ? "on" : "off") + "  click adds " +
-                             (add_box_ ? "box" : "circle") + "  |  " + status_ + "   (h: help)";
+                             (ui_.add_box ? "box" : "circle") + "  |  " + status_ + "   (h: help)";
     draw_status_line(frame_, v, line);
-    if (help_) draw_help(frame_, v);
   }
 
   ViewOptions o_;
   Scenario scenario_;  // the scenario with every edit so far
   video::Window window_;
-  double time_scale_;  // simulated seconds per wall second
   std::unique_ptr<Simulation> sim_;
   std::unique_ptr<StepLoop> loop_;  // steps sim_
   std::unique_ptr<SceneCapture> capture_;
@@ -372,14 +467,17 @@ class Viewer {
   std::unique_ptr<ViewRecording> recording_;
   cv::Mat frame_;
   bool broken_ = false;  // diverged or welds torn: stepping stops until a reset
-  bool paused_ = false, follow_ = false, charts_ = true, rays_ = true, help_ = false, add_box_ = false;
-  int dragging_ = -1, recordings_ = 0;
+  PanelState ui_;  // what the panels show and switch: pause, speed, camera, rays, the picked robot
+  Panels panels_;
+  int dragging_ = -1, recordings_ = 0, pressed_robot_ = -1;
   bool user_panned_ = false;    // the user moved the camera: no auto-framing
   bool paused_at_ = false;      // --pause-at has paused the run once
   TextEntry entry_;             // e: the keys type a NAME=VALUE entry
   bool dragging_goal_ = false, moved_ = false;
   cv::Point press_, panning_from_;
   Eigen::Vector2d drag_from_ = Eigen::Vector2d::Zero(), mouse_world_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d drag_start_ = Eigen::Vector2d::Zero();  // where the drag of an obstacle began
+  std::string before_drag_problem_;                       // file_problem() then
   std::string status_ = "ready";
   ViewReport report_;  // --report-state
 };
@@ -392,8 +490,13 @@ int run_viewer(const Scenario& scenario, const ViewOptions& options) {
     std::cerr << "error: carry view needs a window: " << problem << "\n";
     return 1;
   }
-  Viewer viewer(scenario, options);
-  return viewer.run();
+  try {
+    Viewer viewer(scenario, options);
+    return viewer.run();
+  } catch (const video::WindowError& e) {
+    std::cerr << "error: carry view needs a window: " << e.what() << "\n";
+    return 1;
+  }
 }
 
 }  // namespace carry::sandbox

@@ -37,7 +37,7 @@ SceneCapture::SceneCapture(const Scenario& scenario) {
   patches_ = patches;
 }
 
-video::SceneView SceneCapture::operator()(const Simulation& sim) const {
+video::SceneView SceneCapture::operator()(const Simulation& sim, int selected) const {
   const auto& sc = sim.scenario();
   const World& w = sim.world();
   video::SceneView v;
@@ -59,6 +59,8 @@ video::SceneView SceneCapture::operator()(const Simulation& sim) const {
     if (sc.sensing.enabled) v.robots[i].sensor_range = sc.sensing.sensor.range;
     for (const auto& r : sim.rays(i))
       if (r.hit) v.robots[i].ray_hits.push_back({v.robots[i].position + r.distance * r.direction});
+    if (i == selected)
+      for (const auto& r : sim.rays(i)) v.robots[i].rays.push_back({v.robots[i].position + r.distance * r.direction, r.hit});
     if (!w.attached(i)) {
       v.robots[i].failure = "detached";
     } else if (sim.robot_failed(i)) {
@@ -70,6 +72,7 @@ video::SceneView SceneCapture::operator()(const Simulation& sim) const {
       v.robots[i].tracked_velocity = sim.agents()[i].tracked_velocity();
     }
   }
+  v.selected_robot = selected >= 0 && selected < w.robot_count() ? selected : -1;
   v.obstacles = obstacles_;
   v.patches = patches_;
   v.route = sc.task.route;

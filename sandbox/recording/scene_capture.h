@@ -14,8 +14,8 @@ namespace carry::sandbox {
 class SceneCapture {
  public:
   explicit SceneCapture(const Scenario& scenario);
-  /// The state now, as the renderer draws it.
-  video::SceneView operator()(const Simulation& sim) const;
+  /// The state now, as the renderer draws it; `selected` (a robot, or -1) gets every ray's end.
+  video::SceneView operator()(const Simulation& sim, int selected = -1) const;
 
  private:
   std::shared_ptr<const std::vector<video::ObstacleView>> obstacles_;

@@ -85,6 +85,8 @@ class Simulation {
   /// program reads the state through time(), com_position(), ... below.
   const World& world() const { return world_; }
   const std::vector<agents::TransportAgent>& agents() const { return agents_; }
+  /// What robot i read at its last control tick: its own sensors' readings (the window shows them).
+  const agents::Measurement& measurement(int i) const { return measurements_[i]; }
   const Scenario& scenario() const { return scenario_; }
   TrackingErrors tracking() const;
   /// With a planned route, eq. (6) per goal line, in the frame of the line robot 1

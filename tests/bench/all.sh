@@ -13,16 +13,6 @@ src=$(cd "$(dirname "$0")/../.." && pwd)
 bench=$build/tests/bench carry=$build/carry out=$build/bench_outputs
 mkdir -p "$out"
 scene() { echo "$src/assets/scenarios/$1"; }
-window() {  # frames per second of the window under Xvfb, with and without 100 obstacles
-  for extra in "" clutter; do
-    local args=(view "$(scene paper_n6.yaml)" --quit-after 6 --report-fps)
-    [ -n "$extra" ] && args+=(--set 'course={generators: [{type: clutter, count: 100, region: {min: [3.0, -10.0], max: [40.0, 20.0]}}]}'
-                               --set 'avoidance={enabled: true, firas: {gain: 1.0, influence: 1.0}}'
-                               --set 'sensing={rays: 24, range: 2.0, occlusion: false}')
-    echo "paper_n6${extra:+ with 100 obstacles, sensing and the repulsive term}:"
-    xvfb-run -a -s "-screen 0 1700x1000x24" "$carry" "${args[@]}" 2>&1 | grep -i "frames" || true
-  done
-}
 declare -A command=(
   [simulation]="for i in 1 2 3; do $bench/carry_bench_simulation; done"
   [instructions]="$src/tests/bench/instructions.sh $carry"
@@ -30,7 +20,7 @@ declare -A command=(
   [video]="$bench/carry_bench_video"
   [sensing]="$bench/carry_bench_sensing"
   [planning]="$bench/carry_bench_planning"
-  [window]="window"
+  [window]="$src/tests/bench/bench_window.sh $carry"
   [startup]="$src/tests/bench/bench_startup.sh $carry"
   [sweep]="$src/tests/bench/bench_sweep.sh $carry 200"
   [python]="PYTHONPATH=$build/python:$src/tests/python /usr/bin/python3 $src/tests/bench/bench_python.py $carry"

@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# The window's Dear ImGui panels under Xvfb, each widget clicked where the window says it
+# drew it (--report-state's "widget NAME X Y W H"), with real X input (xdotool):
+#  - Play / Pause and Step buttons; an exact k typed into its box; a refused value says why;
+#  - the control-law combo switches the law (the HUD names it), the range ring switched on and
+#    resized in the Sensors panel; Save writes all of it, and carry accepts the file;
+#  - a robot clicked in the scene is picked (the Robot panel shows it), h opens the help;
+#  - an obstacle deleted from the Obstacles panel's list, one added by its button (refused on
+#    the team's start, where a file could not have it);
+#  - without a display carry view says so and exits 1.
+#   view_panels_under_xvfb.sh CARRY_EXE SOURCE_DIR
+set -euo pipefail
+carry=$1
+src=$2
+source "$(dirname "$0")/xvfb_session.sh"
+source "$(dirname "$0")/view_widgets.sh"
+
+# Opens or closes a panel by its header; waits until a widget inside it is drawn or hidden.
+toggle() {
+  local before
+  before=$(grep -c "^widget $2 " "$work/view.log" || true)
+  click_widget "panel.$1"
+  for _ in $(seq 100); do [ "$(grep -c "^widget $2 " "$work/view.log" || true)" -gt "$before" ] && return 0; sleep 0.05; done
+  fail "the $1 panel did not open or close"
+}
+
+# Run panel and Scenario panel on paper_n6.
+open_view "$src/assets/scenarios/paper_n6.yaml" --paused --save "$work/panels.yaml"
+click_widget run.play
+wait_log 'status: running'
+click_widget run.play
+wait_log 'status: paused$'
+click_widget run.step
+wait_log 'status: stepped 0.1 s'
+type_into controller.k 0.35
+wait_log 'status: k = 0.35$'
+type_into controller.lambda 0  # lambda > 0: the box takes it, the run refuses it
+wait_log 'status: refused: .*lambda'
+click_widget controller.law
+click_widget controller.law.pi
+wait_log 'status: control law pi'
+wait_log 'HUD: .*PI'
+toggle sensors sensing.rays
+click_widget sensing.enabled
+wait_log 'status: range ring on'
+type_into sensing.rays 36
+wait_log 'status: sensing rays = 36$'
+click_widget run.save
+wait_log "status: saved $work/panels.yaml"
+# A robot clicked in the scene: picked, its panel open; h opens the help.
+robot=$(grep ' robots: ' "$work/view.log" | tail -1 | awk '{ print $4 }' | tr ',' ' ')
+read -r rx ry <<<"$robot"
+xdotool mousemove $((ox + rx)) $((oy + ry)); sleep 0.2; xdotool click 1
+wait_log 'status: robot 1 picked'
+wait_log '^widget robot.deselect [0-9]'
+xdotool key h
+wait_log '^widget help.keys [0-9]'
+quit_view
+"$carry" validate "$work/panels.yaml" >/dev/null || fail "carry does not accept the saved file"
+grep -Eq 'kind: pi' "$work/panels.yaml" || fail "the law switched in the window is not in the file: $(grep -A2 '^controller' "$work/panels.yaml")"
+grep -Eq 'rays: 36' "$work/panels.yaml" || fail "the rays typed in the window are not in the file: $(grep -A3 '^sensing' "$work/panels.yaml")"
+
+# Obstacles panel on fig9 (three obstacles): delete the first from the list, add one by the button.
+open_view "$src/assets/courses/fig9.yaml" --paused --save "$work/obstacles.yaml"
+toggle obstacles obstacles.add
+click_widget obstacles.delete.1
+wait_log 'status: obstacle deleted'
+wait_log '^widget obstacles.delete.3 hidden'
+click_widget obstacles.add  # the view's centre is the team's start: a file could not have it there
+wait_log 'status: refused: .*overlaps the payload'
+xdotool mousemove "$ox" "$oy"
+for _ in 1 2 3 4; do xdotool key Right; done  # the camera 240 px on, ahead of the team
+sleep 0.3
+click_widget obstacles.add
+wait_log 'status: added a circle at'
+added=$(grep 'status: added a circle at' "$work/view.log" | tail -1 | sed -n 's/.*at (\(.*\), \(.*\))$/\1 \2/p')
+click_widget run.save
+wait_log "status: saved $work/obstacles.yaml"
+quit_view
+grep -q 'center: \[5, 0.9\]' "$work/obstacles.yaml" && fail "the deleted circle at (5, 0.9) is still in the file"
+grep -q 'center: \[10, -1\]' "$work/obstacles.yaml" || fail "the second circle is gone: $(grep -A6 '^course' "$work/obstacles.yaml")"
+read -r ax ay <<<"$added"
+line=$(grep 'radius: 0.25' "$work/obstacles.yaml") || fail "no added circle (radius 0.25) in the file: $(grep -A6 '^course' "$work/obstacles.yaml")"
+read -r fx fy <<<"$(printf '%s' "$line" | sed -n 's/.*center: \[\([^,]*\), \([^]]*\)\].*/\1 \2/p')"
+awk -v a="$ax" -v b="$ay" -v x="$fx" -v y="$fy" 'BEGIN { d = (a - x) ^ 2 + (b - y) ^ 2; exit !(d < 1e-4) }' ||
+  fail "the circle added at ($ax, $ay) is at ($fx, $fy) in the file"
+
+# No display: a message and exit code 1, never a crash.
+set +e
+env -u DISPLAY "$carry" view "$src/assets/scenarios/paper_n6.yaml" >"$work/nodisplay.txt" 2>&1
+rc_unset=$?
+DISPLAY=:9999 "$carry" view "$src/assets/scenarios/paper_n6.yaml" >"$work/baddisplay.txt" 2>&1
+rc_bad=$?
+set -e
+[ $rc_unset = 1 ] && grep -q 'carry view needs a window: no display' "$work/nodisplay.txt" ||
+  fail "without DISPLAY: exit $rc_unset, $(cat "$work/nodisplay.txt")"
+[ $rc_bad = 1 ] && grep -q "cannot open X display ':9999'" "$work/baddisplay.txt" ||
+  fail "with a display that is not there: exit $rc_bad, $(cat "$work/baddisplay.txt")"
+echo "PASS: play, pause, step, typed k, refused lambda, law combo, sensors, save, robot pick, help, obstacle list, no display"

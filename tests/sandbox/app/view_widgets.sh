@@ -1,0 +1,57 @@
+# Sourced after xvfb_session.sh by the scripts that drive carry view: open it, find its
+# ImGui widgets by the on-screen rectangles --report-state prints ("widget NAME X Y W H",
+# window pixels), and click, drag or type there with real X input (xdotool).
+#   open_view ARGS...        starts carry view --report-state ARGS in the background
+#   widget_center NAME       "X Y" in screen pixels of the widget's centre (waits for it)
+#   click_widget NAME        a left click on it
+#   type_into NAME TEXT      double-click it (a number box turns into a text box), type TEXT, Enter
+#   quit_view                q, and waits for a clean exit
+
+open_view() {
+  : >"$work/view.log"
+  "$carry" view --report-state "$@" >"$work/view.log" 2>&1 &
+  view_pid=$!
+  win=$(timeout 20 xdotool search --sync --name '^carry view$' | head -1) || fail "no window appeared: $(tail -3 "$work/view.log")"
+  eval "$(xdotool getwindowgeometry --shell "$win")"  # X, Y: the window's origin on the screen
+  ox=$X oy=$Y
+  wait_log '^widget run.play '
+}
+
+widget_center() {
+  wait_log "^widget $1 [0-9]"
+  grep "^widget $1 " "$work/view.log" | tail -1 |
+    awk -v ox="$ox" -v oy="$oy" '{ printf "%d %d\n", ox + $3 + $5 / 2, oy + $4 + $6 / 2 }'
+}
+
+click_widget() {
+  local xy
+  xy=$(widget_center "$1")
+  # shellcheck disable=SC2086
+  xdotool mousemove $xy
+  sleep 0.15  # ImGui sees the hover in one frame and the press in a later one
+  xdotool click 1
+  sleep 0.15
+}
+
+type_into() {
+  local xy
+  xy=$(widget_center "$1")
+  # shellcheck disable=SC2086
+  xdotool mousemove $xy
+  sleep 0.15
+  xdotool click --repeat 2 --delay 80 1
+  sleep 0.3
+  xdotool key ctrl+a
+  xdotool type --delay 60 "$2"
+  xdotool key Return
+  sleep 0.3
+}
+
+quit_view() {
+  xdotool mousemove "$ox" "$oy"  # off the panels: q goes to the scene, not a text box
+  xdotool key q
+  for _ in $(seq 100); do kill -0 "$view_pid" 2>/dev/null || break; sleep 0.1; done
+  kill -0 "$view_pid" 2>/dev/null && fail "carry view did not quit"
+  wait "$view_pid" || fail "carry view exited with an error: $(tail -3 "$work/view.log")"
+  view_pid=""
+}
