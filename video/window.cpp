@@ -131,9 +131,7 @@ void Window::end_frame(const cv::Mat& scene) {
   ImGui::Render();
   int w = 0, h = 0;
   glfwGetFramebufferSize(window_, &w, &h);
-  glViewport(0, 0, w, h);
-  glClearColor(0.94f, 0.94f, 0.94f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
+  glViewport(0, 0, w, h);  // no clear: the scene and the panel column cover the window
   glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
   glBlitFramebuffer(0, 0, scene_.width, scene_.height, 0, h - scene_.height, scene_.width, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);

@@ -8,12 +8,20 @@ set -euo pipefail
 carry=$1
 runs=${2:-3}
 src=$(cd "$(dirname "$0")/../.." && pwd)
+# One X server for every run (xvfb-run -a each time may pick the display of the server the
+# last one is still shutting down); it writes its display number once it listens.
+tmp=$(mktemp -d)
+Xvfb -displayfd 3 -screen 0 1700x1000x24 -nolisten tcp 3>"$tmp/display" >/dev/null 2>&1 &
+xvfb=$!
+trap 'kill $xvfb 2>/dev/null; rm -rf "$tmp"' EXIT
+for _ in $(seq 100); do grep -q '^[0-9]' "$tmp/display" 2>/dev/null && break; sleep 0.1; done
+export DISPLAY=":$(cat "$tmp/display")"
 measure() {
   local name=$1; shift
   local fps=()
   for _ in $(seq "$runs"); do
-    fps+=("$(xvfb-run -a -s "-screen 0 1700x1000x24" "$carry" view "$@" --quit-after 6 --report-fps 2>&1 |
-             sed -n 's/.*: \([0-9.]*\) frames per second/\1/p')")
+    "$carry" view "$@" --quit-after 6 --report-fps >"$tmp/log" 2>&1 || { echo "carry view failed: $(cat "$tmp/log")" >&2; exit 1; }
+    fps+=("$(sed -n 's/.*: \([0-9.]*\) frames per second/\1/p' "$tmp/log")")
   done
   printf '%s\n' "${fps[@]}" | sort -g | awk -v name="$name" '{ v[NR] = $1 } END {
     printf "%-58s median %5.1f fps (%.1f to %.1f over %d runs)\n", name, v[int((NR + 1) / 2)], v[1], v[NR], NR }'
