@@ -316,7 +316,7 @@ class Viewer {
     apply_live(edited, text + " (typed)");
   }
 
-  // A live value changed (typed or a slider): the run goes on with it.
+  // A live value changed (typed with e, or in a panel): the run goes on with it.
   void apply_live(const Scenario& edited, const std::string& what) {
     try {
       sim_->set_parameters(edited);  // checks the gains before they become the window's

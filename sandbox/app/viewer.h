@@ -1,9 +1,9 @@
 #pragma once
 // `carry view`: the interactive sandbox. The simulation runs live in a window
 // drawn by the video renderer; the user pauses, steps, drags and adds obstacles,
-// moves the goal (the plan is redone), switches the repulsive term, turns the
-// sliders, records an MP4 and saves the edited course. This file is the control
-// logic; video/window.h is the OpenCV window.
+// moves the goal (the plan is redone), switches the laws and edits their parameters in
+// the panels, records an MP4 and saves the edited course. This file is the control
+// logic; view_panels.h the panels, video/window.h the GLFW window.
 
 #include <Eigen/Core>
 #include <string>

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Every benchmark in turn, on a machine doing nothing else, and docs/performance.md's
-# figures regenerated from their output: each block between <!-- bench:NAME --> and
+# Every benchmark in turn, on a machine doing nothing else, and docs/performance.md's (and
+# docs/window.md's) figures regenerated from their output: each block between <!-- bench:NAME --> and
 # <!-- /bench:NAME --> is replaced by what NAME printed, with the date, the commit and the
 # machine. About 8 minutes on 2 cores.
 #   tests/bench/all.sh [build] [names...]      (no names: all of them)
@@ -36,4 +36,4 @@ for name in "${order[@]}"; do
   { echo "$(date +%F) at $commit, $machine"; (cd "$src" && eval "${command[$name]}") 2>&1; } > "$out/$name.txt"
   echo "   $(( $(date +%s) - start )) s" >&2
 done
-/usr/bin/python3 "$src/tests/bench/fill_performance.py" "$out" "$src/docs/performance.md"
+for page in performance.md window.md; do /usr/bin/python3 "$src/tests/bench/fill_performance.py" "$out" "$src/docs/$page"; done

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Puts the benchmarks' outputs (tests/bench/all.sh keeps them in BUILD/bench_outputs/NAME.txt,
-first line: date, commit, machine) into docs/performance.md, between <!-- bench:NAME --> and
+first line: date, commit, machine) into a page of docs/ (performance.md, window.md), between <!-- bench:NAME --> and
 <!-- /bench:NAME -->. A block without an output is left as it is.
-   fill_performance.py OUTPUT_DIR docs/performance.md"""
+   fill_performance.py OUTPUT_DIR docs/PAGE.md"""
 import pathlib
 import re
 import sys

@@ -134,6 +134,46 @@ TEST_CASE("video: a ray is drawn as its hit point, and in full with full_rays", 
   CHECK(full_dot);
 }
 
+TEST_CASE("video: the selected robot's whole ring is drawn, its misses faint, the others' as hit points", "[video][renderer]") {
+  // Robot 1 at (1, 0) m with one ray hitting at (2.6, -2.0) and one missing up to (3.1, 2.1),
+  // near its 3 m reach (both across the grid's lines, which are in the grid's colour too, and
+  // off the desired line); robot 2 at (-1, 0) m sees (-2.6, -2.0). Robot 1 selected: both its rays are lines
+  // (the hit in its colour, the miss in the grid's), robot 2 keeps its dot without a line.
+  SceneView sc = one_robot({0.0, 0.0});
+  sc.robots.push_back(sc.robots[0]);
+  sc.robots[1].position = {-1.0, 0.0};
+  sc.robots[0].sensor_range = sc.robots[1].sensor_range = 3.0;
+  sc.robots[0].ray_hits = {{Eigen::Vector2d(2.6, -2.0)}};
+  sc.robots[1].ray_hits = {{Eigen::Vector2d(-2.6, -2.0)}};
+  sc.robots[0].rays = {{Eigen::Vector2d(2.6, -2.0), true}, {Eigen::Vector2d(3.1, 2.1), false}};
+  sc.selected_robot = 0;
+  RenderOptions o;
+  o.size = {1280, 720};
+  o.charts = false;
+  Renderer r(o, {-5, -5}, {5, 5}, 100.0, 2);
+  r.set_camera({0, 0}, 40.0);
+  cv::Mat frame;
+  r.draw(sc, frame);
+  const auto px = [&](const Eigen::Vector2d& w) {
+    const cv::Point2d p = r.camera().to_pixel(w);
+    return cv::Point(int(std::lround(p.x)), int(std::lround(p.y)));
+  };
+  const auto on_segment = [&](const cv::Mat& mask, Eigen::Vector2d a, Eigen::Vector2d b) {  // fraction of 51 samples in the mask
+    int on = 0, n = 0;
+    for (double t = 0.0; t <= 1.0; t += 0.02, ++n) on += mask.at<unsigned char>(px(a + t * (b - a))) != 0;
+    return double(on) / n;
+  };
+  const cv::Mat own = mask_of(frame, palette::robot(0)), other = mask_of(frame, palette::robot(1)),
+                grid = mask_of(frame, palette::kGrid, 3);
+  CHECK(on_segment(own, {1.3, -0.375}, {2.3, -1.625}) > 0.4);  // its hit, as a line (antialiased: not every sample in the colour)
+  CHECK(on_segment(grid, {1.5, 0.5}, {2.9, 1.9}) > 0.8);   // its miss, faint, to its reach
+  CHECK(on_segment(other, {-1.3, -0.375}, {-2.3, -1.625}) == 0.0);  // robot 2: no line,
+  CHECK(other.at<unsigned char>(px({-2.6, -2.0})) != 0);             // its hit point
+  sc.selected_robot = -1;  // nobody picked: no ring
+  r.draw(sc, frame);
+  CHECK(on_segment(mask_of(frame, palette::kGrid, 3), {1.5, 0.5}, {2.9, 1.9}) < 0.3);
+}
+
 TEST_CASE("video: the charts' time axis grows with the run and draws float noise flat", "[video][renderer]") {
   // Through the pixels: the omega chart of a run whose omega is 1e-9 rad/s has its
   // trace on one row (flat), not spread over the chart as noise would be.

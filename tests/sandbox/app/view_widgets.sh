@@ -17,10 +17,19 @@ open_view() {
   wait_log '^widget run.play '
 }
 
+# The widget's last reported place, once the log has not moved it for 0.3 s (a panel that
+# opens above it, or the column scrolling, moves it a frame or two later).
 widget_center() {
   wait_log "^widget $1 [0-9]"
-  grep "^widget $1 " "$work/view.log" | tail -1 |
-    awk -v ox="$ox" -v oy="$oy" '{ printf "%d %d\n", ox + $3 + $5 / 2, oy + $4 + $6 / 2 }'
+  local last="" now
+  for _ in $(seq 50); do
+    now=$(grep "^widget $1 " "$work/view.log" | tail -1)
+    [ "$now" = "$last" ] && break
+    last=$now
+    sleep 0.3
+  done
+  case $now in *hidden) fail "widget $1 is not drawn (scrolled away or its panel closed)" ;; esac
+  printf '%s\n' "$now" | awk -v ox="$ox" -v oy="$oy" '{ printf "%d %d\n", ox + $3 + $5 / 2, oy + $4 + $6 / 2 }'
 }
 
 click_widget() {

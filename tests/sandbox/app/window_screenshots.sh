@@ -31,11 +31,13 @@ sleep 0.5
 shot run_scenario
 
 # Robot 1 picked (its rays in full, its readings in the Robot panel), the Scenario panel closed.
+toggle scenario controller.k
 robot=$(grep ' robots: ' "$work/view.log" | tail -1 | awk '{ print $4 }' | tr ',' ' ')
 read -r rx ry <<<"$robot"
 xdotool mousemove $((ox + rx)) $((oy + ry)); sleep 0.2; xdotool click 1
 wait_log 'status: robot 1 picked'
-toggle scenario controller.k
+wait_log '^widget robot.deselect [0-9]'
+xdotool mousemove $((ox + 5)) $((oy + 5)); sleep 0.5
 shot robot
 # Robot 4 under the mouse: its readings as a tooltip.
 robot=$(grep ' robots: ' "$work/view.log" | tail -1 | awk '{ print $7 }' | tr ',' ' ')

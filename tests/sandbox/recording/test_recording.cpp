@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "sandbox/drawing/video_recorder.h"
+#include "sandbox/recording/scene_capture.h"
 #include "sandbox/recording/summary_json.h"
 #include "sandbox/recording/telemetry.h"
 #include "sandbox/run/step_loop.h"
@@ -150,4 +151,32 @@ TEST_CASE("recording: the video recorder writes ceil(duration fps / speed) frame
       "ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=codec_name,width,height,nb_read_frames "
       "-of csv=p=0 '" + o.path + "'");
   CHECK(probe.find("h264,320,240,15") == 0);
+}
+
+TEST_CASE("recording: the scene of a picked robot holds its every ray, the others' their hits only", "[recording]") {
+  // A 36-ray ring of 2 m and one circle ahead: robot 2 (index 1) picked.
+  Scenario s = carry::test::scenario_from(
+      "course: {obstacles: [{type: circle, center: [1.8, 1.0], radius: 0.4}]}\n"
+      "sensing: {rays: 36, range: 2.0, occlusion: false}\nsimulation: {duration: 1, seed: 4}\n");
+  Simulation sim(s);
+  for (int k = 0; k < 10; ++k) sim.step();
+  const SceneCapture capture(s);
+  const auto picked = capture(sim, 1);
+  CHECK(picked.selected_robot == 1);
+  REQUIRE(picked.robots[1].rays.size() == 36);
+  for (std::size_t i = 0; i < picked.robots.size(); ++i)
+    if (i != 1) CHECK(picked.robots[i].rays.empty());
+  int hits = 0;
+  for (std::size_t k = 0; k < 36; ++k) {  // each end is the ray's own, from the simulation
+    const auto& ray = sim.rays(1)[k];
+    CHECK((picked.robots[1].rays[k].to - (sim.world().robot_position(1) + ray.distance * ray.direction)).norm() < 1e-12);
+    CHECK(picked.robots[1].rays[k].hit == ray.hit);
+    hits += ray.hit;
+  }
+  CHECK(hits == static_cast<int>(picked.robots[1].ray_hits.size()));
+  CHECK(hits > 0);
+  CHECK(hits < 36);
+  CHECK(capture(sim).selected_robot == -1);      // nobody picked
+  CHECK(capture(sim, 99).selected_robot == -1);  // nor a robot the team does not have
+  CHECK(capture(sim, 99).robots[0].rays.empty());
 }
