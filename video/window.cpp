@@ -5,7 +5,6 @@
 #include <GL/glext.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
-#include <dlfcn.h>
 #include <imgui.h>
 #include <opencv2/imgproc.hpp>
 
@@ -32,28 +31,19 @@ Window* self(GLFWwindow* w) { return static_cast<Window*>(glfwGetWindowUserPoint
 std::string Window::display_problem() {
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display) return "no display: DISPLAY is not set (run under X11, or xvfb-run)";
-  // Ask Xlib directly first: its message names the display, GLFW's does not.
-  void* x11 = dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
-  if (!x11) return "no display: libX11 is not available";
-  using Open = void* (*)(const char*);
-  using Close = int (*)(void*);
-  auto open = reinterpret_cast<Open>(dlsym(x11, "XOpenDisplay"));
-  auto close = reinterpret_cast<Close>(dlsym(x11, "XCloseDisplay"));
-  std::string problem;
-  if (!open || !close) {
-    problem = "no display: libX11 lacks XOpenDisplay";
-  } else if (void* d = open(nullptr)) {
-    close(d);
-  } else {
-    problem = std::string("no display: cannot open X display '") + display + "'";
-  }
-  dlclose(x11);
-  return problem;
+  // Nothing more is asked here: a connection opened and closed to see whether the server
+  // answers would be its last client, and an X server resets when its last client leaves,
+  // refusing the window's own connection a moment later (1 start in 5 under load, 2026-12-21).
+  return "";
 }
 
 Window::Window(const std::string& title, const cv::Size& scene, int panel_width) : scene_(scene) {
   glfwSetErrorCallback(&on_glfw_error);
-  if (!glfwInit()) throw WindowError("cannot start GLFW: " + last_glfw_error());
+  if (!glfwInit()) {
+    const char* display = std::getenv("DISPLAY");
+    throw WindowError("no display: cannot open X display '" + std::string(display ? display : "") + "' (GLFW: " +
+                      last_glfw_error() + ")");
+  }
   glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);  // the scene is drawn pixel for pixel at its size
   window_ = glfwCreateWindow(scene.width + panel_width, scene.height, title.c_str(), nullptr, nullptr);
   if (!window_) {

@@ -40,7 +40,8 @@ struct WindowError : std::runtime_error {
 
 class Window {
  public:
-  /// "" when a display can be opened, else why not (asked of Xlib before GLFW starts).
+  /// "" when there is a display to try (DISPLAY is set), else why not; a display that does not
+  /// answer is reported by the constructor.
   static std::string display_problem();
 
   /// A window of the scene's size and a panel column of `panel_width` px right of it.

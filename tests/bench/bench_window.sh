@@ -11,7 +11,7 @@ src=$(cd "$(dirname "$0")/../.." && pwd)
 # One X server for every run (xvfb-run -a each time may pick the display of the server the
 # last one is still shutting down); it writes its display number once it listens.
 tmp=$(mktemp -d)
-Xvfb -displayfd 3 -screen 0 1700x1000x24 -nolisten tcp 3>"$tmp/display" >/dev/null 2>&1 &
+Xvfb -displayfd 3 -screen 0 1700x1000x24 -nolisten tcp -noreset 3>"$tmp/display" >/dev/null 2>&1 &
 xvfb=$!
 trap 'kill $xvfb 2>/dev/null; rm -rf "$tmp"' EXIT
 for _ in $(seq 100); do grep -q '^[0-9]' "$tmp/display" 2>/dev/null && break; sleep 0.1; done
