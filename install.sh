@@ -11,7 +11,7 @@ packages=(
   libopencv-dev ffmpeg   # drawing, H.264 MP4 through FFmpeg; ffprobe for the tests
   libcairo2-dev pkg-config  # the sweep plots in PNG and SVG
   libompl-dev            # planning
-  libimgui-dev libstb-dev libglfw3-dev libgl-dev libgl1-mesa-dri  # the window: Dear ImGui on GLFW, OpenGL (Mesa)
+  libimgui-dev libstb-dev libglfw3-dev libgl-dev libopengl-dev libgl1-mesa-dri  # the window: Dear ImGui on GLFW, OpenGL (Mesa)
   chromium               # the test that plays an MP4 in a browser
   xvfb xdotool imagemagick  # the test that drives carry view with real X input
   slurm-wlm munge        # the test that runs a sweep as a real Slurm job array
