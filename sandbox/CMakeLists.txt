@@ -131,6 +131,8 @@ add_library(carry_viewer
   app/view_recording.cpp
   app/view_report.cpp
   app/viewer.cpp
+  app/viewer_edits.cpp
+  app/viewer_input.cpp
 )
 target_link_libraries(carry_viewer PUBLIC carry::video carry::experiments PRIVATE carry::video_library carry::window)
 

@@ -168,9 +168,10 @@ std::vector<MouseEvent> Window::take_mouse_events() {
         if (!scene) continue;
         right_ = true;
         break;
-      case Kind::Other:  // the right button let go
+      case Kind::RightUp:
+        if (!right_) continue;
         right_ = false;
-        continue;
+        break;
       case Kind::Move:  // a drag that began on the scene goes on over a panel
         if (!scene && !left_ && !right_) continue;
         break;
@@ -228,7 +229,7 @@ void Window::on_button(GLFWwindow* w, int button, int action, int mods) {
   MouseEvent e;
   e.position = me.cursor_;
   if (button == GLFW_MOUSE_BUTTON_LEFT) e.kind = action == GLFW_PRESS ? Kind::LeftDown : Kind::LeftUp;
-  else if (button == GLFW_MOUSE_BUTTON_RIGHT) e.kind = action == GLFW_PRESS ? Kind::RightDown : Kind::Other;
+  else if (button == GLFW_MOUSE_BUTTON_RIGHT) e.kind = action == GLFW_PRESS ? Kind::RightDown : Kind::RightUp;
   else return;
   me.raw_.push_back(e);
 }

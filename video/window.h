@@ -26,8 +26,8 @@ struct KeyPress {
 
 /// A mouse event over the scene, in the scene frame's pixels.
 struct MouseEvent {
-  enum class Kind { LeftDown, LeftUp, RightDown, Move, Wheel, Other };
-  Kind kind = Kind::Other;
+  enum class Kind { LeftDown, LeftUp, RightDown, RightUp, Move, Wheel };
+  Kind kind = Kind::Move;
   cv::Point position;
   bool left_held = false, right_held = false;  ///< buttons held during a Move
   int wheel = 0;                               ///< > 0 away from the user, < 0 towards
@@ -53,7 +53,7 @@ class Window {
 
   /// Takes the toolkit's events and starts a frame of ImGui widgets.
   void begin_frame();
-  /// Draws `scene` (8-bit BGR, the size given) at the top left, the widgets over it, and shows them.
+  /// Draws `scene` (8-bit BGR, the size given) at the top left, the widgets beside it, and shows them.
   void end_frame(const cv::Mat& scene);
   /// The keys and scene mouse events since the last call that no widget took.
   std::vector<KeyPress> take_keys();
@@ -62,7 +62,6 @@ class Window {
   std::optional<cv::Point> hover() const;
   /// False once the user closed the window.
   bool open() const;
-  cv::Size scene_size() const { return scene_; }
 
  private:
   static void on_key(GLFWwindow* w, int key, int scancode, int action, int mods);
@@ -82,7 +81,7 @@ class Window {
     int key, scancode, mods;
   };
   std::vector<Release> late_releases_;  // of keys pressed in the same frame
-  std::vector<MouseEvent> raw_;  // as the toolkit sent them (Other: the right button let go)
+  std::vector<MouseEvent> raw_;  // as the toolkit sent them
   cv::Point cursor_;
   bool left_ = false, right_ = false;  // buttons held, pressed over the scene
 };

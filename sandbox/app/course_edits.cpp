@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <exception>
 
+#include "agents/avoidance_law.h"
+#include "agents/control_law.h"
+#include "sandbox/model/scenario_loader.h"
 #include "sandbox/model/scenario_writer.h"
 
 namespace carry::sandbox {
@@ -39,6 +42,36 @@ std::string save_edited(const Scenario& s, const std::string& path) {
   } catch (const std::exception& e) {
     return std::string("cannot save: ") + e.what();
   }
+}
+
+std::string file_problem(const Scenario& s) {
+  try {
+    Scenario file = s;
+    file.task.route.clear();  // as save_edited writes it
+    parse_scenario(scenario_yaml(file), "the window");
+    return "";
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+}
+
+std::string edit_problem(const Scenario& before, const Scenario& after) {
+  const std::string why = file_problem(after);
+  return why.empty() || why == file_problem(before) ? "" : why;
+}
+
+bool restarts_run(const Scenario& a, const Scenario& b) {
+  const auto differs = [](const agents::ParamTable& table, const agents::Params& x, const agents::Params& y) {
+    for (const auto& spec : table)
+      if (!spec.live && x.has(spec.key) && y.has(spec.key) && x.values(spec.key) != y.values(spec.key)) return true;
+    return false;
+  };
+  if (a.controller.gains.law == b.controller.gains.law &&
+      differs(agents::control_law_table(a.controller.gains.law), a.controller.gains.params, b.controller.gains.params))
+    return true;
+  const auto pa = a.avoidance.laws.find(a.avoidance.law), pb = b.avoidance.laws.find(b.avoidance.law);
+  return a.avoidance.law == b.avoidance.law && pa != a.avoidance.laws.end() && pb != b.avoidance.laws.end() &&
+         differs(agents::avoidance_law_table(a.avoidance.law), pa->second, pb->second);
 }
 
 const std::vector<std::pair<std::string, std::string>>& viewer_help() {

@@ -1,5 +1,5 @@
 #pragma once
-// What the window does to a course when the user edits it, and its key help.
+// What the window does to a course and a scenario when the user edits them, and its key help.
 
 #include <Eigen/Core>
 #include <string>
@@ -21,6 +21,15 @@ std::string toggle_avoidance(Scenario& s);
 /// Writes the edited scenario to `path` without its planned route (planned again when it
 /// runs). Returns the status line: saved, or why not.
 std::string save_edited(const Scenario& s, const std::string& path);
+/// "" when a scenario file of `s` would load, else the loader's message ("the window:LINE:COL:
+/// key: ..."): what Save writes must be a file carry run accepts.
+std::string file_problem(const Scenario& s);
+/// What makes `after` a file that would not load where `before` would (or would for another
+/// reason): the refusal of an edit; "" when the edit adds no problem.
+std::string edit_problem(const Scenario& before, const Scenario& after);
+/// Whether going from `before` to `after` changes a value a law reads only at its start
+/// (a parameter declared live: false, such as theta0): the run starts again with it.
+bool restarts_run(const Scenario& before, const Scenario& after);
 /// The window's controls: (keys, what they do), in the order the help lists them.
 const std::vector<std::pair<std::string, std::string>>& viewer_help();
 

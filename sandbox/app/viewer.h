@@ -3,7 +3,8 @@
 // drawn by the video renderer; the user pauses, steps, drags and adds obstacles,
 // moves the goal (the plan is redone), switches the laws and edits their parameters in
 // the panels, records an MP4 and saves the edited course. This file is the control
-// logic; view_panels.h the panels, video/window.h the GLFW window.
+// logic's entry point (the session: viewer_session.h); view_panels.h the panels,
+// video/window.h the GLFW window.
 
 #include <Eigen/Core>
 #include <string>

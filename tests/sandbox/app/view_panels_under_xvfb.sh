@@ -6,7 +6,8 @@
 #    resized in the Sensors panel; Save writes all of it, and carry accepts the file;
 #  - a robot clicked in the scene is picked (the Robot panel shows it), h opens the help;
 #  - an obstacle deleted from the Obstacles panel's list, one added by its button (refused on
-#    the team's start, where a file could not have it);
+#    the team's start, where a file could not have it); Save to a path typed in the Run panel;
+#  - an obstacle dragged onto the team's start is refused and goes back;
 #  - without a display carry view says so and exits 1.
 #   view_panels_under_xvfb.sh CARRY_EXE SOURCE_DIR
 set -euo pipefail
@@ -15,14 +16,6 @@ src=$2
 source "$(dirname "$0")/xvfb_session.sh"
 source "$(dirname "$0")/view_widgets.sh"
 
-# Opens or closes a panel by its header; waits until a widget inside it is drawn or hidden.
-toggle() {
-  local before
-  before=$(grep -c "^widget $2 " "$work/view.log" || true)
-  click_widget "panel.$1"
-  for _ in $(seq 100); do [ "$(grep -c "^widget $2 " "$work/view.log" || true)" -gt "$before" ] && return 0; sleep 0.05; done
-  fail "the $1 panel did not open or close"
-}
 
 # Run panel and Scenario panel on paper_n6.
 open_view "$src/assets/scenarios/paper_n6.yaml" --paused --save "$work/panels.yaml"
@@ -76,7 +69,11 @@ wait_log 'status: added a circle at'
 added=$(grep 'status: added a circle at' "$work/view.log" | tail -1 | sed -n 's/.*at (\(.*\), \(.*\))$/\1 \2/p')
 click_widget run.save
 wait_log "status: saved $work/obstacles.yaml"
+type_into run.save_path "$work/renamed.yaml"  # Save writes where the Run panel says
+click_widget run.save
+wait_log "status: saved $work/renamed.yaml"
 quit_view
+cmp -s "$work/obstacles.yaml" "$work/renamed.yaml" || fail "the file saved under the typed path differs"
 grep -q 'center: \[5, 0.9\]' "$work/obstacles.yaml" && fail "the deleted circle at (5, 0.9) is still in the file"
 grep -q 'center: \[10, -1\]' "$work/obstacles.yaml" || fail "the second circle is gone: $(grep -A6 '^course' "$work/obstacles.yaml")"
 read -r ax ay <<<"$added"
@@ -84,6 +81,18 @@ line=$(grep 'radius: 0.25' "$work/obstacles.yaml") || fail "no added circle (rad
 read -r fx fy <<<"$(printf '%s' "$line" | sed -n 's/.*center: \[\([^,]*\), \([^]]*\)\].*/\1 \2/p')"
 awk -v a="$ax" -v b="$ay" -v x="$fx" -v y="$fy" 'BEGIN { d = (a - x) ^ 2 + (b - y) ^ 2; exit !(d < 1e-4) }' ||
   fail "the circle added at ($ax, $ay) is at ($fx, $fy) in the file"
+
+# fig9's circle at (10, -1) dragged onto the team's start (pixel x = 409.5 + 40 (x - 5),
+# y = 360 - 40 y): refused, and back where it was.
+open_view "$src/assets/courses/fig9.yaml" --paused --center 5,0 --scale 40 --save "$work/dragged.yaml"
+xdotool mousemove $((ox + 610)) $((oy + 400)) mousedown 1
+for x in 560 510 460 410 360 310 260 210; do xdotool mousemove $((ox + x)) $((oy + 360)); sleep 0.05; done
+xdotool mouseup 1
+wait_log 'status: refused: .*overlaps the payload'
+xdotool key s
+wait_log "status: saved $work/dragged.yaml"
+quit_view
+grep -q 'center: \[10, -1\]' "$work/dragged.yaml" || fail "the refused drop did not put the circle back: $(grep -A4 '^course' "$work/dragged.yaml")"
 
 # No display: a message and exit code 1, never a crash.
 set +e
@@ -96,4 +105,4 @@ set -e
   fail "without DISPLAY: exit $rc_unset, $(cat "$work/nodisplay.txt")"
 [ $rc_bad = 1 ] && grep -q "cannot open X display ':9999'" "$work/baddisplay.txt" ||
   fail "with a display that is not there: exit $rc_bad, $(cat "$work/baddisplay.txt")"
-echo "PASS: play, pause, step, typed k, refused lambda, law combo, sensors, save, robot pick, help, obstacle list, no display"
+echo "PASS: play, pause, step, typed k, refused lambda, law combo, sensors, save, robot pick, help, obstacle list, typed save path, refused drop, no display"

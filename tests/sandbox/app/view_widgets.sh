@@ -5,6 +5,7 @@
 #   widget_center NAME       "X Y" in screen pixels of the widget's centre (waits for it)
 #   click_widget NAME        a left click on it
 #   type_into NAME TEXT      double-click it (a number box turns into a text box), type TEXT, Enter
+#   toggle PANEL INSIDE      a click on the panel's header; waits until its widget INSIDE is drawn or hidden
 #   quit_view                q, and waits for a clean exit
 
 open_view() {
@@ -54,6 +55,15 @@ type_into() {
   xdotool type --delay 60 "$2"
   xdotool key Return
   sleep 0.3
+}
+
+# Waits for a new line about INSIDE in the log: a state, not a time.
+toggle() {
+  local before
+  before=$(grep -c "^widget $2 " "$work/view.log" || true)
+  click_widget "panel.$1"
+  for _ in $(seq 100); do [ "$(grep -c "^widget $2 " "$work/view.log" || true)" -gt "$before" ] && return 0; sleep 0.05; done
+  fail "the $1 panel did not open or close"
 }
 
 quit_view() {

@@ -15,15 +15,6 @@ shot() {  # the window only
   import -window root -crop "${WIDTH}x${HEIGHT}+${ox}+${oy}" +repage "$out/$1.png"
   echo "wrote $out/$1.png"
 }
-# Opens or closes a panel by a click on its header; waits until a widget of it is reported
-# drawn or hidden (a new line in the log, so a state and not a time).
-toggle() {
-  local before
-  before=$(grep -c "^widget $2 " "$work/view.log" || true)
-  click_widget "panel.$1"
-  for _ in $(seq 100); do [ "$(grep -c "^widget $2 " "$work/view.log" || true)" -gt "$before" ] && return 0; sleep 0.05; done
-  fail "the $1 panel did not open or close"
-}
 
 open_view "$src/assets/courses/dense.yaml" --speed 20 --pause-at 60
 wait_log 'status: paused at t = 60 s'

@@ -15,7 +15,6 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
-[ -n "${KEEP_WORK:-}" ] && cleanup() { [ -n "${view_pid:-}" ] && kill "$view_pid" 2>/dev/null; kill "$xvfb_pid" 2>/dev/null; echo "kept $work"; }
 fail() { echo "FAIL: $*"; [ -f "$work/view.log" ] && tail -5 "$work/view.log"; exit 1; }
 # Waits until carry view's --report-state log ($work/view.log) has a line matching the
 # pattern: a state, not a fixed time (a loaded machine draws fewer frames a second). The
