@@ -26,6 +26,50 @@ void on_glfw_error(int, const char* text) { last_glfw_error() = text; }
 
 Window* self(GLFWwindow* w) { return static_cast<Window*>(glfwGetWindowUserPointer(w)); }
 
+// A texture and a framebuffer that draws into it (or reads from it).
+GLuint make_target(GLuint& texture, int width, int height) {
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, nullptr);
+  GLuint framebuffer = 0;
+  glGenFramebuffers(1, &framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+  const GLenum complete = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (complete != GL_FRAMEBUFFER_COMPLETE) throw WindowError("the OpenGL context cannot draw into or read from a texture");
+  return framebuffer;
+}
+
+// Everything ImGui's backend draws from, in order; false when something is drawn left of
+// `column_x` (a tooltip over the scene, a popup wider than the column). Vertices, not clip
+// rectangles, tell: a top-level window's first clip rectangle is the whole display. A pixel
+// of antialiased fringe left of the column's edge is let go.
+bool draw_data_bytes(const ImDrawData& d, float column_x, std::vector<char>& out) {
+  out.clear();
+  const auto put = [&out](const void* p, std::size_t n) {
+    const char* c = static_cast<const char*>(p);
+    out.insert(out.end(), c, c + n);
+  };
+  for (int l = 0; l < d.CmdListsCount; ++l) {
+    const ImDrawList& list = *d.CmdLists[l];
+    for (const ImDrawVert& v : list.VtxBuffer)
+      if (v.pos.x < column_x - 1.0f) return false;
+    for (const ImDrawCmd& c : list.CmdBuffer) {
+      put(&c.ClipRect, sizeof c.ClipRect);
+      put(&c.TextureId, sizeof c.TextureId);
+      put(&c.VtxOffset, sizeof c.VtxOffset);
+      put(&c.IdxOffset, sizeof c.IdxOffset);
+      put(&c.ElemCount, sizeof c.ElemCount);
+    }
+    put(list.VtxBuffer.Data, list.VtxBuffer.size_in_bytes());
+    put(list.IdxBuffer.Data, list.IdxBuffer.size_in_bytes());
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string Window::display_problem() {
@@ -37,7 +81,8 @@ std::string Window::display_problem() {
   return "";
 }
 
-Window::Window(const std::string& title, const cv::Size& scene, int panel_width) : scene_(scene) {
+Window::Window(const std::string& title, const cv::Size& scene, int panel_width)
+    : scene_(scene), panel_width_(panel_width) {
   glfwSetErrorCallback(&on_glfw_error);
   if (!glfwInit()) {
     const char* display = std::getenv("DISPLAY");
@@ -74,23 +119,18 @@ Window::Window(const std::string& title, const cv::Size& scene, int panel_width)
   // The scene goes to the screen as a copy, not as a textured quad: Mesa's software GL
   // copies a framebuffer blit of the same size and format row by row, where drawing the
   // quad through its shader and converting BGR on upload took half the frame (issue 29).
-  glGenTextures(1, &texture_);
-  glBindTexture(GL_TEXTURE_2D, texture_);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, scene.width, scene.height, 0, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, nullptr);
-  glGenFramebuffers(1, &framebuffer_);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
-  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
-  const GLenum complete = glCheckFramebufferStatus(GL_READ_FRAMEBUFFER);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  if (complete != GL_FRAMEBUFFER_COMPLETE) throw WindowError("the OpenGL context cannot read a framebuffer from a texture");
+  framebuffer_ = make_target(texture_, scene.width, scene.height);
+  // The panels are drawn into a window-sized target only when they change and copied from it
+  // otherwise: most frames only the scene moves, and ImGui's drawing cost as much as the copy.
+  panel_framebuffer_ = make_target(panel_texture_, scene.width + panel_width, scene.height);
   upload_.create(scene.height, scene.width, CV_8UC4);
 }
 
 Window::~Window() {
   glDeleteFramebuffers(1, &framebuffer_);
   glDeleteTextures(1, &texture_);
+  glDeleteFramebuffers(1, &panel_framebuffer_);
+  glDeleteTextures(1, &panel_texture_);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
@@ -118,15 +158,36 @@ void Window::end_frame(const cv::Mat& scene) {
   glBindTexture(GL_TEXTURE_2D, texture_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, scene_.width, scene_.height, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, upload_.data);
+  glViewport(0, 0, scene_.width + panel_width_, scene_.height);  // no clear: the scene and the panel column cover the window
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+  glBlitFramebuffer(0, 0, scene_.width, scene_.height, 0, 0, scene_.width, scene_.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  draw_panels();
+  glfwSwapBuffers(window_);
+}
+
+void Window::draw_panels() {
   ImGui::Render();
+  ImDrawData* d = ImGui::GetDrawData();
   int w = 0, h = 0;
   glfwGetFramebufferSize(window_, &w, &h);
-  glViewport(0, 0, w, h);  // no clear: the scene and the panel column cover the window
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
-  glBlitFramebuffer(0, 0, scene_.width, scene_.height, 0, h - scene_.height, scene_.width, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  if (w != scene_.width + panel_width_ || h != scene_.height ||
+      !draw_data_bytes(*d, static_cast<float>(scene_.width), panel_now_)) {
+    panel_cached_ = false;  // drawn over the scene as well (or a window not of the size asked): straight to the screen
+    ImGui_ImplOpenGL3_RenderDrawData(d);
+    return;
+  }
+  if (!panel_cached_ || panel_now_ != panel_drawn_) {
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, panel_framebuffer_);
+    ImGui_ImplOpenGL3_RenderDrawData(d);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    panel_drawn_.swap(panel_now_);
+    panel_cached_ = true;
+  }
+  const int x0 = scene_.width, x1 = scene_.width + panel_width_;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, panel_framebuffer_);
+  glBlitFramebuffer(x0, 0, x1, scene_.height, x0, 0, x1, scene_.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-  glfwSwapBuffers(window_);
 }
 
 std::vector<KeyPress> Window::take_keys() {

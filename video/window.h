@@ -74,6 +74,12 @@ class Window {
   GLFWwindow* window_ = nullptr;
   cv::Size scene_;
   unsigned int texture_ = 0, framebuffer_ = 0;  // the scene's texture, read through a framebuffer
+  int panel_width_ = 0;
+  // The panel column as last drawn, and what it was drawn from: ImGui's draw lists, byte for byte.
+  unsigned int panel_texture_ = 0, panel_framebuffer_ = 0;
+  std::vector<char> panel_drawn_, panel_now_;
+  bool panel_cached_ = false;
+  void draw_panels();
   cv::Mat upload_;  // the scene as GL stores it
   std::vector<KeyPress> keys_;
   std::vector<int> pressed_;  // keys pressed since the last frame began

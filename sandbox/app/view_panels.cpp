@@ -101,6 +101,7 @@ bool Panels::edit_param(const std::string& id, const agents::ParamSpec& spec, ag
 
 PanelRequests Panels::draw(PanelState& state, const Scenario& scenario, const Simulation& sim, int left, int height) {
   Frame f{state, scenario, sim, {}};
+  refresh_readouts(f);
   rects_.clear();  // only what this frame draws
   ImGui::SetNextWindowPos(ImVec2(float(left), 0.0f));
   ImGui::SetNextWindowSize(ImVec2(float(kPanelWidth), float(height)));
@@ -121,10 +122,21 @@ PanelRequests Panels::draw(PanelState& state, const Scenario& scenario, const Si
   return std::move(f.out);
 }
 
+void Panels::refresh_readouts(const Frame& f) {
+  const auto now = std::chrono::steady_clock::now();
+  const bool due = now - readouts_.at >= std::chrono::milliseconds(100);
+  if (!due && !f.state.paused && readouts_.robot == f.state.selected_robot) return;
+  readouts_.at = now;
+  readouts_.robot = f.state.selected_robot;
+  readouts_.clock = fmt("t = %.2f s of ", f.sim.time()) + fmt("%g s", f.scenario.simulation.duration);
+  readouts_.robot_lines = robot_lines(f.sim, f.state.selected_robot);
+}
+
 void Panels::run_panel(Frame& f) {
   ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   if (!header("Run", "panel.run")) return;
-  ImGui::Text("t = %.2f s of %g s", f.sim.time(), f.scenario.simulation.duration);
+  ImGui::TextUnformatted(readouts_.clock.c_str());
+  note("run.clock");
   if (ImGui::Button(f.state.paused ? "Play" : "Pause", ImVec2(60, 0))) f.state.paused = !f.state.paused;
   note("run.play");
   ImGui::SameLine();
@@ -365,7 +377,7 @@ void Panels::robot_panel(Frame& f) {
   if (!header("Robot", "panel.robot")) return;
   if (picked) ImGui::SetScrollHereY(0.0f);  // a robot just picked: its panel in view
   if (f.state.selected_robot < 0) return ImGui::TextDisabled("click a robot in the scene");
-  for (const auto& l : robot_lines(f.sim, f.state.selected_robot)) ImGui::TextUnformatted(l.c_str());
+  for (const auto& l : readouts_.robot_lines) ImGui::TextUnformatted(l.c_str());
   if (ImGui::Button("let go of it")) f.state.selected_robot = -1;
   note("robot.deselect");
 }

@@ -7,6 +7,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <chrono>
 #include <map>
 #include <optional>
 #include <string>
@@ -74,8 +75,20 @@ class Panels {
   void note(const std::string& name);
   bool header(const char* title, const std::string& name);  // a panel's collapsing header
 
+  /// Refreshes the live readouts (the clock, the picked robot's lines) at most 10 times a
+  /// wall second while running: digits that change every frame cannot be read, and the
+  /// window redraws the column only when its pixels change.
+  void refresh_readouts(const Frame& f);
+
   WidgetRects rects_;
   int shown_robot_ = -1;  // the robot the Robot panel showed last frame
+  struct Readouts {
+    std::chrono::steady_clock::time_point at;
+    int robot = -1;
+    std::string clock;
+    std::vector<std::string> robot_lines;
+  };
+  Readouts readouts_;
   std::map<std::string, std::vector<double>> typing_;  // a value being typed or dragged, by widget
 };
 

@@ -2,6 +2,8 @@
 # The window's Dear ImGui panels under Xvfb, each widget clicked where the window says it
 # drew it (--report-state's "widget NAME X Y W H"), with real X input (xdotool):
 #  - Play / Pause and Step buttons; an exact k typed into its box; a refused value says why;
+#  - the panel column, kept by the window between the frames it does not change in, still
+#    shows the clock moving while running and the step when paused;
 #  - the control-law combo switches the law (the HUD names it), the range ring switched on and
 #    resized in the Sensors panel; Save writes all of it, and carry accepts the file;
 #  - a robot clicked in the scene is picked (the Robot panel shows it), h opens the help;
@@ -19,12 +21,20 @@ source "$(dirname "$0")/view_widgets.sh"
 
 # Run panel and Scenario panel on paper_n6.
 open_view "$src/assets/scenarios/paper_n6.yaml" --paused --save "$work/panels.yaml"
+shot_widget run.clock "$work/clock0.png"
 click_widget run.play
 wait_log 'status: running'
+sleep 0.5; shot_widget run.clock "$work/clock1.png"
+sleep 0.5; shot_widget run.clock "$work/clock2.png"
+same_pixels "$work/clock1.png" "$work/clock2.png" && fail "the Run panel's clock did not move while running"
 click_widget run.play
 wait_log 'status: paused$'
+sleep 0.3; shot_widget run.clock "$work/clock3.png"
 click_widget run.step
 wait_log 'status: stepped 0.1 s'
+sleep 0.3; shot_widget run.clock "$work/clock4.png"
+same_pixels "$work/clock3.png" "$work/clock4.png" && fail "the Run panel's clock does not show the step"
+same_pixels "$work/clock0.png" "$work/clock1.png" && fail "the Run panel's clock did not leave t = 0"
 type_into controller.k 0.35
 wait_log 'status: k = 0.35$'
 type_into controller.lambda 0  # lambda > 0: the box takes it, the run refuses it

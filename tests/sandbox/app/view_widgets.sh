@@ -6,6 +6,8 @@
 #   click_widget NAME        a left click on it
 #   type_into NAME TEXT      double-click it (a number box turns into a text box), type TEXT, Enter
 #   toggle PANEL INSIDE      a click on the panel's header; waits until its widget INSIDE is drawn or hidden
+#   shot_widget NAME FILE    a screenshot of the widget's rectangle
+#   same_pixels A B          true when two images have the same pixels
 #   quit_view                q, and waits for a clean exit
 
 open_view() {
@@ -32,6 +34,15 @@ widget_center() {
   case $now in *hidden) fail "widget $1 is not drawn (scrolled away or its panel closed)" ;; esac
   printf '%s\n' "$now" | awk -v ox="$ox" -v oy="$oy" '{ printf "%d %d\n", ox + $3 + $5 / 2, oy + $4 + $6 / 2 }'
 }
+
+shot_widget() {
+  widget_center "$1" >/dev/null  # waits until it is drawn and steady
+  local x y w h
+  read -r x y w h < <(grep "^widget $1 " "$work/view.log" | tail -1 | awk '{ print $3, $4, $5, $6 }')
+  import -window root -crop "${w}x${h}+$((ox + x))+$((oy + y))" +repage "$2"
+}
+
+same_pixels() { [ "$(compare -metric AE "$1" "$2" null: 2>&1)" = "0" ]; }
 
 click_widget() {
   local xy
