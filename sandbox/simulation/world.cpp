@@ -127,16 +127,24 @@ void World::build_weld() {
 }
 
 void World::build_rigid(const b2Vec2& c) {
+  robot_fixtures_.assign(def_.robots.attach.size(), nullptr);
+  if (!def_.obstacles.empty() || def_.rays_cast) add_team_discs();
+  // The whole system as one body; Box2D wants I about the body origin. The discs have no
+  // density: the mass is the system's either way.
+  detail::set_mass(payload_, mass_, c, inertia_ + mass_ * com_local_.squaredNorm());
+}
+
+void World::add_team_discs() {
+  if (!robots_.empty() || discs_) return;  // welded robots are bodies with their discs
+  discs_ = true;
   const auto& r = def_.robots;
   b2CircleShape disc;
   disc.m_radius = static_cast<float>(r.radius);
-  for (const auto& a : r.attach) {
-    disc.m_p = to_b2(a);
+  for (std::size_t i = 0; i < r.attach.size(); ++i) {
+    disc.m_p = to_b2(r.attach[i]);
     team_fixtures_.push_back(detail::add_team_fixture(payload_, disc));
-    robot_fixtures_.push_back(team_fixtures_.back());
+    robot_fixtures_[i] = team_fixtures_.back();
   }
-  // The whole system as one body; Box2D wants I about the body origin.
-  detail::set_mass(payload_, mass_, c, inertia_ + mass_ * com_local_.squaredNorm());
 }
 
 void World::set_robot_force(int i, const Eigen::Vector2d& force) { forces_.at(i) = force; }

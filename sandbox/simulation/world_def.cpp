@@ -10,6 +10,7 @@ WorldDef world_def(const Scenario& s) {
   d.robots = s.robots;
   d.floor = s.floor;
   d.obstacles = s.course.obstacles;
+  d.rays_cast = s.sensing.enabled;
   d.dt = s.simulation.dt;
   d.attachment = s.simulation.attachment;
   d.velocity_iterations = s.simulation.velocity_iterations;

@@ -21,6 +21,9 @@ struct WorldDef {
   Attachment attachment = Attachment::Weld;
   int velocity_iterations = 8;                ///< Box2D solver iterations, >= 1
   int position_iterations = 3;                ///< Box2D solver iterations, >= 0
+  /// Rays are cast in this world (range sensing): a rigid team's robot discs, which stop
+  /// them, are made even where there is no obstacle for them to touch.
+  bool rays_cast = false;
 };
 
 /// The world of a scenario.
