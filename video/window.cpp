@@ -39,7 +39,10 @@ GLuint make_target(GLuint& texture, int width, int height) {
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
   const GLenum complete = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (complete != GL_FRAMEBUFFER_COMPLETE) throw WindowError("the OpenGL context cannot draw into or read from a texture");
+  if (complete != GL_FRAMEBUFFER_COMPLETE) {
+    glDeleteFramebuffers(1, &framebuffer);  // the texture is the caller's to delete
+    throw WindowError("the OpenGL context cannot draw into or read from a texture");
+  }
   return framebuffer;
 }
 
@@ -114,24 +117,36 @@ Window::Window(const std::string& title, const cv::Size& scene, int panel_width)
   ImGui::GetIO().IniFilename = nullptr;  // the layout is the program's, not a file's in the working folder
   ImGui::StyleColorsLight();
   ImGui_ImplGlfw_InitForOpenGL(window_, false);
-  if (!ImGui_ImplOpenGL3_Init()) throw WindowError("the OpenGL context cannot run Dear ImGui's OpenGL 3 backend");
-
-  // The scene goes to the screen as a copy, not as a textured quad: Mesa's software GL
-  // copies a framebuffer blit of the same size and format row by row, where drawing the
-  // quad through its shader and converting BGR on upload took half the frame (issue 29).
-  framebuffer_ = make_target(texture_, scene.width, scene.height);
-  // The panels are drawn into a window-sized target only when they change and copied from it
-  // otherwise: most frames only the scene moves, and ImGui's drawing cost as much as the copy.
-  panel_framebuffer_ = make_target(panel_texture_, scene.width + panel_width, scene.height);
+  try {  // no destructor runs for a constructor that throws: release() undoes what was made
+    if (!ImGui_ImplOpenGL3_Init()) throw WindowError("the OpenGL context cannot run Dear ImGui's OpenGL 3 backend");
+    imgui_gl3_ = true;
+    make_targets();
+  } catch (...) {
+    release();
+    throw;
+  }
   upload_.create(scene.height, scene.width, CV_8UC4);
 }
 
-Window::~Window() {
+void Window::make_targets() {
+  // The scene goes to the screen as a copy, not as a textured quad: Mesa's software GL
+  // copies a framebuffer blit of the same size and format row by row, where drawing the
+  // quad through its shader and converting BGR on upload took half the frame (issue 29).
+  framebuffer_ = make_target(texture_, scene_.width, scene_.height);
+  // The panels are drawn into a window-sized target only when they change and copied from it
+  // otherwise: most frames only the scene moves, and ImGui's drawing cost as much as the copy.
+  panel_framebuffer_ = make_target(panel_texture_, scene_.width + panel_width_, scene_.height);
+}
+
+Window::~Window() { release(); }
+
+void Window::release() {
+  // Deleting the name 0 is allowed and does nothing.
   glDeleteFramebuffers(1, &framebuffer_);
   glDeleteTextures(1, &texture_);
   glDeleteFramebuffers(1, &panel_framebuffer_);
   glDeleteTextures(1, &panel_texture_);
-  ImGui_ImplOpenGL3_Shutdown();
+  if (imgui_gl3_) ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
   glfwDestroyWindow(window_);

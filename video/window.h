@@ -79,7 +79,10 @@ class Window {
   unsigned int panel_texture_ = 0, panel_framebuffer_ = 0;
   std::vector<char> panel_drawn_, panel_now_;
   bool panel_cached_ = false;
+  bool imgui_gl3_ = false;  // Dear ImGui's OpenGL 3 backend initialised
   void draw_panels();
+  void make_targets();  // the scene's and the panels' textures with their framebuffers
+  void release();       // everything the constructor made, in reverse
   cv::Mat upload_;  // the scene as GL stores it
   std::vector<KeyPress> keys_;
   std::vector<int> pressed_;  // keys pressed since the last frame began

@@ -10,7 +10,8 @@
 #  - an obstacle deleted from the Obstacles panel's list, one added by its button (refused on
 #    the team's start, where a file could not have it); Save to a path typed in the Run panel;
 #  - an obstacle dragged onto the team's start is refused and goes back;
-#  - without a display carry view says so and exits 1.
+#  - without a display, or without an OpenGL context (no driver; OpenGL 2.1), carry view says
+#    so and exits 1.
 #   view_panels_under_xvfb.sh CARRY_EXE SOURCE_DIR
 set -euo pipefail
 carry=$1
@@ -110,9 +111,18 @@ env -u DISPLAY "$carry" view "$src/assets/scenarios/paper_n6.yaml" >"$work/nodis
 rc_unset=$?
 DISPLAY=:9999 "$carry" view "$src/assets/scenarios/paper_n6.yaml" >"$work/baddisplay.txt" 2>&1
 rc_bad=$?
+# A display but no OpenGL context: Mesa finds no driver, or offers less than the panels' GL 3.
+LIBGL_DRIVERS_PATH=/nonexistent "$carry" view "$src/assets/scenarios/paper_n6.yaml" >"$work/nogl.txt" 2>&1
+rc_nogl=$?
+MESA_GL_VERSION_OVERRIDE=2.1 "$carry" view "$src/assets/scenarios/paper_n6.yaml" >"$work/oldgl.txt" 2>&1
+rc_oldgl=$?
 set -e
 [ $rc_unset = 1 ] && grep -q 'carry view needs a window: no display' "$work/nodisplay.txt" ||
   fail "without DISPLAY: exit $rc_unset, $(cat "$work/nodisplay.txt")"
 [ $rc_bad = 1 ] && grep -q "cannot open X display ':9999'" "$work/baddisplay.txt" ||
   fail "with a display that is not there: exit $rc_bad, $(cat "$work/baddisplay.txt")"
-echo "PASS: play, pause, step, typed k, refused lambda, law combo, sensors, save, robot pick, help, obstacle list, typed save path, refused drop, no display"
+[ $rc_nogl = 1 ] && grep -q 'carry view needs a window: cannot make an OpenGL window' "$work/nogl.txt" ||
+  fail "without an OpenGL driver: exit $rc_nogl, $(cat "$work/nogl.txt")"
+[ $rc_oldgl = 1 ] && grep -q "carry view needs a window: the OpenGL context cannot run Dear ImGui's OpenGL 3 backend" "$work/oldgl.txt" ||
+  fail "with OpenGL 2.1: exit $rc_oldgl, $(cat "$work/oldgl.txt")"
+echo "PASS: play, pause, step, typed k, refused lambda, law combo, sensors, save, robot pick, help, obstacle list, typed save path, refused drop, no display, no OpenGL context"
