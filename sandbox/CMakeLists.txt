@@ -125,6 +125,7 @@ target_compile_definitions(carry_commands PRIVATE CARRY_MODULE_DIR="${carry_modu
 add_library(carry_viewer
   app/course_edits.cpp
   app/live_values.cpp
+  app/robot_readout.cpp
   app/view_camera.cpp
   app/view_overlay.cpp
   app/view_panels.cpp

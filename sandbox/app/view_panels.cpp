@@ -11,6 +11,7 @@
 #include "agents/control_law.h"
 #include "agents/safety_filter.h"
 #include "sandbox/app/course_edits.h"
+#include "sandbox/app/robot_readout.h"
 #include "sandbox/model/number_text.h"
 #include "sandbox/model/sensor_keys.h"
 #include "sandbox/simulation/world.h"
@@ -18,15 +19,6 @@
 namespace carry::sandbox {
 
 namespace {
-
-std::string fmt(const char* f, double a) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, a);
-  return b;
-}
-std::string vec_text(const Eigen::Vector2d& v, const char* unit) {
-  return "(" + number_text(v.x()) + ", " + number_text(v.y()) + ") " + unit;
-}
 
 // A value is shown with up to ten significant digits: the file's value as written
 // (0.2 shows 0.2), never rounded to the widget's precision when it is changed.
@@ -128,7 +120,7 @@ void Panels::refresh_readouts(const Frame& f) {
   if (!due && !f.state.paused && readouts_.robot == f.state.selected_robot) return;
   readouts_.at = now;
   readouts_.robot = f.state.selected_robot;
-  readouts_.clock = fmt("t = %.2f s of ", f.sim.time()) + fmt("%g s", f.scenario.simulation.duration);
+  readouts_.clock = formatted("t = %.2f s of ", f.sim.time()) + formatted("%g s", f.scenario.simulation.duration);
   readouts_.robot_lines = robot_lines(f.sim, f.state.selected_robot);
 }
 
@@ -302,7 +294,7 @@ void Panels::obstacles_panel(Frame& f) {
       ImGui::TableNextColumn();
       Eigen::Vector2d lo, hi;
       obstacles::bounds(o, lo, hi);
-      ImGui::TextUnformatted(vec_text(0.5 * (lo + hi), "m").c_str());
+      ImGui::TextUnformatted(vector_text(0.5 * (lo + hi), "m").c_str());
       ImGui::TableNextColumn();
       ImGui::PushID(i);
       if (ImGui::SmallButton("delete")) f.out.delete_obstacle = i;
@@ -332,33 +324,6 @@ void Panels::camera_panel(Frame& f) {
   int rays = static_cast<int>(f.state.rays);
   if (ImGui::Combo("rays", &rays, "off\0hit points\0in full\0")) f.state.rays = static_cast<PanelState::Rays>(rays);
   note("camera.rays");
-}
-
-std::vector<std::string> robot_lines(const Simulation& sim, int i) {
-  std::vector<std::string> out;
-  if (i < 0 || i >= sim.robot_count()) return out;
-  const auto& agent = sim.agents()[i];
-  const auto& m = sim.measurement(i);
-  const World& w = sim.world();
-  out.push_back("robot " + std::to_string(i + 1) + (w.attached(i) ? "" : " (detached)") +
-                (sim.robot_failed(i) ? " (failed)" : ""));
-  if (sim.scenario().avoidance.enabled) out.push_back(std::string("mode: ") + agent.avoidance_mode_name() + (agent.frozen() ? ", frozen" : ""));
-  out.push_back("force u_i: " + vec_text(w.robot_force(i), "N"));
-  out.push_back("reads its velocity: " + vec_text(m.velocity, "m/s"));
-  if (m.has_heading) out.push_back("reads its heading: " + fmt("%.2f deg", m.heading * 180.0 / M_PI));
-  if (!m.ranges.empty()) {
-    int hits = 0;
-    double nearest = INFINITY;
-    for (const auto& r : m.ranges)
-      if (r.hit) ++hits, nearest = std::min(nearest, r.distance);
-    out.push_back("scan: " + std::to_string(hits) + " of " + std::to_string(m.ranges.size()) + " rays hit" +
-                  (hits ? ", nearest " + fmt("%.3f m", nearest) : "") + ", " + fmt("%.2f s old", m.range_age));
-  }
-  const Eigen::Vector4d e = agent.estimates();
-  out.push_back("estimates [m^, a_fx^, a_fy^, a_v^]:");
-  out.push_back("  [" + number_text(e(0)) + ", " + number_text(e(1)) + ", " + number_text(e(2)) + ", " + number_text(e(3)) + "]");
-  out.push_back("error integral: " + vec_text(agent.error_integral(), "m"));
-  return out;
 }
 
 void Panels::robot_tooltip(const Simulation& sim, int robot) const {

@@ -92,7 +92,4 @@ class Panels {
   std::map<std::string, std::vector<double>> typing_;  // a value being typed or dragged, by widget
 };
 
-/// The robot's readings and state as text lines (the robot panel and the tooltip).
-std::vector<std::string> robot_lines(const Simulation& sim, int robot);
-
 }  // namespace carry::sandbox
