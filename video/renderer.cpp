@@ -50,6 +50,12 @@ void Renderer::set_camera(const Eigen::Vector2d& center, double scale) {
   camera_ = Camera(world_viewport(options_.size, options_.charts), center, scale);
 }
 
+void Renderer::set_size(const cv::Size& size) {
+  if (size.width < 320 || size.height < 240) throw std::invalid_argument("Renderer: frame size must be at least 320x240");
+  options_.size = size;
+  set_camera(camera_.center(), camera_.scale());
+}
+
 void Renderer::set_charts(bool charts) {
   options_.charts = charts;
   set_camera(camera_.center(), camera_.scale());

@@ -45,6 +45,8 @@ class Renderer {
   void set_follow(bool follow) { options_.follow = follow; }
   void set_full_rays(bool full) { options_.full_rays = full; }
   void set_charts(bool charts);
+  /// Frames of another size from the next one on (a resized window); at least 320 x 240.
+  void set_size(const cv::Size& size);
   const RenderOptions& options() const { return options_; }
   /// The HUD's lines as drawn in the last frame (what a user reads there).
   const std::vector<std::string>& hud_text() const { return hud_text_; }

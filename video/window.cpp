@@ -26,6 +26,8 @@ void on_glfw_error(int, const char* text) { last_glfw_error() = text; }
 
 Window* self(GLFWwindow* w) { return static_cast<Window*>(glfwGetWindowUserPointer(w)); }
 
+const cv::Size kMinScene(320, 240);  // the renderer's least frame
+
 // A texture and a framebuffer that draws into it (or reads from it).
 GLuint make_target(GLuint& texture, int width, int height) {
   glGenTextures(1, &texture);
@@ -92,7 +94,7 @@ Window::Window(const std::string& title, const cv::Size& scene, int panel_width)
     throw WindowError("no display: cannot open X display '" + std::string(display ? display : "") + "' (GLFW: " +
                       last_glfw_error() + ")");
   }
-  glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);  // the scene is drawn pixel for pixel at its size
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);  // the scene is drawn again at the new size, pixel for pixel
   window_ = glfwCreateWindow(scene.width + panel_width, scene.height, title.c_str(), nullptr, nullptr);
   if (!window_) {
     const std::string why = last_glfw_error();
@@ -100,6 +102,7 @@ Window::Window(const std::string& title, const cv::Size& scene, int panel_width)
     throw WindowError("cannot make an OpenGL window: " + why);
   }
   glfwMakeContextCurrent(window_);
+  glfwSetWindowSizeLimits(window_, kMinScene.width + panel_width, kMinScene.height, GLFW_DONT_CARE, GLFW_DONT_CARE);
   glfwSwapInterval(1);  // a real display's refresh; Xvfb has none and draws as fast as it can
   glfwSetWindowUserPointer(window_, this);
   // Ours, each passing the event on to ImGui's backend (installed without its own callbacks),
@@ -125,7 +128,12 @@ Window::Window(const std::string& title, const cv::Size& scene, int panel_width)
     release();
     throw;
   }
-  upload_.create(scene.height, scene.width, CV_8UC4);
+}
+
+cv::Size Window::scene_size() const {
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  return {std::max(kMinScene.width, w - panel_width_), std::max(kMinScene.height, h)};
 }
 
 void Window::make_targets() {
@@ -136,6 +144,18 @@ void Window::make_targets() {
   // The panels are drawn into a window-sized target only when they change and copied from it
   // otherwise: most frames only the scene moves, and ImGui's drawing cost as much as the copy.
   panel_framebuffer_ = make_target(panel_texture_, scene_.width + panel_width_, scene_.height);
+  upload_.create(scene_.height, scene_.width, CV_8UC4);
+  panel_cached_ = false;
+}
+
+void Window::resize_targets(const cv::Size& scene) {
+  glDeleteFramebuffers(1, &framebuffer_);
+  glDeleteTextures(1, &texture_);
+  glDeleteFramebuffers(1, &panel_framebuffer_);
+  glDeleteTextures(1, &panel_texture_);
+  framebuffer_ = texture_ = panel_framebuffer_ = panel_texture_ = 0;
+  scene_ = scene;
+  make_targets();
 }
 
 Window::~Window() { release(); }
@@ -166,16 +186,26 @@ void Window::begin_frame() {
 }
 
 void Window::end_frame(const cv::Mat& scene) {
-  if (scene.type() != CV_8UC3 || scene.size() != scene_ || !scene.isContinuous())
-    throw std::invalid_argument("Window::end_frame: the scene is not a continuous 8-bit BGR frame of the window's size");
+  if (scene.type() != CV_8UC3 || !scene.isContinuous() || scene.cols < kMinScene.width || scene.rows < kMinScene.height)
+    throw std::invalid_argument("Window::end_frame: the scene is not a continuous 8-bit BGR frame of at least 320 x 240");
+  if (scene.size() != scene_) resize_targets(scene.size());
   // BGRA, bottom row first: the layout GL stores, so that the upload is a copy too.
   for (int r = 0; r < scene_.height; ++r) cv::cvtColor(scene.row(r), upload_.row(scene_.height - 1 - r), cv::COLOR_BGR2BGRA);
   glBindTexture(GL_TEXTURE_2D, texture_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, scene_.width, scene_.height, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, upload_.data);
-  glViewport(0, 0, scene_.width + panel_width_, scene_.height);  // no clear: the scene and the panel column cover the window
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  glViewport(0, 0, w, h);
+  // The scene at the top left; no clear, as the scene and the panel column cover the window,
+  // but for the frame or two after a resize that the scene has not caught up with.
+  if (w != scene_.width + panel_width_ || h != scene_.height) {
+    glClearColor(0.9f, 0.9f, 0.9f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
-  glBlitFramebuffer(0, 0, scene_.width, scene_.height, 0, 0, scene_.width, scene_.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBlitFramebuffer(0, 0, scene_.width, scene_.height, 0, h - scene_.height, scene_.width, h, GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   draw_panels();
   glfwSwapBuffers(window_);

@@ -44,8 +44,8 @@ class Window {
   /// answer is reported by the constructor.
   static std::string display_problem();
 
-  /// A window of the scene's size and a panel column of `panel_width` px right of it.
-  /// Throws WindowError when no OpenGL context can be made.
+  /// A window of the scene's size and a panel column of `panel_width` px right of it; the user
+  /// may resize it (scene_size()). Throws WindowError when no OpenGL context can be made.
   Window(const std::string& title, const cv::Size& scene, int panel_width);
   ~Window();
   Window(const Window&) = delete;
@@ -53,8 +53,12 @@ class Window {
 
   /// Takes the toolkit's events and starts a frame of ImGui widgets.
   void begin_frame();
-  /// Draws `scene` (8-bit BGR, the size given) at the top left, the widgets beside it, and shows them.
+  /// Draws `scene` (8-bit BGR, of scene_size() or the size before a resize) at the top left,
+  /// the widgets beside it, and shows them.
   void end_frame(const cv::Mat& scene);
+  /// The scene's size the window has room for now: its size less the panel column, at least
+  /// 320 x 240 (the renderer's least).
+  cv::Size scene_size() const;
   /// The keys and scene mouse events since the last call that no widget took.
   std::vector<KeyPress> take_keys();
   std::vector<MouseEvent> take_mouse_events();
@@ -81,7 +85,8 @@ class Window {
   bool panel_cached_ = false;
   bool imgui_gl3_ = false;  // Dear ImGui's OpenGL 3 backend initialised
   void draw_panels();
-  void make_targets();  // the scene's and the panels' textures with their framebuffers
+  void make_targets();  // the scene's and the panels' textures with their framebuffers, at scene_
+  void resize_targets(const cv::Size& scene);
   void release();       // everything the constructor made, in reverse
   cv::Mat upload_;  // the scene as GL stores it
   std::vector<KeyPress> keys_;

@@ -1,5 +1,7 @@
 #include "sandbox/app/view_recording.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <exception>
 #include <iomanip>
 #include <sstream>
@@ -7,11 +9,14 @@
 namespace carry::sandbox {
 
 ViewRecording::ViewRecording(const std::string& path, const cv::Size& size, double t)
-    : writer_(path, size, kFps), next_t_(t) {}
+    : writer_(path, size, kFps), size_(size), next_t_(t) {}
 
 void ViewRecording::add(const cv::Mat& frame, double t, double speed) {
+  if (t + 1e-9 < next_t_) return;
+  const cv::Mat* out = &frame;
+  if (frame.size() != size_) cv::resize(frame, scaled_, size_, 0, 0, cv::INTER_AREA), out = &scaled_;
   while (t + 1e-9 >= next_t_) {
-    writer_.write(frame);
+    writer_.write(*out);
     next_t_ += speed / kFps;
   }
 }

@@ -2,7 +2,8 @@
 // A recording made in the window (key m), at the simulated time scale as carry run
 // --video does: a frame per 1/30 of `speed` simulated seconds, so that it plays at the
 // speed it was watched. A frame drawn late is written as often as its time needs;
-// paused stretches add nothing.
+// paused stretches add nothing. The file keeps the size it was started at: frames of a
+// window resized since are scaled to it.
 
 #include <opencv2/core.hpp>
 
@@ -39,7 +40,9 @@ class ViewRecording {
 
  private:
   video::Mp4Writer writer_;
-  double next_t_;  // the simulated time of the next frame [s]
+  cv::Size size_;
+  cv::Mat scaled_;  // a frame of another size, scaled to size_
+  double next_t_;   // the simulated time of the next frame [s]
 };
 
 }  // namespace carry::sandbox

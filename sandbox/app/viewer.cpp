@@ -37,6 +37,7 @@ int Viewer::run() {
   long frames = 0;
   while (window_.open()) {
     window_.begin_frame();
+    follow_window_size();
     bool quit = false;
     for (const auto& key : window_.take_keys())
       if (!handle_key(key)) quit = true;
@@ -120,6 +121,14 @@ void Viewer::advance(double seconds) {
     status(std::string(loop_->info().diverged ? "diverged" : "welds torn") + " at t = " + number_text(w.time()) +
            " s, as carry run would report it: r resets");
   }
+}
+
+void Viewer::follow_window_size() {
+  const cv::Size room = window_.scene_size();
+  if (room == cv::Size(o_.width, o_.height)) return;
+  o_.width = room.width, o_.height = room.height;  // what the next frames, a fit and a new recording use
+  renderer_->set_size(room);
+  status("view " + std::to_string(room.width) + " x " + std::to_string(room.height) + " px");
 }
 
 void Viewer::fit_camera() {

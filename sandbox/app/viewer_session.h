@@ -33,6 +33,7 @@ class Viewer {
   void restart();
   void advance(double seconds);
   void fit_camera();
+  void follow_window_size();  // the scene drawn at the size the window has room for
   void replan();
   void apply_obstacles();  // the course's edits into the running world
   void keep_payload_in_view();
