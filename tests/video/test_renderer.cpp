@@ -362,3 +362,22 @@ TEST_CASE("video: plan.png draws the map with y up: the path, an obstacle below 
   CHECK(obst_box.width == Approx((right - left) / 8.0).epsilon(0.05));
   CHECK(obst_box.height == Approx(obst_box.width).epsilon(0.02));
 }
+
+TEST_CASE("video: a renderer set to another size draws frames of it, the camera's centre and scale kept",
+          "[video][renderer]") {
+  Renderer r = renderer();
+  SceneView sc = one_robot({0.0, 0.0});
+  cv::Mat frame;
+  r.draw(sc, frame);
+  REQUIRE(frame.size() == cv::Size(1280, 720));
+  r.set_size({640, 480});
+  r.draw(sc, frame);
+  CHECK(frame.size() == cv::Size(640, 480));
+  CHECK(r.camera().scale() == 40.0);
+  // The robot at (1, 0) m, 40 px right of the view's centre, is drawn there in the new frame.
+  const cv::Point2d at = r.camera().to_pixel({1.0, 0.0});
+  CHECK(at.x == Approx(320.0 + 40.0));
+  CHECK(at.y == Approx(240.0));
+  CHECK(cv::countNonZero(mask_of(frame, palette::robot(0))(cv::Rect(int(at.x) - 3, int(at.y) - 3, 7, 7))) > 0);
+  CHECK_THROWS_AS(r.set_size({319, 480}), std::invalid_argument);
+}
