@@ -63,7 +63,7 @@ carry_tests(sandbox LIBRARIES carry::app carry_test_support SOURCES
   sandbox/recording/test_recording.cpp
   sandbox/simulation/test_steady_state.cpp
   sandbox/simulation/test_stop_on_stall.cpp
-  sandbox/simulation/test_rigid_discs.cpp
+  sandbox/simulation/test_team_fixtures.cpp
   sandbox/simulation/test_world.cpp
   sandbox/model/test_yaml_comments.cpp)
 

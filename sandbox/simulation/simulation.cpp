@@ -101,7 +101,7 @@ void Simulation::set_parameters(const Scenario& edited) {
   scenario_.floor.mu_f = edited.floor.mu_f;
   scenario_.floor.mu_v = edited.floor.mu_v;
   world_.set_floor(edited.floor.mu_f, edited.floor.mu_v);
-  if (scenario_.sensing.enabled) world_.add_team_discs();  // the rays a rigid team's robots stop
+  if (scenario_.sensing.enabled) world_.add_team_fixtures();  // the team's shapes stop rays
   for (int i = 0; i < static_cast<int>(agents_.size()); ++i) agents_[i].set_config(agent_config(scenario_, i));
   // Sensors the change concerns start anew (a ring resized or switched on); the others keep
   // their state (a velocity sensor's delay line, its noise stream).

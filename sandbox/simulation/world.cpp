@@ -40,9 +40,10 @@ World::World(const WorldDef& def)
   com_ = p.position + rotation_ * com_local_;
 
   payload_ = detail::add_dynamic_body(*world_, to_b2(p.position), static_cast<float>(p.angle));
-  b2PolygonShape box;
-  box.SetAsBox(static_cast<float>(p.size.x() / 2), static_cast<float>(p.size.y() / 2));
-  team_fixtures_.push_back(detail::add_team_fixture(payload_, box));
+  // The team's shapes only where something can touch them or a ray stop at them; made here,
+  // in the order of the bodies, or by add_team_fixtures() when that comes later.
+  team_shapes_ = !def_.obstacles.empty() || def_.rays_cast;
+  if (team_shapes_) add_payload_box();
 
   if (def_.attachment == Attachment::Weld)
     build_weld();
@@ -103,13 +104,11 @@ void World::build_weld() {
   const auto& r = def_.robots;
   detail::set_mass(payload_, p.mass, b2Vec2(0.0f, 0.0f), p.inertia);
 
-  b2CircleShape disc;
-  disc.m_radius = static_cast<float>(r.radius);
   for (std::size_t i = 0; i < r.attach.size(); ++i) {
     const Eigen::Vector2d& a = r.attach[i];
     b2Body* body = detail::add_dynamic_body(*world_, payload_->GetWorldPoint(to_b2(a)), payload_->GetAngle());
-    team_fixtures_.push_back(detail::add_team_fixture(body, disc));
-    robot_fixtures_.push_back(team_fixtures_.back());
+    robots_.push_back(body);
+    robot_fixtures_.push_back(team_shapes_ ? add_robot_disc(i) : nullptr);
     detail::set_mass(body, robot_masses_[i], b2Vec2(0.0f, 0.0f), robot_inertias_[i]);
 
     // Stiffness 0: a rigid weld, up to the solver's flex. The anchors are given in the
@@ -122,29 +121,39 @@ void World::build_weld() {
     jd.referenceAngle = 0.0f;
     jd.collideConnected = false;
     world_->CreateJoint(&jd);
-    robots_.push_back(body);
   }
 }
 
 void World::build_rigid(const b2Vec2& c) {
   robot_fixtures_.assign(def_.robots.attach.size(), nullptr);
-  if (!def_.obstacles.empty() || def_.rays_cast) add_team_discs();
+  if (team_shapes_)
+    for (std::size_t i = 0; i < robot_fixtures_.size(); ++i) robot_fixtures_[i] = add_robot_disc(i);
   // The whole system as one body; Box2D wants I about the body origin. The discs have no
   // density: the mass is the system's either way.
   detail::set_mass(payload_, mass_, c, inertia_ + mass_ * com_local_.squaredNorm());
 }
 
-void World::add_team_discs() {
-  if (!robots_.empty() || discs_) return;  // welded robots are bodies with their discs
-  discs_ = true;
-  const auto& r = def_.robots;
+void World::add_payload_box() {
+  b2PolygonShape box;
+  box.SetAsBox(static_cast<float>(def_.payload.size.x() / 2), static_cast<float>(def_.payload.size.y() / 2));
+  team_fixtures_.push_back(detail::add_team_fixture(payload_, box));
+}
+
+// Robot i's disc: on its own body (welded), or on the team's one body at its attachment (rigid).
+b2Fixture* World::add_robot_disc(std::size_t i) {
   b2CircleShape disc;
-  disc.m_radius = static_cast<float>(r.radius);
-  for (std::size_t i = 0; i < r.attach.size(); ++i) {
-    disc.m_p = to_b2(r.attach[i]);
-    team_fixtures_.push_back(detail::add_team_fixture(payload_, disc));
-    robot_fixtures_[i] = team_fixtures_.back();
-  }
+  disc.m_radius = static_cast<float>(def_.robots.radius);
+  if (robots_.empty()) disc.m_p = to_b2(def_.robots.attach[i]);
+  team_fixtures_.push_back(detail::add_team_fixture(robots_.empty() ? payload_ : robots_[i], disc));
+  return team_fixtures_.back();
+}
+
+void World::add_team_fixtures() {
+  if (team_shapes_) return;
+  team_shapes_ = true;
+  add_payload_box();
+  for (std::size_t i = 0; i < robot_fixtures_.size(); ++i)
+    if (attached_[i]) robot_fixtures_[i] = add_robot_disc(i);
 }
 
 void World::set_robot_force(int i, const Eigen::Vector2d& force) { forces_.at(i) = force; }

@@ -86,12 +86,12 @@ class World {
   const WorldDef& definition() const { return def_; }
 
   /// Robot i's own disc (a payload fixture in rigid mode); null once it has let go, and in a
-  /// rigid team that nothing can touch or see (no obstacles, no rays: add_team_discs()).
+  /// team that nothing can touch or see (no obstacles, no rays: add_team_fixtures()).
   const b2Fixture* robot_fixture(int i) const { return robot_fixtures_[i]; }
-  /// A rigid team's robot discs, if not made yet: for obstacles added later or rays switched on.
-  /// Without them each robot is a point mass of the team's one body, and Box2D does not move
-  /// a thousand discs' bounding boxes through its broadphase every step (issue 26).
-  void add_team_discs();
+  /// The team's shapes (the payload's box, the robots' discs), if not made yet: for obstacles
+  /// added later or rays switched on. Without them the bodies are masses and joints only, and
+  /// Box2D does not move their bounding boxes through its broadphase every step (issue 26).
+  void add_team_fixtures();
 
   b2World& box2d() { return *world_; }
   const b2World& box2d() const { return *world_; }
@@ -147,8 +147,10 @@ class World {
   b2Body* obstacle_body_ = nullptr;
   std::vector<std::vector<b2Fixture*>> obstacle_fixtures_;
   std::vector<b2Fixture*> team_fixtures_;
-  std::vector<b2Fixture*> robot_fixtures_;  // per robot, null once detached (or no discs yet)
-  bool discs_ = false;                      // a rigid team's discs made
+  std::vector<b2Fixture*> robot_fixtures_;  // per robot, null once detached (or no shapes yet)
+  bool team_shapes_ = false;                // the team's fixtures made
+  void add_payload_box();
+  b2Fixture* add_robot_disc(std::size_t i);
   b2Body* payload_ = nullptr;
   std::vector<b2Body*> robots_;  // empty in rigid mode: robots are payload fixtures
   std::vector<Eigen::Vector2d> forces_;

@@ -15,7 +15,7 @@ void World::set_obstacles(const std::vector<obstacles::ObstacleDef>& list) {
   obstacle_body_ = nullptr;
   obstacle_fixtures_.clear();
   def_.obstacles = list;
-  if (!list.empty()) add_team_discs();
+  if (!list.empty()) add_team_fixtures();
   build_obstacles();
 }
 

@@ -1,7 +1,7 @@
-// A rigid team's robot discs are Box2D fixtures only where something can touch them or a
-// ray can stop at them (world.h, add_team_discs): without them the team moves exactly as
-// with them, and discs made later (an obstacle added, the range ring switched on) are the
-// ones a world built with them from the start has.
+// The team's shapes (the payload's box, the robots' discs) are Box2D fixtures only where
+// something can touch them or a ray can stop at them (world.h, add_team_fixtures): without
+// them the team moves exactly as with them, welded or rigid, and shapes made later (an
+// obstacle added, the range ring switched on) are the ones a world built with them has.
 
 #include <catch2/catch.hpp>
 #include <Eigen/Geometry>
@@ -16,18 +16,19 @@ using carry::test::source_path;
 
 namespace {
 
-Scenario rigid_n6(const std::vector<std::string>& more = {}) {
-  std::vector<std::string> o{"simulation.attachment=rigid", "simulation.duration=6"};
+Scenario n6(const std::string& attachment, const std::vector<std::string>& more = {}) {
+  std::vector<std::string> o{"simulation.attachment=" + attachment, "simulation.duration=6"};
   o.insert(o.end(), more.begin(), more.end());
   return load_scenario(source_path("assets/scenarios/paper_n6.yaml"), o);
 }
 
 }  // namespace
 
-TEST_CASE("sandbox: a rigid team moves bit for bit the same without its discs in Box2D", "[sandbox][world][rigid]") {
-  const Scenario sc = rigid_n6();
+TEST_CASE("sandbox: a team moves bit for bit the same without its shapes in Box2D", "[sandbox][world][fixtures]") {
+  const std::string mode = GENERATE("weld", "rigid");
+  const Scenario sc = n6(mode);
   Simulation bare(sc), with_discs(sc);
-  with_discs.world_mut().add_team_discs();
+  with_discs.world_mut().add_team_fixtures();
   REQUIRE(bare.world().robot_fixture(0) == nullptr);  // else this compares a world with itself
   REQUIRE(with_discs.world().robot_fixture(0) != nullptr);
   const Eigen::Vector2d start = bare.world().com_position();
@@ -47,11 +48,12 @@ TEST_CASE("sandbox: a rigid team moves bit for bit the same without its discs in
   CHECK((bare.world().com_position() - start).norm() > 0.05);  // it moved (from about 2.5 s on)
 }
 
-TEST_CASE("sandbox: an obstacle added to a rigid team without discs meets the robots' discs", "[sandbox][world][rigid]") {
+TEST_CASE("sandbox: an obstacle added to a team without shapes meets the robots' discs", "[sandbox][world][fixtures]") {
+  const std::string mode = GENERATE("weld", "rigid");
   // A disc of 0.1 m, 0.15 m out from robot 0's disc along its side's normal: the clearance is
   // measured to that disc, not to the payload's side (the robot's radius farther), as in a
   // world built with it.
-  Simulation sim(rigid_n6());
+  Simulation sim(n6(mode));
   World& w = sim.world_mut();
   REQUIRE(w.robot_fixture(0) == nullptr);
   const Eigen::Vector2d robot = w.robot_position(0);
@@ -71,17 +73,18 @@ TEST_CASE("sandbox: an obstacle added to a rigid team without discs meets the ro
   REQUIRE(w.robot_fixture(0) != nullptr);
   CHECK_THAT(w.clearance(), Catch::Matchers::WithinAbs(0.15, 1e-5));
 
-  Scenario from_start = rigid_n6();
+  Scenario from_start = n6(mode);
   from_start.course.obstacles = {disc};
   Simulation built(from_start);
   CHECK(built.world().clearance() == w.clearance());
 }
 
-TEST_CASE("sandbox: the range ring switched on in a rigid team reads what a team built with it reads",
-          "[sandbox][world][rigid][sensing]") {
+TEST_CASE("sandbox: the range ring switched on in a team reads what a team built with it reads",
+          "[sandbox][world][fixtures][sensing]") {
+  const std::string mode = GENERATE("weld", "rigid");
   const std::vector<std::string> ring{"sensing={rays: 72, range: 4.0, occlusion: true, noise: 0}"};
-  Simulation later(rigid_n6());
-  Simulation built(rigid_n6(ring));
+  Simulation later(n6(mode));
+  Simulation built(n6(mode, ring));
   REQUIRE(built.world().robot_fixture(0) != nullptr);
   later.set_parameters(built.scenario());
   REQUIRE(later.world().robot_fixture(0) != nullptr);
