@@ -104,3 +104,13 @@ TEST_CASE("sandbox: the range ring switched on in a team reads what a team built
   }
   CHECK(stopped_by_team > 0);
 }
+
+TEST_CASE("sandbox: shapes made after a welded robot let go leave it out", "[sandbox][world][fixtures]") {
+  Simulation sim(n6("weld"));
+  World& w = sim.world_mut();
+  w.detach_robot(2);
+  w.add_team_fixtures();
+  for (int i = 0; i < w.robot_count(); ++i) CHECK((w.robot_fixture(i) == nullptr) == (i == 2));
+  sim.step();  // and the world steps with them
+  CHECK(w.time() > 0.0);
+}
