@@ -24,7 +24,8 @@ void ViewRecording::add(const cv::Mat& frame, double t, double speed) {
 std::string ViewRecording::start(std::unique_ptr<ViewRecording>& out, const std::string& path, const cv::Size& size,
                                  double t, double speed) {
   try {
-    out = std::make_unique<ViewRecording>(path, size, t);
+    // H.264 wants even sides; a window resized by hand may have odd ones (its frames are scaled).
+    out = std::make_unique<ViewRecording>(path, cv::Size(size.width & ~1, size.height & ~1), t);
     std::ostringstream s;
     s << "recording " << path << " at x" << std::setprecision(3) << speed << " (simulated time)";
     return s.str();

@@ -2,8 +2,8 @@
 // A recording made in the window (key m), at the simulated time scale as carry run
 // --video does: a frame per 1/30 of `speed` simulated seconds, so that it plays at the
 // speed it was watched. A frame drawn late is written as often as its time needs;
-// paused stretches add nothing. The file keeps the size it was started at: frames of a
-// window resized since are scaled to it.
+// paused stretches add nothing. The file keeps the size it was started at, each side made
+// even (H.264): frames of another size (an odd side, a window resized since) are scaled to it.
 
 #include <opencv2/core.hpp>
 

@@ -7,8 +7,9 @@
 #  - the control-law combo switches the law (the HUD names it), the range ring switched on and
 #    resized in the Sensors panel; Save writes all of it, and carry accepts the file;
 #  - a robot clicked in the scene is picked (the Robot panel shows it), h opens the help;
-#  - the window resized: the scene drawn at its new size, the panels at the new edge, a
-#    recording begun before at the size it began with;
+#  - the window resized (to odd sides): the scene drawn at its new size, the panels at the
+#    new edge, a recording begun before at the size it began with, one begun after at the
+#    new size made even;
 #  - an obstacle deleted from the Obstacles panel's list, one added by its button (refused on
 #    the team's start, where a file could not have it); Save to a path typed in the Run panel;
 #  - an obstacle dragged onto the team's start is refused and goes back;
@@ -68,25 +69,34 @@ grep -Eq 'rays: 36' "$work/panels.yaml" || fail "the rays typed in the window ar
 
 # The window resized: the scene is drawn at the size it has room for, the panel column moves
 # with the window's edge and takes clicks there.
-# A recording begun before keeps its size (1280 x 720), the frames scaled to it.
+# A recording begun before keeps its size (1280 x 720), the frames scaled to it; one begun
+# after takes the new size, its odd sides made even (H.264 has no odd ones).
 open_view "$src/assets/scenarios/paper_n6.yaml" --paused --record "$work/resize"
 click_widget run.record
 wait_log 'status: recording'
-xdotool windowsize "$win" 1300 800
-wait_log 'status: view 900 x 800 px'
+xdotool windowsize "$win" 1301 801
+wait_log 'status: view 901 x 801 px'
 wait_log '^widget run.play 90[0-9] '
 click_widget run.play
 wait_log 'status: running'
 sleep 1
 click_widget run.record
 wait_log 'status: saved .*resize_1.mp4'
-size=$(ffprobe -v error -select_streams v:0 -show_entries stream=width,height -of csv=p=0 "$work/resize_1.mp4")
-[ "$size" = "1280,720" ] || fail "the recording across the resize is $size, not 1280,720"
-import -window root -crop 1300x800+"$ox"+"$oy" +repage "$work/resized.png"
+click_widget run.record
+wait_log 'status: recording .*resize_2.mp4'
+sleep 1
+click_widget run.record
+wait_log 'status: saved .*resize_2.mp4'
+video_size() { ffprobe -v error -select_streams v:0 -show_entries stream=width,height -of csv=p=0 "$1"; }
+[ "$(video_size "$work/resize_1.mp4")" = "1280,720" ] ||
+  fail "the recording across the resize is $(video_size "$work/resize_1.mp4"), not 1280,720"
+[ "$(video_size "$work/resize_2.mp4")" = "900,800" ] ||
+  fail "the recording after the resize is $(video_size "$work/resize_2.mp4"), not 900,800"
+import -window root -crop 1301x801+"$ox"+"$oy" +repage "$work/resized.png"
 pixel() { convert "$work/resized.png" -crop "1x1+$1+$2" -format '%[fx:int(255*r)],%[fx:int(255*g)],%[fx:int(255*b)]' info:; }
-# The status line (24 px, white, a grey rule on top) at the bottom of the 800 px scene.
-[ "$(pixel 5 776)" = "200,200,200" ] && [ "$(pixel 5 790)" = "255,255,255" ] ||
-  fail "the resized scene's status line is not at its bottom: $(pixel 5 776) at y = 776, $(pixel 5 790) at y = 790"
+# The status line (24 px, white, a grey rule on top) at the bottom of the 801 px scene.
+[ "$(pixel 5 777)" = "200,200,200" ] && [ "$(pixel 5 791)" = "255,255,255" ] ||
+  fail "the resized scene's status line is not at its bottom: $(pixel 5 777) at y = 777, $(pixel 5 791) at y = 791"
 quit_view
 
 # Obstacles panel on fig9 (three obstacles): delete the first from the list, add one by the button.
