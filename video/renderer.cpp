@@ -30,6 +30,13 @@ cv::Rect world_viewport(const cv::Size& size, bool charts) {
   return {0, 0, w, size.height};
 }
 
+namespace {
+void check_size(const cv::Size& s) {
+  if (s.width < kMinFrameWidth || s.height < kMinFrameHeight)
+    throw std::invalid_argument("Renderer: frame size must be at least 320x240");
+}
+}  // namespace
+
 Renderer::Renderer(const RenderOptions& options, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
                    double duration, int robots)
     : options_(options),
@@ -39,8 +46,7 @@ Renderer::Renderer(const RenderOptions& options, const Eigen::Vector2d& lo, cons
       duration_(duration),
       robots_(robots),
       robot_error_(robots) {
-  if (options.size.width < 320 || options.size.height < 240)
-    throw std::invalid_argument("Renderer: frame size must be at least 320x240");
+  check_size(options.size);
   if (options.follow)
     camera_ = Camera(world_viewport(options.size, options.charts), 0.5 * (lo + hi),
                      world_viewport(options.size, options.charts).width / options.follow_width);
@@ -51,7 +57,7 @@ void Renderer::set_camera(const Eigen::Vector2d& center, double scale) {
 }
 
 void Renderer::set_size(const cv::Size& size) {
-  if (size.width < 320 || size.height < 240) throw std::invalid_argument("Renderer: frame size must be at least 320x240");
+  check_size(size);
   options_.size = size;
   set_camera(camera_.center(), camera_.scale());
 }

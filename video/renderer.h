@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "video/camera.h"
+#include "video/frame_limits.h"
 #include "video/scene.h"
 
 namespace carry::video {

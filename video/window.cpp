@@ -1,5 +1,7 @@
 #include "video/window.h"
 
+#include "video/frame_limits.h"
+
 #define GL_GLEXT_PROTOTYPES  // framebuffer objects (GL 3.0), exported by libGL
 #include <GLFW/glfw3.h>
 #include <GL/glext.h>
@@ -26,7 +28,7 @@ void on_glfw_error(int, const char* text) { last_glfw_error() = text; }
 
 Window* self(GLFWwindow* w) { return static_cast<Window*>(glfwGetWindowUserPointer(w)); }
 
-const cv::Size kMinScene(320, 240);  // the renderer's least frame
+const cv::Size kMinScene(kMinFrameWidth, kMinFrameHeight);
 
 // A texture and a framebuffer that draws into it (or reads from it).
 GLuint make_target(GLuint& texture, int width, int height) {
@@ -148,12 +150,17 @@ void Window::make_targets() {
   panel_cached_ = false;
 }
 
-void Window::resize_targets(const cv::Size& scene) {
+void Window::delete_targets() {
+  // Deleting the name 0 is allowed and does nothing.
   glDeleteFramebuffers(1, &framebuffer_);
   glDeleteTextures(1, &texture_);
   glDeleteFramebuffers(1, &panel_framebuffer_);
   glDeleteTextures(1, &panel_texture_);
   framebuffer_ = texture_ = panel_framebuffer_ = panel_texture_ = 0;
+}
+
+void Window::resize_targets(const cv::Size& scene) {
+  delete_targets();
   scene_ = scene;
   make_targets();
 }
@@ -161,11 +168,7 @@ void Window::resize_targets(const cv::Size& scene) {
 Window::~Window() { release(); }
 
 void Window::release() {
-  // Deleting the name 0 is allowed and does nothing.
-  glDeleteFramebuffers(1, &framebuffer_);
-  glDeleteTextures(1, &texture_);
-  glDeleteFramebuffers(1, &panel_framebuffer_);
-  glDeleteTextures(1, &panel_texture_);
+  delete_targets();
   if (imgui_gl3_) ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
@@ -207,18 +210,15 @@ void Window::end_frame(const cv::Mat& scene) {
   glBlitFramebuffer(0, 0, scene_.width, scene_.height, 0, h - scene_.height, scene_.width, h, GL_COLOR_BUFFER_BIT,
                     GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  draw_panels();
+  draw_panels(w == scene_.width + panel_width_ && h == scene_.height);
   glfwSwapBuffers(window_);
 }
 
-void Window::draw_panels() {
+void Window::draw_panels(bool window_fits_scene) {
   ImGui::Render();
   ImDrawData* d = ImGui::GetDrawData();
-  int w = 0, h = 0;
-  glfwGetFramebufferSize(window_, &w, &h);
-  if (w != scene_.width + panel_width_ || h != scene_.height ||
-      !draw_data_bytes(*d, static_cast<float>(scene_.width), panel_now_)) {
-    panel_cached_ = false;  // drawn over the scene as well (or a window not of the size asked): straight to the screen
+  if (!window_fits_scene || !draw_data_bytes(*d, static_cast<float>(scene_.width), panel_now_)) {
+    panel_cached_ = false;  // drawn over the scene as well (or the scene not yet resized): straight to the screen
     ImGui_ImplOpenGL3_RenderDrawData(d);
     return;
   }

@@ -84,8 +84,9 @@ class Window {
   std::vector<char> panel_drawn_, panel_now_;
   bool panel_cached_ = false;
   bool imgui_gl3_ = false;  // Dear ImGui's OpenGL 3 backend initialised
-  void draw_panels();
-  void make_targets();  // the scene's and the panels' textures with their framebuffers, at scene_
+  void draw_panels(bool window_fits_scene);  // cached only when the window is scene + column
+  void make_targets();    // the scene's and the panels' textures with their framebuffers, at scene_
+  void delete_targets();
   void resize_targets(const cv::Size& scene);
   void release();       // everything the constructor made, in reverse
   cv::Mat upload_;  // the scene as GL stores it
