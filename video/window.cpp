@@ -177,11 +177,10 @@ void Window::release() {
 }
 
 void Window::begin_frame() {
-  // Dear ImGui 1.86 reads a key as held or not once a frame: a press and release within one
-  // frame (a quick tap, xdotool) would never be seen. Such a release comes a frame late.
-  for (const auto& [key, scancode, mods] : late_releases_) ImGui_ImplGlfw_KeyCallback(window_, key, scancode, GLFW_RELEASE, mods);
-  late_releases_.clear();
   pressed_.clear();
+  std::vector<ImGuiEvent> last;
+  last.swap(deferred_);
+  for (const auto& e : last) to_imgui(e);  // before the new ones, in order
   glfwPollEvents();
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
@@ -293,15 +292,34 @@ std::vector<MouseEvent> Window::take_mouse_events() {
   return out;
 }
 
+// Dear ImGui 1.86 reads a key as held or not once a frame: a press and release within one
+// frame (a quick tap, xdotool) would never be seen. Such a release goes to ImGui a frame
+// later, and every event after it with it, in order: a character typed after a Ctrl+A in the
+// same frame would otherwise meet Ctrl still held, and ImGui drops characters typed with Ctrl.
+void Window::to_imgui(const ImGuiEvent& e) {
+  using Kind = ImGuiEvent::Kind;
+  const bool tap = e.kind == Kind::Key && e.c == GLFW_RELEASE &&
+                   std::find(pressed_.begin(), pressed_.end(), e.a) != pressed_.end();
+  if (tap || !deferred_.empty()) {
+    deferred_.push_back(e);
+    return;
+  }
+  switch (e.kind) {
+    case Kind::Key:
+      if (e.c == GLFW_PRESS) pressed_.push_back(e.a);
+      ImGui_ImplGlfw_KeyCallback(window_, e.a, e.b, e.c, e.d);
+      break;
+    case Kind::Char: ImGui_ImplGlfw_CharCallback(window_, e.codepoint); break;
+    case Kind::Button: ImGui_ImplGlfw_MouseButtonCallback(window_, e.a, e.b, e.c); break;
+    case Kind::Scroll: ImGui_ImplGlfw_ScrollCallback(window_, e.dx, e.dy); break;
+  }
+}
+
 // Keys typing a character come through on_char (with the keyboard's layout and shift);
 // here only those that type none, and Enter and Backspace, which the text entry reads.
 void Window::on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
   Window& me = *self(w);
-  if (action == GLFW_PRESS) me.pressed_.push_back(key);
-  if (action == GLFW_RELEASE && std::find(me.pressed_.begin(), me.pressed_.end(), key) != me.pressed_.end())
-    me.late_releases_.push_back({key, scancode, mods});
-  else
-    ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+  me.to_imgui({ImGuiEvent::Kind::Key, key, scancode, action, mods});
   if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
   KeyPress k;
   using Kind = KeyPress::Kind;
@@ -320,7 +338,9 @@ void Window::on_key(GLFWwindow* w, int key, int scancode, int action, int mods) 
 }
 
 void Window::on_char(GLFWwindow* w, unsigned int codepoint) {
-  ImGui_ImplGlfw_CharCallback(w, codepoint);
+  ImGuiEvent e{ImGuiEvent::Kind::Char};
+  e.codepoint = codepoint;
+  self(w)->to_imgui(e);
   if (ImGui::GetIO().WantCaptureKeyboard || codepoint < 32 || codepoint >= 127) return;
   KeyPress k;
   k.kind = KeyPress::Kind::Character;
@@ -329,8 +349,8 @@ void Window::on_char(GLFWwindow* w, unsigned int codepoint) {
 }
 
 void Window::on_button(GLFWwindow* w, int button, int action, int mods) {
-  ImGui_ImplGlfw_MouseButtonCallback(w, button, action, mods);
   Window& me = *self(w);
+  me.to_imgui({ImGuiEvent::Kind::Button, button, action, mods});
   using Kind = MouseEvent::Kind;
   MouseEvent e;
   e.position = me.cursor_;
@@ -350,9 +370,11 @@ void Window::on_cursor(GLFWwindow* w, double x, double y) {
 }
 
 void Window::on_scroll(GLFWwindow* w, double dx, double dy) {
-  ImGui_ImplGlfw_ScrollCallback(w, dx, dy);
-  if (dy == 0.0) return;
   Window& me = *self(w);
+  ImGuiEvent s{ImGuiEvent::Kind::Scroll};
+  s.dx = dx, s.dy = dy;
+  me.to_imgui(s);
+  if (dy == 0.0) return;
   MouseEvent e;
   e.kind = MouseEvent::Kind::Wheel;
   e.position = me.cursor_;

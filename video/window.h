@@ -91,11 +91,16 @@ class Window {
   void release();       // everything the constructor made, in reverse
   cv::Mat upload_;  // the scene as GL stores it
   std::vector<KeyPress> keys_;
-  std::vector<int> pressed_;  // keys pressed since the last frame began
-  struct Release {
-    int key, scancode, mods;
+  // Events for ImGui's backend, which Dear ImGui 1.86 reads as held-or-not once a frame.
+  struct ImGuiEvent {
+    enum class Kind { Key, Char, Button, Scroll } kind;
+    int a = 0, b = 0, c = 0, d = 0;  // key, scancode, action, mods; button, action, mods
+    double dx = 0.0, dy = 0.0;       // Scroll
+    unsigned int codepoint = 0;      // Char
   };
-  std::vector<Release> late_releases_;  // of keys pressed in the same frame
+  void to_imgui(const ImGuiEvent& e);
+  std::vector<int> pressed_;  // keys ImGui saw go down in this frame
+  std::vector<ImGuiEvent> deferred_;  // for the next frame, in order
   std::vector<MouseEvent> raw_;  // as the toolkit sent them
   cv::Point cursor_;
   bool left_ = false, right_ = false;  // buttons held, pressed over the scene

@@ -4,7 +4,7 @@
 #   open_view ARGS...        starts carry view --report-state ARGS in the background
 #   widget_center NAME       "X Y" in screen pixels of the widget's centre (waits for it)
 #   click_widget NAME        a left click on it
-#   type_into NAME TEXT      double-click it (a number box turns into a text box), type TEXT, Enter
+#   type_into NAME TEXT      ctrl+click it (a number box turns into a text box), type TEXT, Enter
 #   toggle PANEL INSIDE      a click on the panel's header; waits until its widget INSIDE is drawn or hidden
 #   shot_widget NAME FILE    a screenshot of the widget's rectangle
 #   same_pixels A B          true when two images have the same pixels
@@ -60,7 +60,9 @@ type_into() {
   # shellcheck disable=SC2086
   xdotool mousemove $xy
   sleep 0.15
-  xdotool click --repeat 2 --delay 80 1
+  # Ctrl+click, not a double click: ImGui 1.86 sees the button once a frame, so two clicks
+  # within one frame of a loaded machine are one, and the box never turns into a text box.
+  xdotool keydown ctrl; sleep 0.1; xdotool click 1; sleep 0.1; xdotool keyup ctrl
   sleep 0.3
   xdotool key ctrl+a
   xdotool type --delay 60 "$2"
