@@ -23,6 +23,10 @@ Eigen::Vector2d rotated(const Eigen::Vector2d& d, double a) {
 const ParamTable& EscapeLaw::table() {
   static const ParamTable t = [] {
     ParamTable t = GapLaw::table();
+    // Not `defer`: a robot that follows the team's motion keeps a backing team backing, and the
+    // legs' rule of joining a team that backs turns that into an endless retreat (measured on
+    // the tuning seeds, docs/obstacles.md).
+    t.erase(std::remove_if(t.begin(), t.end(), [](const ParamSpec& s) { return s.key == "defer"; }), t.end());
     t.push_back({"stall_time", "s", ParamRange::positive(), {4.0},
                  "own progress under a fifth of v_des this long: back off"});
     t.push_back({"back", "m", ParamRange::positive(), {1.0}, "backed off against the task's heading after a stall"});
@@ -35,12 +39,19 @@ const ParamTable& EscapeLaw::table() {
   return t;
 }
 
-EscapeLaw::EscapeLaw(const Params& params) : params_(params), gap_(params), leg_(params) { set_params(params); }
+EscapeLaw::EscapeLaw(const Params& params)
+    : params_(gap_params(params)), gap_(params_), leg_(params_) { set_params(params); }
+
+Params EscapeLaw::gap_params(const Params& p) {
+  Params g = p;
+  g.set("defer", 0.0);  // not one of this law's keys (table())
+  return g;
+}
 
 void EscapeLaw::set_params(const Params& p) {
-  gap_.set_params(p);
+  params_ = gap_params(p);
+  gap_.set_params(params_);
   gains_ = {p.number("stall_time"), p.number("back"), p.number("sweep"), p.number("pass")};
-  params_ = p;
 }
 
 const char* EscapeLaw::mode_name(int mode) const {

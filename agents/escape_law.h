@@ -60,7 +60,10 @@ class EscapeLaw : public AvoidanceLaw {
  private:
   void start_escape(const AvoidanceInput& in, const Eigen::Vector2d& d);
 
-  Params params_;
+  // The gap law's parameters from this law's: every key of GapLaw::table().
+  static Params gap_params(const Params& p);
+
+  Params params_;  // the gap law's (gap_params)
   GapLaw gap_;  // tracking and passing
   GapLaw leg_;  // backing off and going sideways, fresh for each leg
   EscapeGains gains_;

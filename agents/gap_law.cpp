@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 
 namespace carry::agents {
@@ -19,6 +20,10 @@ constexpr double kBand = 0.2;                  // [m] on the goal line for the s
 constexpr double kRelease = 2.0;               // [s] free this long: the side is forgotten
 constexpr double kTurnRate = 20.0 * M_PI / 180.0;  // [rad/s] the tracked heading's turn rate
 constexpr double kFollowSpeed = 0.3;           // over v_des: slower, the own velocity's heading is not followed
+constexpr double kDeferFloor = 0.1;            // the least weight of a robot's own choice: a team of blind robots still moves
+constexpr double kDeferTau = 0.5;              // [s] each of the two low-passes of what a deferring robot follows
+constexpr double kDeferStart = 0.5;            // over v_des: the team's translation first this fast, a deferring robot follows it
+constexpr int kCorridorAlong = 8, kCorridorAcross = 5;  // the corridor's grid of sampled points
 
 Eigen::Vector2d rotated(const Eigen::Vector2d& d, double a) {
   const double c = std::cos(a), s = std::sin(a);
@@ -42,13 +47,21 @@ const ParamTable& GapLaw::table() {
       {"lead", "1/s", ParamRange::non_negative(), {0.0},
        "a robot turning the team round an obstacle adds the integral, at this rate, of the team's heading "
        "falling short of its choice; 0: off"},
+      {"defer", "", {0.0, 1.0, false, true}, {0.0},
+       "a robot that sees less than this fraction of the corridor ahead past the payload tracks the team's "
+       "motion from its own velocity, by as much as it is blind; 0: off"},
   };
   return t;
 }
 
 void GapLaw::set_params(const Params& p) {
-  gains_ = {p.number("clearance"), p.number("lookahead"), p.number("max_turn_deg"), p.number("return_gain"),
-            p.number("heading_hold"), p.number("follow"), p.number("lead")};
+  const GapGains g = {p.number("clearance"), p.number("lookahead"), p.number("max_turn_deg"), p.number("return_gain"),
+                      p.number("heading_hold"), p.number("follow"), p.number("lead"), p.number("defer")};
+  // What a deferring robot follows is the payload's translation, its turn taken out by the
+  // compass; followed with the turn, the team's turn would be sustained and grow.
+  if (g.defer > 0.0 && !(g.heading_hold > 0.0))
+    throw std::invalid_argument("defer needs heading_hold > 0 (the robot's compass takes the team's turn out of what it follows)");
+  gains_ = g;
   candidates_ = std::max(1, static_cast<int>(std::floor(gains_.max_turn_deg * M_PI / 180.0 / kStep + 1e-9)));
   step_ = gains_.max_turn_deg * M_PI / 180.0 / candidates_;
 }
@@ -115,12 +128,68 @@ double GapLaw::free_length(const std::vector<Eigen::Vector2d>& points, const Eig
   return free;
 }
 
+double GapLaw::corridor_visibility(const Eigen::Vector2d& heading, const Grasp& grasp, double clearance,
+                                   double length) {
+  if (!grasp.known) return 1.0;
+  // In the footprint's frame: the payload's box at the origin, the robot at its grasp point.
+  const Eigen::Vector2d e = grasp.half_extents, h = rotated(heading, -grasp.angle), n(-h.y(), h.x());
+  const Eigen::Vector2d eye = rotated(grasp.offset, -grasp.angle);
+  const double front = std::abs(e.x() * h.x()) + std::abs(e.y() * h.y());  // the box's leading face along h
+  const double half = std::abs(e.x() * n.x()) + std::abs(e.y() * n.y()) + clearance;
+  // The robot sits on the box's side: a sight line that only grazes the box is not hidden.
+  const Eigen::Vector2d inner = (e - Eigen::Vector2d::Constant(0.01)).cwiseMax(0.0);
+  int seen = 0;
+  for (int i = 0; i < kCorridorAlong; ++i)
+    for (int j = 0; j < kCorridorAcross; ++j) {
+      const double s = front + clearance + length * (i + 0.5) / kCorridorAlong;
+      const double t = half * (2.0 * j / (kCorridorAcross - 1) - 1.0);
+      const Eigen::Vector2d q = s * h + t * n, dir = q - eye;
+      // Does the segment eye -> q pass through the inner box? (slab method)
+      double enter = 0.0, leave = 1.0;
+      for (int k = 0; k < 2 && enter <= leave; ++k) {
+        if (std::abs(dir(k)) < 1e-12) {
+          if (std::abs(eye(k)) > inner(k)) enter = 2.0;
+          continue;
+        }
+        const double a = (-inner(k) - eye(k)) / dir(k), b = (inner(k) - eye(k)) / dir(k);
+        enter = std::max(enter, std::min(a, b));
+        leave = std::min(leave, std::max(a, b));
+      }
+      if (enter > leave) ++seen;
+    }
+  return static_cast<double>(seen) / (kCorridorAlong * kCorridorAcross);
+}
+
+void GapLaw::track_team_translation(const AvoidanceInput& in, double h) {
+  // The payload's translation at this robot: its own velocity less its point's velocity in the
+  // team's turn, omega from its own compass (a noisy angle: the rate of a low-passed angle,
+  // low-passed again), and the velocity through the same two stages so that both lag alike.
+  Eigen::Vector2d turn_velocity = Eigen::Vector2d::Zero();
+  if (in.has_rotation) {
+    if (!rate_started_) angle_lp_ = in.rotation, rate_started_ = true;
+    const double a = h > 0.0 ? std::min(1.0, h / kDeferTau) : 1.0;
+    const double rate = std::remainder(in.rotation - angle_lp_, 2.0 * M_PI) / kDeferTau;
+    angle_lp_ += a * std::remainder(in.rotation - angle_lp_, 2.0 * M_PI);
+    omega_ += a * (rate - omega_);
+    const Eigen::Vector2d r = in.grasp->known ? rotated(in.grasp->offset, in.rotation) : Eigen::Vector2d::Zero();
+    turn_velocity = omega_ * Eigen::Vector2d(-r.y(), r.x());
+  }
+  const double a = h > 0.0 ? std::min(1.0, h / kDeferTau) : 1.0;
+  velocity_lp_ += a * (in.velocity - velocity_lp_);
+  velocity_lp2_ += a * (velocity_lp_ - velocity_lp2_);
+  team_translation_ = velocity_lp2_ - turn_velocity;
+}
+
 void GapLaw::decide(const AvoidanceInput& in, const Eigen::Vector2d& d, double v, double home, const Grasp& grasp) {
   const double since = decided_ ? std::max(0.0, in.t - t_decided_) : 0.0;
   t_decided_ = in.t;
   const bool hold = gains_.heading_hold > 0.0 && in.has_rotation;
   // The sensed points in the footprint's frame, once per scan: every candidate heading tests them.
   footprint_points(*in.readings, grasp, points_);
+  if (gains_.defer > 0.0) {
+    const double seen = corridor_visibility(d, grasp, gains_.clearance, gains_.lookahead);
+    weight_ = std::clamp((seen - gains_.defer) / (1.0 - gains_.defer), kDeferFloor, 1.0);
+  }
   const auto free_at = [&](double a) { return free_length(points_, rotated(d, a), grasp, gains_.clearance); };
 
   want_ = home;
@@ -183,6 +252,7 @@ AvoidanceCommand GapLaw::act(const AvoidanceInput& in) {
   const double blend = h > 0.0 ? std::min(1.0, h / kLateralTau) : 1.0;
   lateral_ += blend * (in.velocity.dot(n) - lateral_);
   forward_ += blend * (in.velocity.dot(d) - forward_);
+  if (gains_.defer > 0.0) track_team_translation(in, h);
 
   const double max_turn = candidates_ * step_;
   // The way home: back to the goal line at return_gain, the same for every robot.
@@ -213,6 +283,19 @@ AvoidanceCommand GapLaw::act(const AvoidanceInput& in) {
   // Turn at a bounded rate: a heading that jumps would jolt the team into rotating.
   chosen_ += std::clamp(want - chosen_, -kTurnRate * h, kTurnRate * h);
   c.target_velocity = speed * rotated(d, chosen_);
+  // A robot blind to the way ahead tracks, by as much as it is blind, the team's motion as its
+  // own velocity shows it: the team's velocity settles at the mean of the robots' choices
+  // weighted by how much of the corridor each sees. Until the team has first moved there is
+  // no motion to follow (the leaders alone would have to break the whole team's stiction).
+  // The compass's hold below is every robot's, at full weight: followed, a turn would persist.
+  if (team_translation_.norm() > kDeferStart * v) moved_ = true;
+  if (gains_.defer > 0.0 && weight_ < 1.0 && moved_) {
+    c.target_velocity = weight_ * c.target_velocity + (1.0 - weight_) * team_translation_;
+    // Never faster than the task: a follower whose adaptive terms overshoot the floor's
+    // friction would otherwise chase its own speed up.
+    const double speed_followed = c.target_velocity.norm();
+    if (speed_followed > v) c.target_velocity *= v / speed_followed;
+  }
   if (hold) {
     // The team turned back to its starting angle: each robot adds its own point's velocity
     // of the rigid turn omega = -heading_hold * rotation about the payload's centre. Every

@@ -20,7 +20,11 @@
 // velocity shows the team going the other way follows it if it sees that way open.
 // Robots that see nothing that matters track the way home, or, with `follow`, the way home
 // bent towards the team's heading from their own velocity: with occlusion the payload hides
-// an obstacle from the robots behind it, and those that see it must not be outvoted.
+// an obstacle from the robots behind it, and those that see it must not be outvoted. With
+// `defer` a robot that its grasp says is blind to the corridor ahead (the payload's box
+// between it and most of the corridor) tracks the payload's translation instead, from its own
+// velocity less its point's share of the team's turn (its compass's rate): the team goes,
+// and stops, where the robots that see the way ahead steer it.
 //
 // The choice is made at each new scan (a robot's planner runs at its scanner's rate,
 // sensing.rate; every tick when 0) and stands until the next; the turn towards it, the way
@@ -48,6 +52,11 @@ struct GapGains {
   /// [1/s], of how far the team's heading (its own velocity's) falls short of the one it chose,
   /// so that the team takes that heading however few robots see the obstacle; >= 0, 0: off.
   double lead = 0.0;
+  /// A robot that sees less than this fraction of the corridor its team sweeps ahead (the
+  /// rest hidden by the payload, from its grasp) defers: it tracks the team's motion as its
+  /// own velocity shows it rather than its own choice, by as much as it is blind; in [0, 1),
+  /// 0: off. The team then goes where the robots that see the way ahead steer it.
+  double defer = 0.0;
 };
 
 class GapLaw : public AvoidanceLaw {
@@ -77,8 +86,15 @@ class GapLaw : public AvoidanceLaw {
   static std::vector<Eigen::Vector2d> footprint_points(const std::vector<RangeReading>& readings, const Grasp& grasp);
   static void footprint_points(const std::vector<RangeReading>& readings, const Grasp& grasp,
                                std::vector<Eigen::Vector2d>& points);
+  /// The fraction of the corridor that the footprint (grown by `clearance`) sweeps along unit
+  /// `heading` over `length` metres that the robot sees past the payload's box, from its grasp
+  /// (points sampled on a grid); 1 when the grasp is unknown.
+  static double corridor_visibility(const Eigen::Vector2d& heading, const Grasp& grasp, double clearance,
+                                    double length);
 
  private:
+  // defer: the payload's translation at this robot, from its own velocity and compass.
+  void track_team_translation(const AvoidanceInput& in, double h);
   // The choice of heading and speed from this scan's points: mode_, want_, speed_fraction_, side_.
   void decide(const AvoidanceInput& in, const Eigen::Vector2d& d, double v, double home, const Grasp& grasp);
 
@@ -90,9 +106,15 @@ class GapLaw : public AvoidanceLaw {
   double lateral_ = 0.0;  // own sideways velocity, low-passed [m/s]
   double forward_ = 0.0;  // own velocity along d, low-passed [m/s]
   double lead_turn_ = 0.0;  // the leader's added turn, integrated [rad]
+  Eigen::Vector2d velocity_lp_ = Eigen::Vector2d::Zero(), velocity_lp2_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d team_translation_ = Eigen::Vector2d::Zero();  // what a deferring robot follows [m/s]
+  double angle_lp_ = 0.0, omega_ = 0.0;  // own compass's angle low-passed [rad], the team's turn rate [rad/s]
+  bool rate_started_ = false;
+  double weight_ = 1.0;     // how much the robot's own choice counts against the team's motion (defer)
   double free_for_ = 0.0; // time the way home has been free [s]
   double t_prev_ = 0.0;
   bool started_ = false;
+  bool moved_ = false;      // the team's translation has once reached half of v_des (defer)
   bool decided_ = false;
   double t_decided_ = 0.0;      // [s]
   int mode_ = Free;             // of the last decision

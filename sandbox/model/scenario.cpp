@@ -57,6 +57,16 @@ double avoidance_reach(const Scenario& s) {
   return agents::sensing_reach(agents::avoidance_law_table(s.avoidance.law), agents::avoidance_law_params(s.avoidance));
 }
 
+std::string avoidance_keys_error(const Scenario& s) {
+  if (!s.avoidance.enabled) return "";
+  try {
+    agents::make_avoidance_law(s.avoidance);
+  } catch (const std::invalid_argument& e) {  // keys that contradict each other
+    return "the avoidance law " + s.avoidance.law + ": " + e.what();
+  }
+  return "";
+}
+
 std::string compass_error(const Scenario& s) {
   if (!s.avoidance.enabled || s.sensing.block("heading").flag("enabled")) return "";
   if (!agents::make_avoidance_law(s.avoidance)->uses_compass()) return "";

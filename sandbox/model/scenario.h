@@ -123,6 +123,9 @@ agents::AgentConfig agent_config(const Scenario& s, int robot = -1);
 double avoidance_reach(const Scenario& s);
 /// "" when sensing.range reaches avoidance_reach(s), else why not (for the loader and the window).
 std::string sensing_reach_error(const Scenario& s);
+/// Why the chosen avoidance law refuses its block's keys together (gap's defer without
+/// heading_hold); "" when it takes them.
+std::string avoidance_keys_error(const Scenario& s);
 /// Why the chosen avoidance law cannot run: it reads the compass (AvoidanceLaw::uses_compass)
 /// and sensing.heading is switched off; "" when it can.
 std::string compass_error(const Scenario& s);

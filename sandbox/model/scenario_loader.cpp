@@ -347,6 +347,7 @@ Scenario build(const YAML::Node& root, std::shared_ptr<const Origin> origin) {
   read_avoidance(top.section("avoidance"), s.avoidance);
   read_sensing(top.section("sensing"), s.avoidance.enabled, s.sensing);
   if (const std::string why = sensing_reach_error(s); !why.empty()) top.fail("avoidance", why);
+  if (const std::string why = avoidance_keys_error(s); !why.empty()) top.fail("avoidance", why);
   if (const std::string why = compass_error(s); !why.empty()) top.fail("sensing", why);
   read_outputs(top.section("outputs"), s.simulation.dt, s.outputs);
   s.name = top.text("name", "");

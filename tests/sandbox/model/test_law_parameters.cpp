@@ -128,3 +128,10 @@ TEST_CASE("laws: a key's unit is the one its law or sensor table declares", "[la
   CHECK(key_unit("robots.count").empty());
   CHECK(key_unit("controller.nokey").empty());
 }
+
+TEST_CASE("sandbox: the gap law's defer without its compass hold is refused where it is written", "[sandbox][scenario][laws]") {
+  const std::string course = source_path("assets/courses/clutter.yaml");
+  CHECK_THROWS_WITH(load_scenario(course, {"avoidance.gap.defer=0.8", "avoidance.gap.heading_hold=0"}),
+                    Catch::Matchers::Contains("clutter.yaml:") && Catch::Matchers::Contains("defer needs heading_hold > 0"));
+  CHECK_NOTHROW(load_scenario(course, {"avoidance.gap.defer=0.8"}));
+}
