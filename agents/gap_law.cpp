@@ -288,7 +288,7 @@ AvoidanceCommand GapLaw::act(const AvoidanceInput& in) {
   // weighted by how much of the corridor each sees. Until the team has first moved there is
   // no motion to follow (the leaders alone would have to break the whole team's stiction).
   // The compass's hold below is every robot's, at full weight: followed, a turn would persist.
-  if (team_translation_.norm() > kDeferStart * v) moved_ = true;
+  if (gains_.defer > 0.0 && !moved_) moved_ = team_translation_.norm() > kDeferStart * v;
   if (gains_.defer > 0.0 && weight_ < 1.0 && moved_) {
     c.target_velocity = weight_ * c.target_velocity + (1.0 - weight_) * team_translation_;
     // Never faster than the task: a follower whose adaptive terms overshoot the floor's
