@@ -46,6 +46,9 @@ struct AvoidanceCommand {
   Eigen::Vector2d force = Eigen::Vector2d::Zero();            ///< added to the control law's force [N]
   bool near = false;  ///< an obstacle near: with windup freeze the integrators are held
   int mode = 0;       ///< the law's mode, 0 = nothing sensed that matters; named by mode_name()
+  /// The integrators and adaptive estimates held at this tick whatever avoidance.windup says
+  /// (gap's defer: a robot that follows the team does not learn from following it).
+  bool hold = false;
 };
 
 class AvoidanceLaw {

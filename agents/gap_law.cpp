@@ -291,6 +291,9 @@ AvoidanceCommand GapLaw::act(const AvoidanceInput& in) {
   if (gains_.defer > 0.0 && !moved_) moved_ = team_translation_.norm() > kDeferStart * v;
   if (gains_.defer > 0.0 && weight_ < 1.0 && moved_) {
     c.target_velocity = weight_ * c.target_velocity + (1.0 - weight_) * team_translation_;
+    // Its integrators and estimates held: what tracking the team's motion would teach them is
+    // the lag of its own filters, and wound up they squeeze the payload against the others.
+    c.hold = true;
     // Never faster than the task: a follower whose adaptive terms overshoot the floor's
     // friction would otherwise chase its own speed up.
     const double speed_followed = c.target_velocity.norm();

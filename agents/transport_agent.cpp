@@ -216,12 +216,13 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
     }
   }
   turn_with_steering(cmd.target_velocity);
-  // The integrators are held over the interval that started with an obstacle near.
+  // The integrators are held over the interval that started with an obstacle near (windup:
+  // freeze) or with the law asking for it (AvoidanceCommand::hold).
   Eigen::Vector2d u = law_->act(m, cmd.target_velocity, frozen_);
   repulsion_ = cmd.force;
   tracked_velocity_ = cmd.target_velocity;
   mode_ = cmd.mode;
-  frozen_ = avoidance_ && config_.avoidance.windup == Windup::Freeze && cmd.near;
+  frozen_ = avoidance_ && ((config_.avoidance.windup == Windup::Freeze && cmd.near) || cmd.hold);
   u += repulsion_;
   if (!brake.isZero()) {
     const Eigen::Vector2d e = brake.normalized();

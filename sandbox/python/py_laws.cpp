@@ -256,16 +256,17 @@ compass's turn since the start) [rad], and grasp.)")
 
   py::class_<AvoidanceCommand>(m, "AvoidanceCommand", R"(What an avoidance law does at a tick: the velocity the
 control law tracks [m/s], a force added to its output [N], near (an obstacle near: with
-avoidance.windup freeze the integrators are held) and its mode (0: nothing that matters sensed).)")
-      .def(py::init([](const Eigen::Vector2d& target_velocity, const Eigen::Vector2d& force, bool near, int mode) {
-             return AvoidanceCommand{target_velocity, force, near, mode};
-           }),
+avoidance.windup freeze the integrators are held), its mode (0: nothing that matters sensed) and
+hold (the integrators and estimates held whatever avoidance.windup says).)")
+      .def(py::init([](const Eigen::Vector2d& target_velocity, const Eigen::Vector2d& force, bool near, int mode,
+                       bool hold) { return AvoidanceCommand{target_velocity, force, near, mode, hold}; }),
            py::arg("target_velocity"), py::arg("force") = Eigen::Vector2d::Zero(), py::arg("near") = false,
-           py::arg("mode") = 0)
+           py::arg("mode") = 0, py::arg("hold") = false)
       .def_readwrite("target_velocity", &AvoidanceCommand::target_velocity)
       .def_readwrite("force", &AvoidanceCommand::force)
       .def_readwrite("near", &AvoidanceCommand::near)
-      .def_readwrite("mode", &AvoidanceCommand::mode);
+      .def_readwrite("mode", &AvoidanceCommand::mode)
+      .def_readwrite("hold", &AvoidanceCommand::hold);
 
   m.def(
       "_register_control_law",

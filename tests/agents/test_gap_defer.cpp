@@ -1,7 +1,8 @@
 // The gap law's `defer` (agents/gap_law.h): which part of the corridor ahead a robot sees past
 // the payload, worked by hand from its grasp; what a deferring robot tracks (its own choice
 // and the team's translation, weighted), with the team's turn taken out through its compass;
-// the cap at the task's speed and the start; the keys it needs.
+// the cap at the task's speed and the start; a deferring robot's integrators held; the keys
+// it needs.
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -75,6 +76,7 @@ TEST_CASE("gap defer: the corridor a robot sees past the payload, by hand", "[ag
 
 TEST_CASE("gap defer: a blind robot tracks the team's translation, a seeing one its own choice", "[agents][gap][defer]") {
   const auto r = empty_ring();
+  bool held = false;  // whether the last command held the robot's integrators and estimates
   // The team translates at V for 10 s without turning (the compass reads 0); the way home is
   // straight on (on the goal line), at v_des = 0.1.
   const auto target_after = [&](const Grasp& grasp, const Eigen::Vector2d& V, double defer) {
@@ -91,6 +93,7 @@ TEST_CASE("gap defer: a blind robot tracks the team's translation, a seeing one 
       c = law.act(in);
     }
     REQUIRE(c.mode == GapLaw::Free);
+    held = c.hold;
     return c.target_velocity;
   };
   const Grasp middle = grasp_at({0.0, 0.5}), front = grasp_at({1.0, 0.5});
@@ -100,10 +103,12 @@ TEST_CASE("gap defer: a blind robot tracks the team's translation, a seeing one 
   const Eigen::Vector2d t = target_after(middle, V, 0.8);
   CHECK_THAT(t.x(), WithinAbs(0.073, 1e-9));
   CHECK_THAT(t.y(), WithinAbs(0.018, 1e-9));
+  CHECK(held);  // following the team, it does not learn from following it
   // A front corner sees it all: its own choice.
   const Eigen::Vector2d f = target_after(front, V, 0.8);
   CHECK_THAT(f.x(), WithinAbs(0.1, 1e-12));
   CHECK_THAT(f.y(), WithinAbs(0.0, 1e-12));
+  CHECK_FALSE(held);
   // defer under what the middle robot sees (0.2 > 0.1): weight (0.2 - 0.1) / 0.9 = 1/9.
   const Eigen::Vector2d w = target_after(middle, V, 0.1);
   CHECK_THAT(w.x(), WithinAbs(0.1 / 9 + 0.07 * 8 / 9, 1e-9));
@@ -113,6 +118,7 @@ TEST_CASE("gap defer: a blind robot tracks the team's translation, a seeing one 
   // A team that has not yet moved at half of v_des is not followed: the robot pushes as it chose.
   const Eigen::Vector2d slow = target_after(middle, {0.04, 0.0}, 0.8);
   CHECK_THAT(slow.x(), WithinAbs(0.1, 1e-12));
+  CHECK_FALSE(held);
 }
 
 TEST_CASE("gap defer: the team's turn, from the robot's compass, is not followed", "[agents][gap][defer]") {
