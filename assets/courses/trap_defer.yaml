@@ -1,11 +1,11 @@
-# clutter.yaml's course of seed 7 with the gap law deferring to the robots that see
-# (avoidance.gap.defer, docs/obstacles.md) inside the safety filter: the robots that the
-# payload hides the way ahead from track the payload's translation, from their own velocity
-# and compass, instead of pulling home. Realistic sensor. Seed 7 is a tuning seed (the
-# held-out rates: assets/sweeps/avoidance_defer.yaml, 36 % of sparse courses); on it the
-# compass gap law alone touches 36 times, in the safety filter 10 times.
-name: clutter_defer
-description: seeded clutter, the gap law deferring to the robots that see, in the safety filter
+# trap.yaml's course of seed 1 (two concave obstacles across the line) with the gap law
+# deferring to the robots that see (avoidance.gap.defer, docs/obstacles.md) inside the safety
+# filter, realistic sensor: the robots that the payload hides the way ahead from track the
+# payload's translation, from their own velocity and compass, instead of pulling home. Seed 1
+# is a tuning seed (the held-out rates: assets/sweeps/avoidance_defer.yaml); on it the compass
+# gap law alone runs into the first trap (3603 contacts in 400 s).
+name: trap_defer
+description: concave traps across the line; the gap law deferring to the robots that see, in the safety filter
 
 payload: {size: [2.0, 0.8944], mass: 1.0, inertia: 0.4}
 robots:
@@ -21,11 +21,7 @@ task:
 
 course:
   generators:
-    - type: clutter
-      count: 12
-      region: {min: [4.0, -4.0], max: [22.0, 4.0]}
-      size: [0.3, 0.6]
-      shapes: [box, circle]
+    - {type: trap, from: [3.0, 0.0], to: [23.0, 0.0], count: 2, width: [2.5, 4.0], depth: [1.5, 6.0], offset: 0.8}
 
 # The realistic sensor (docs/obstacles.md): an occluded 72-ray ring over 4 m at 20 Hz with
 # 1 cm of range noise; each robot's own compass with 1 deg noise, a bias drawn with 2 deg
@@ -44,4 +40,4 @@ avoidance:
   gap: {lookahead: 4.5, heading_hold: 0.6, defer: 0.8}
   safety: {enabled: true, margin: 0.1, rate: 1.0}
 
-simulation: {dt: 0.002, duration: 400, seed: 7}
+simulation: {dt: 0.002, duration: 400, seed: 1}
