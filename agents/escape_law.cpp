@@ -24,8 +24,8 @@ const ParamTable& EscapeLaw::table() {
   static const ParamTable t = [] {
     ParamTable t = GapLaw::table();
     // Not `defer`: a robot that follows the team's motion keeps a backing team backing, and the
-    // legs' rule of joining a team that backs turns that into an endless retreat (measured on
-    // the tuning seeds, docs/obstacles.md).
+    // rule of joining a team that backs starts the next escape (a 37 m retreat on a tuning
+    // course, 0-10 % of the tuning courses reached: docs/obstacles.md).
     t.erase(std::remove_if(t.begin(), t.end(), [](const ParamSpec& s) { return s.key == "defer"; }), t.end());
     t.push_back({"stall_time", "s", ParamRange::positive(), {4.0},
                  "own progress under a fifth of v_des this long: back off"});

@@ -164,17 +164,16 @@ void GapLaw::track_team_translation(const AvoidanceInput& in, double h) {
   // The payload's translation at this robot: its own velocity less its point's velocity in the
   // team's turn, omega from its own compass (a noisy angle: the rate of a low-passed angle,
   // low-passed again), and the velocity through the same two stages so that both lag alike.
+  const double a = h > 0.0 ? std::min(1.0, h / kDeferTau) : 1.0;
   Eigen::Vector2d turn_velocity = Eigen::Vector2d::Zero();
   if (in.has_rotation) {
     if (!rate_started_) angle_lp_ = in.rotation, rate_started_ = true;
-    const double a = h > 0.0 ? std::min(1.0, h / kDeferTau) : 1.0;
-    const double rate = std::remainder(in.rotation - angle_lp_, 2.0 * M_PI) / kDeferTau;
-    angle_lp_ += a * std::remainder(in.rotation - angle_lp_, 2.0 * M_PI);
-    omega_ += a * (rate - omega_);
+    const double ahead = std::remainder(in.rotation - angle_lp_, 2.0 * M_PI);  // of the low-passed angle
+    angle_lp_ += a * ahead;
+    omega_ += a * (ahead / kDeferTau - omega_);
     const Eigen::Vector2d r = in.grasp->known ? rotated(in.grasp->offset, in.rotation) : Eigen::Vector2d::Zero();
     turn_velocity = omega_ * Eigen::Vector2d(-r.y(), r.x());
   }
-  const double a = h > 0.0 ? std::min(1.0, h / kDeferTau) : 1.0;
   velocity_lp_ += a * (in.velocity - velocity_lp_);
   velocity_lp2_ += a * (velocity_lp_ - velocity_lp2_);
   team_translation_ = velocity_lp2_ - turn_velocity;
