@@ -102,7 +102,8 @@ TEST_CASE("obstacles: a ring that casts each shape against the rays it can meet 
       def.range = 0.5 + 8.0 * unit(rng);
       def.occlusion = unit(rng) < 0.6;
       def.fov_deg = unit(rng) < 0.5 ? 360.0 : 10.0 + 340.0 * unit(rng);
-      const double turn = def.fov_deg < 360.0 || unit(rng) < 0.5 ? 2.0 * M_PI * unit(rng) - M_PI : 0.0;
+      double turn = def.fov_deg < 360.0 || unit(rng) < 0.5 ? 2.0 * M_PI * unit(rng) - M_PI : 0.0;
+      if (k % 11 == 5) turn += 14.0 * M_PI * (unit(rng) - 0.5);  // a heading that has turned several times
       // From a robot's mount (just off the payload), or anywhere: in shapes, on walls, far.
       const int robot = k % w.robot_count();
       Eigen::Vector2d at = w.robot_position(robot);
