@@ -64,3 +64,26 @@ TEST_CASE("courses: the escape law backs out of the trap the compass gap law sta
   CHECK(escape.clearance > 0.0);
   CHECK(gap.goal_time < 0.0);
 }
+
+TEST_CASE("courses: the gap course is passed through its opening with the realistic sensor", "[courses][slow]") {
+  // gap_defer.yaml: noise seed 1 of the gap course, the compass gap law with defer in the
+  // safety filter. The payload's centre crosses the wall's line (x = 12 m) inside the
+  // opening: the team (0.97 m wide) fits between y = -0.45 and 0.85 only with its centre
+  // between 0.035 and 0.365. The compass gap law alone (gap.yaml) is stopped at the wall.
+  Simulation sim(load_scenario(source_path("assets/courses/gap_defer.yaml")));
+  double y_at_wall = 1e9, clearance = 1e9;
+  carry::test::run_loop(sim, [&](const Simulation& s) {
+    clearance = std::min(clearance, s.world().clearance());
+    if (y_at_wall == 1e9 && s.world().payload_position().x() > 12.0) y_at_wall = s.world().payload_position().y();
+  });
+  const Pass alone = run("gap");
+  INFO("defer: y at the wall " << y_at_wall << " m, " << sim.world().contact_count() << " contacts, clearance "
+                               << clearance << " m, goal at " << sim.goal_time() << " s; gap alone: goal at "
+                               << alone.goal_time << " s, " << alone.contacts << " contacts");
+  CHECK(y_at_wall > 0.035);
+  CHECK(y_at_wall < 0.365);
+  CHECK(sim.world().contact_count() == 0);
+  CHECK(clearance > 0.0);
+  CHECK(sim.goal_time() > 0.0);
+  CHECK(alone.goal_time < 0.0);
+}
