@@ -3,7 +3,8 @@
 # way ahead from track the team's motion) in the safety filter, and a footprint grown by 5 cm
 # instead of 15 (the opening leaves 16.5 cm a side). Noise seed 1, picked by looking: of
 # noise seeds 1-9 with these keys, 1 goes through the opening, 2 round the wall's ends and
-# 6 stop before the wall, one of them (seed 2) after 3 contacts (docs/obstacles.md).
+# 6 do not reach the goal in 400 s, one of them (seed 2) after 3 contacts
+# (assets/sweeps/gap_defer_seeds.yaml, docs/obstacles.md).
 name: gap_defer
 description: the gap course through its opening with defer in the safety filter, realistic sensor
 
