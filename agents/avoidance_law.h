@@ -38,6 +38,9 @@ struct AvoidanceInput {
   double rotation = 0.0;
   bool has_rotation = false;
   const Grasp* grasp = nullptr;  ///< where the robot holds the payload (never null in act(); may be unknown)
+  /// The robot's own ring sees its team (how it is mounted; sensing.occlusion): the payload
+  /// hides what lies behind it. Defaults to true; the agent sets it from its configuration.
+  bool team_in_view = true;
 };
 
 /// What the law does at this tick.

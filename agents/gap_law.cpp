@@ -48,8 +48,8 @@ const ParamTable& GapLaw::table() {
        "a robot turning the team round an obstacle adds the integral, at this rate, of the team's heading "
        "falling short of its choice; 0: off"},
       {"defer", "", {0.0, 1.0, false, true}, {0.0},
-       "a robot that sees less than this fraction of the corridor ahead past the payload tracks the team's "
-       "motion from its own velocity, by as much as it is blind; 0: off"},
+       "a robot that sees less than this fraction of the corridor ahead past the payload (its ring seeing the "
+       "team) tracks the team's motion from its own velocity, by as much as it is blind; 0: off"},
   };
   return t;
 }
@@ -185,8 +185,8 @@ void GapLaw::decide(const AvoidanceInput& in, const Eigen::Vector2d& d, double v
   const bool hold = gains_.heading_hold > 0.0 && in.has_rotation;
   // The sensed points in the footprint's frame, once per scan: every candidate heading tests them.
   footprint_points(*in.readings, grasp, points_);
-  if (gains_.defer > 0.0) {
-    const double seen = corridor_visibility(d, grasp, gains_.clearance, gains_.lookahead);
+  if (gains_.defer > 0.0) {  // a ring that sees through the team has nothing hidden from it
+    const double seen = in.team_in_view ? corridor_visibility(d, grasp, gains_.clearance, gains_.lookahead) : 1.0;
     weight_ = std::clamp((seen - gains_.defer) / (1.0 - gains_.defer), kDeferFloor, 1.0);
   }
   const auto free_at = [&](double a) { return free_length(points_, rotated(d, a), grasp, gains_.clearance); };

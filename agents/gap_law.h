@@ -22,7 +22,8 @@
 // bent towards the team's heading from their own velocity: with occlusion the payload hides
 // an obstacle from the robots behind it, and those that see it must not be outvoted. With
 // `defer` a robot that its grasp says is blind to the corridor ahead (the payload's box
-// between it and most of the corridor) tracks the payload's translation instead, from its own
+// between it and most of the corridor, for a ring that sees its team: AvoidanceInput::
+// team_in_view) tracks the payload's translation instead, from its own
 // velocity less its point's share of the team's turn (its compass's rate): the team goes,
 // and stops, where the robots that see the way ahead steer it.
 //

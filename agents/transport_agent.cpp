@@ -202,6 +202,7 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
       in.line_offset = line_offset(odometry_ - (Eigen::Rotation2Dd(in.rotation) * arm - arm));
     }
     in.grasp = &grasp_;
+    in.team_in_view = config_.avoidance.self_filter;  // the ring sees the team (sensing.occlusion)
     cmd = avoidance_->act(in);
     if (safety_) {  // avoidance.safety: the tracked velocity kept within the barriers of the own hits
       const auto& readings = self_filter ? own_readings(m, turn) : m.ranges;

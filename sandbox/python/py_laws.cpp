@@ -29,6 +29,7 @@ struct AvoidanceView {
   double line_offset = 0.0, t = 0.0, rotation = 0.0;
   bool has_rotation = false;
   Grasp grasp;
+  bool team_in_view = true;
 };
 
 py::dict params_dict(const Params& p) {
@@ -149,6 +150,7 @@ class PyAvoidanceLaw : public AvoidanceLaw {
     v.t = in.t;
     v.rotation = in.rotation;
     v.has_rotation = in.has_rotation;
+    v.team_in_view = in.team_in_view;
     v.grasp = *in.grasp;
     py::gil_scoped_acquire gil;
     const py::object r = (*obj_).attr("act")(std::move(v));
@@ -241,7 +243,8 @@ velocity (its own, world frame [m/s]), last_force [N], t and dt [s], heading and
 (range_directions K x 2, range_distances, range_hits; new_scan false while a scanner holds
 its last scan), its velocity and the task's target_velocity [m/s], line_offset (its own
 distance left of the goal line, from odometry) [m], t [s], rotation and has_rotation (its
-compass's turn since the start) [rad], and grasp.)")
+compass's turn since the start) [rad], grasp, and team_in_view (its ring sees its own team,
+sensing.occlusion: the payload hides what lies behind it).)")
       .def_readonly("new_scan", &AvoidanceView::new_scan)
       .def_readonly("velocity", &AvoidanceView::velocity)
       .def_readonly("target_velocity", &AvoidanceView::target_velocity)
@@ -250,6 +253,7 @@ compass's turn since the start) [rad], and grasp.)")
       .def_readonly("rotation", &AvoidanceView::rotation)
       .def_readonly("has_rotation", &AvoidanceView::has_rotation)
       .def_readonly("grasp", &AvoidanceView::grasp)
+      .def_readonly("team_in_view", &AvoidanceView::team_in_view)
       .def_property_readonly("range_directions", [](const AvoidanceView& x) { return directions(x.readings); })
       .def_property_readonly("range_distances", [](const AvoidanceView& x) { return distances(x.readings); })
       .def_property_readonly("range_hits", [](const AvoidanceView& x) { return hits(x.readings); });

@@ -79,11 +79,12 @@ TEST_CASE("gap defer: a blind robot tracks the team's translation, a seeing one 
   bool held = false;  // whether the last command held the robot's integrators and estimates
   // The team translates at V for 10 s without turning (the compass reads 0); the way home is
   // straight on (on the goal line), at v_des = 0.1.
-  const auto target_after = [&](const Grasp& grasp, const Eigen::Vector2d& V, double defer) {
+  const auto target_after = [&](const Grasp& grasp, const Eigen::Vector2d& V, double defer, bool team_in_view = true) {
     GapLaw law = deferring(defer);
     AvoidanceInput in;
     in.readings = &r;
     in.grasp = &grasp;
+    in.team_in_view = team_in_view;
     in.target_velocity = {0.1, 0.0};
     in.velocity = V;
     in.has_rotation = true;
@@ -118,6 +119,12 @@ TEST_CASE("gap defer: a blind robot tracks the team's translation, a seeing one 
   // A team that has not yet moved at half of v_des is not followed: the robot pushes as it chose.
   const Eigen::Vector2d slow = target_after(middle, {0.04, 0.0}, 0.8);
   CHECK_THAT(slow.x(), WithinAbs(0.1, 1e-12));
+  CHECK_FALSE(held);
+  // A ring that sees through the team (sensing.occlusion false) has nothing hidden from it:
+  // the middle robot keeps its own choice.
+  const Eigen::Vector2d through = target_after(middle, V, 0.8, false);
+  CHECK_THAT(through.x(), WithinAbs(0.1, 1e-12));
+  CHECK_THAT(through.y(), WithinAbs(0.0, 1e-12));
   CHECK_FALSE(held);
 }
 
