@@ -151,14 +151,38 @@ k="$work/killed"
 job=$(sbatch --parsable "$k/sweep.sbatch")
 parent=$(task1_parent "$k")
 wait_file "$k/runs/00000/summary.json"
+# The worker is taken only while it is mid-run: stopped (not a zombie that the stopped parent
+# has not reaped yet, which a kill would not touch), its run (task 1's first even id without
+# a summary: shard 1 of 2 holds the even ids, one at a time) begun but not written.
+mid_run() {
+  local state id
+  for _ in $(seq 50); do  # SIGSTOP lands when the worker is next scheduled
+    state=$(awk '{ print $3 }' "/proc/$1/stat" 2>/dev/null || echo gone)
+    case $state in T | Z | gone) break ;; esac
+    sleep 0.01
+  done
+  [ "$state" = T ] || return 1
+  for id in $(seq 0 2 22); do
+    id=$(printf '%05d' "$id")
+    [ -e "$k/runs/$id/summary.json" ] && continue
+    [ -e "$k/runs/$id/manifest.json" ]
+    return
+  done
+  return 1
+}
 victim=""
-for _ in $(seq 200); do
+for _ in $(seq 400); do
   kill -STOP "$parent"
   victim=$(pgrep -P "$parent" || true)
-  [ -n "$victim" ] && break
+  if [ -n "$victim" ]; then
+    kill -STOP "$victim" 2>/dev/null || true
+    mid_run "$victim" && break
+    kill -CONT "$victim" 2>/dev/null || true
+    victim=""
+  fi
   kill -CONT "$parent"; sleep 0.02
 done
-[ -n "$victim" ] || { echo "never found a worker of task 1"; exit 1; }
+[ -n "$victim" ] || { echo "never found a worker of task 1 mid-run"; exit 1; }
 kill -KILL "$victim"
 kill -CONT "$parent"
 wait_job "$job"
