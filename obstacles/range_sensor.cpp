@@ -243,7 +243,7 @@ void RangeSensor::sense(const b2World& world, const Eigen::Vector2d& origin, std
       }
     };
     if (shape.GetType() == b2Shape::e_polygon) {
-      PolygonRays(static_cast<const b2PolygonShape&>(shape), xf, o).cast_span(o, reach, n, s.first, s.count, nearest_.data());
+      PolygonRays(static_cast<const b2PolygonShape&>(shape), xf, o).cast_span(reach, n, s.first, s.count, nearest_.data());
     } else if (shape.GetType() == b2Shape::e_circle) {
       const CircleRays circle(static_cast<const b2CircleShape&>(shape), xf, o);
       each_ray([&](int j, float& fraction) {

@@ -24,7 +24,7 @@ namespace carry::obstacles {
 class PolygonRays {
  public:
   PolygonRays(const b2PolygonShape& poly, const b2Transform& xf, const b2Vec2& p1)
-      : poly_(poly), xf_(xf), p1_(b2MulT(xf.q, p1 - xf.p)) {
+      : poly_(poly), xf_(xf), start_(p1), p1_(b2MulT(xf.q, p1 - xf.p)) {
     for (int i = 0; i < poly.m_count; ++i) numerator_[i] = b2Dot(poly.m_normals[i], poly.m_vertices[i] - p1_);
   }
 
@@ -59,21 +59,21 @@ class PolygonRays {
   /// The rays first..first+count-1 of a ring of n (wrapping round from the last to the
   /// first), ray j from p1 to p1 + reach[j]: a hit nearer than nearest[j] (a fraction of the
   /// ray) becomes nearest[j]. Four at a time where they lie in a row.
-  void cast_span(const b2Vec2& p1, const b2Vec2* reach, int n, int first, int count, float* nearest) const {
+  void cast_span(const b2Vec2* reach, int n, int first, int count, float* nearest) const {
     const int end = first + count;
     for (const auto& [from, to] : {std::pair{first, std::min(end, n)}, std::pair{0, std::max(0, end - n)}}) {
       int j = from;
-      for (; j + 4 <= to; j += 4) cast4(p1, reach + j, nearest + j);
-      for (; j < to; ++j) cast_one(p1 + reach[j], nearest[j]);
+      for (; j + 4 <= to; j += 4) cast4(reach + j, nearest + j);
+      for (; j < to; ++j) cast_one(start_ + reach[j], nearest[j]);
     }
   }
 
-  /// Rays j..j+3 of cast_span's, cast() in four lanes.
-  void cast4(const b2Vec2& p1, const b2Vec2* reach, float* nearest) const {
+  /// Four rays, from p1 to p1 + reach[i], nearest so far nearest[i]: cast_one() in four lanes.
+  void cast4(const b2Vec2* reach, float* nearest) const {
 #if defined(__SSE2__)
     const __m128 a = _mm_loadu_ps(&reach[0].x), b = _mm_loadu_ps(&reach[2].x);
-    const __m128 x = _mm_add_ps(_mm_set1_ps(p1.x), _mm_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0)));
-    const __m128 y = _mm_add_ps(_mm_set1_ps(p1.y), _mm_shuffle_ps(a, b, _MM_SHUFFLE(3, 1, 3, 1)));
+    const __m128 x = _mm_add_ps(_mm_set1_ps(start_.x), _mm_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 2, 0)));
+    const __m128 y = _mm_add_ps(_mm_set1_ps(start_.y), _mm_shuffle_ps(a, b, _MM_SHUFFLE(3, 1, 3, 1)));
     const __m128 near = _mm_loadu_ps(nearest), zero = _mm_setzero_ps();
     const __m128 tx = _mm_sub_ps(x, _mm_set1_ps(xf_.p.x)), ty = _mm_sub_ps(y, _mm_set1_ps(xf_.p.y));
     const __m128 c = _mm_set1_ps(xf_.q.c), s = _mm_set1_ps(xf_.q.s), ms = _mm_set1_ps(-xf_.q.s);
@@ -96,13 +96,14 @@ class PolygonRays {
     const __m128 keep = _mm_and_ps(_mm_andnot_ps(out, entered), _mm_cmplt_ps(lower, near));
     _mm_storeu_ps(nearest, _mm_or_ps(_mm_and_ps(keep, lower), _mm_andnot_ps(keep, near)));
 #else
-    for (int i = 0; i < 4; ++i) cast_one(p1 + reach[i], nearest[i]);
+    for (int i = 0; i < 4; ++i) cast_one(start_ + reach[i], nearest[i]);
 #endif
   }
 
  private:
   const b2PolygonShape& poly_;
   const b2Transform& xf_;
+  b2Vec2 start_;                            // the rays' start, world frame
   b2Vec2 p1_;                               // the rays' start, in the polygon's frame
   float numerator_[b2_maxPolygonVertices];  // each side's distance from p1_, along its normal
 };

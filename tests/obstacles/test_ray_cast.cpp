@@ -113,7 +113,7 @@ TEST_CASE("obstacles: four rays cast at a polygon at once keep Box2D's nearest f
       reach[i] = range * b2Vec2(std::cos(angle), std::sin(angle));
       nearest[i] = before[i] = unit(rng) < 0.3f ? 1.0f : unit(rng);
     }
-    PolygonRays(poly, xf, p1).cast4(p1, reach, nearest);
+    PolygonRays(poly, xf, p1).cast4(reach, nearest);
     for (int i = 0; i < 4; ++i) {
       b2RayCastInput in;
       in.p1 = p1, in.p2 = p1 + reach[i], in.maxFraction = before[i];
