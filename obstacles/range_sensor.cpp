@@ -73,9 +73,9 @@ RangeSensor::RangeSensor(const RangeSensorDef& def, std::uint64_t seed) : def_(d
     directions_.emplace_back(std::cos(a), std::sin(a));
     reaches_.push_back(float(def.range) * b2Vec2(float(directions_.back().x()), float(directions_.back().y())));
   }
-  step_ = (full ? 2.0 * M_PI : fov) / def.rays;
-  per_step_ = 1.0 / step_;
-  first_angle_ = full ? 0.0 : -0.5 * fov + 0.5 * step_;
+  const double step = (full ? 2.0 * M_PI : fov) / def.rays;
+  per_step_ = 1.0 / step;
+  first_angle_ = full ? 0.0 : -0.5 * fov + 0.5 * step;
 }
 
 // The rays of the ring whose directions lie within [from, to] [rad, from the ring's turn,

@@ -41,8 +41,8 @@ class RangeSensor {
   RangeSensorDef def_;
   std::vector<Eigen::Vector2d> directions_;
   std::vector<b2Vec2> reaches_;  // each unturned ray's far end from its start, as the cast takes it
-  double step_ = 0.0, first_angle_ = 0.0;  // between rays, and ray 0's from the ring's turn [rad]
-  double per_step_ = 0.0;                  // 1 / step_
+  double per_step_ = 0.0;     // rays per radian of the ring [1/rad]
+  double first_angle_ = 0.0;  // ray 0's angle from the ring's turn [rad]
   Rng rng_;
   std::vector<std::pair<b2Fixture*, int>> candidates_;  // scratch: fixtures within reach
   std::vector<Span> spans_;                             // scratch: the rays each candidate may meet
