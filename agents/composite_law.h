@@ -22,6 +22,8 @@
 
 namespace carry::agents {
 
+class AgentBatch;
+
 /// The four laws as (name, factory): the registry holds them before any other.
 std::vector<std::pair<std::string, ControlLawFactory>> composite_laws();
 
@@ -30,7 +32,7 @@ std::vector<std::pair<std::string, ControlLawFactory>> composite_laws();
 /// off ("pi" reads k, k_i and theta0 alone), so that a sweep over the law keeps the gains.
 const ParamTable& composite_law_table();
 
-class CompositeLaw : public ControlLaw {
+class CompositeLaw final : public ControlLaw {
  public:
   /// `params` holds every key of composite_law_table(), checked (the registry's).
   CompositeLaw(Adaptation adaptation, const Params& params);
@@ -46,6 +48,7 @@ class CompositeLaw : public ControlLaw {
   double prediction_error() const override { return prediction_error_; }
 
  private:
+  friend class AgentBatch;  // keeps the laws of a team of plain agents side by side
   Adaptation adaptation_;
   double k_, k_i_, lambda_;
   Eigen::Vector4d gamma_;

@@ -19,15 +19,21 @@ void FirstOrderFilter<N>::start(const Vector& x) {
   x_prev_ = x;
 }
 
-template <int N>
-void FirstOrderFilter<N>::set_step(double h) {
+FilterWeights filter_weights(double lambda, double h) {
   // y(h) = a y(0) + int_0^h e^{-lambda (h - tau)} x(tau) dtau with x linear in tau:
   // the integral splits into weights on the two end samples.
-  a_ = std::exp(-lambda_ * h);
-  const double c = (1.0 - a_) / lambda_;              // int_0^h e^{-lambda (h-tau)} dtau
-  const double d = 1.0 / lambda_ - c / (lambda_ * h);  // int_0^h e^{-lambda (h-tau)} tau/h dtau
-  b_prev_ = c - d;
-  b_next_ = d;
+  const double a = std::exp(-lambda * h);
+  const double c = (1.0 - a) / lambda;              // int_0^h e^{-lambda (h-tau)} dtau
+  const double d = 1.0 / lambda - c / (lambda * h);  // int_0^h e^{-lambda (h-tau)} tau/h dtau
+  return {a, c - d, d};
+}
+
+template <int N>
+void FirstOrderFilter<N>::set_step(double h) {
+  const FilterWeights w = filter_weights(lambda_, h);
+  a_ = w.decay;
+  b_prev_ = w.on_previous;
+  b_next_ = w.on_next;
   h_ = h;
 }
 

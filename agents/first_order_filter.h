@@ -5,6 +5,15 @@
 
 namespace carry::agents {
 
+class AgentBatch;
+
+/// The weights of one step h of y' = -lambda y + x with x linear over the step:
+/// y(h) = decay y(0) + on_previous x(0) + on_next x(h).
+struct FilterWeights {
+  double decay, on_previous, on_next;
+};
+FilterWeights filter_weights(double lambda, double h);
+
 /// Exact discretization of y' = -lambda y + x for an input x that varies
 /// linearly between samples (first-order hold), so the error is O(h^2) for
 /// smooth inputs and no derivative of x is ever taken. Output starts at 0.
@@ -25,6 +34,7 @@ class FirstOrderFilter {
   double step_decay() const { return a_; }
 
  private:
+  friend class AgentBatch;  // keeps the filters of a team of plain agents side by side
   void set_step(double h);
 
   double lambda_;

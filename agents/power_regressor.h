@@ -12,6 +12,8 @@
 
 namespace carry::agents {
 
+class AgentBatch;
+
 class PowerRegressor {
  public:
   explicit PowerRegressor(double lambda);
@@ -27,6 +29,7 @@ class PowerRegressor {
   double zeta() const { return filter_.output()(3); }
 
  private:
+  friend class AgentBatch;  // keeps the regressors of a team of plain agents side by side
   static Eigen::Vector4d signals(const Eigen::Vector2d& v, double power);
 
   double lambda_;

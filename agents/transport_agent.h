@@ -81,6 +81,8 @@ class TransportAgent {
   const Grasp& grasp() const { return grasp_; }
 
  private:
+  friend class AgentBatch;  // steps plain agents as one batch and hands their state back
+
   void follow_route();  // switch goal lines from own odometry
   void set_avoidance();
   void set_safety();  // safety_ from config_.avoidance.safety

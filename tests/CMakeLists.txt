@@ -22,6 +22,7 @@ target_compile_definitions(carry_test_support PRIVATE
 add_dependencies(carry_test_support carry)
 
 carry_tests(agents LIBRARIES carry::agents SOURCES
+  agents/test_agent_batch.cpp
   agents/test_first_order_filter.cpp
   agents/test_goal_lines.cpp
   agents/test_avoidance_laws.cpp
@@ -65,6 +66,7 @@ carry_tests(sandbox LIBRARIES carry::app carry_test_support SOURCES
   sandbox/simulation/test_steady_state.cpp
   sandbox/simulation/test_stop_on_stall.cpp
   sandbox/simulation/test_team_fixtures.cpp
+  sandbox/simulation/test_batched_team.cpp
   sandbox/simulation/test_world.cpp
   sandbox/model/test_yaml_comments.cpp)
 

@@ -20,6 +20,8 @@ class VelocitySensor {
   VelocitySensor(const VelocitySensorDef& def, std::uint64_t seed);
   /// Call once per control tick with the true velocity.
   Eigen::Vector2d read(const Eigen::Vector2d& truth) { return ideal_ ? truth : measure(truth); }
+  /// The paper's sensor: every reading is the truth, and reading keeps no state.
+  bool ideal() const { return ideal_; }
 
  private:
   Eigen::Vector2d measure(const Eigen::Vector2d& truth);

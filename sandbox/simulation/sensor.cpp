@@ -46,6 +46,18 @@ std::vector<std::string> sensor_names() {
   return n;
 }
 
+bool only_builtin_sensors() {
+  using Factory = std::unique_ptr<Sensor> (*)(const Scenario&, int);
+  const Factory builtin[] = {make_velocity_sensor, make_heading_sensor, make_range_scan};
+  const auto& k = kinds();
+  if (k.size() != 3) return false;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Factory* f = k[i].second.target<Factory>();
+    if (!f || *f != builtin[i]) return false;
+  }
+  return true;
+}
+
 SensorRegistrar::SensorRegistrar(const std::string& name, agents::ParamTable keys, SensorFactory factory) {
   if (!keys.empty()) register_sensor_keys(name, std::move(keys));
   register_sensor(name, std::move(factory));

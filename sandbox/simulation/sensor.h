@@ -45,6 +45,8 @@ void register_sensor(const std::string& name, SensorFactory factory);
 std::vector<std::unique_ptr<Sensor>> make_sensors(const Scenario& scenario, int robot);
 /// Every kind of sensor by name, built-ins first.
 std::vector<std::string> sensor_names();
+/// Whether the registry holds the three built-in kinds and no other (none replaced).
+bool only_builtin_sensors();
 
 struct SensorRegistrar {
   SensorRegistrar(const std::string& name, agents::ParamTable keys, SensorFactory factory);

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "agents/agent_batch.h"
 #include "obstacles/random.h"
 #include "sandbox/simulation/sensor.h"
+#include "sandbox/simulation/sensors/builtin_sensors.h"
 #include "sandbox/simulation/world.h"
 
 namespace carry::sandbox {
@@ -53,6 +55,50 @@ Simulation::Simulation(const Scenario& scenario)
       route_length_ += line.length;
     }
   }
+  make_batch();
+}
+
+// A team of plain agents (a law of composite_law.h, no avoidance, no goal lines) is stepped
+// as one batch: their law reads its own velocity and last force alone. With only the
+// built-in sensors and no range ring, the velocity sensor is then all that is read (not the
+// compass, nor the ring switched off); another sensor may write the velocity, so with one
+// every sensor is read as at any tick.
+void Simulation::make_batch() {
+  batch_.reset();
+  lean_reads_ = false;
+  velocity_hardware_.clear();
+  batch_tick_time_ = -1.0;
+  if (!agents::AgentBatch::takes(agents_)) return;
+  batch_ = std::make_unique<agents::AgentBatch>(agents_);
+  if (scenario_.sensing.enabled || !only_builtin_sensors()) return;
+  std::vector<VelocitySensor*> hardware;
+  for (auto& s : sensors_) {
+    VelocitySensor* v = velocity_hardware(*s.front());
+    if (!v) return;
+    hardware.push_back(v->ideal() ? nullptr : v);  // an ideal one passes the truth, keeping nothing
+  }
+  velocity_hardware_ = std::move(hardware);
+  lean_reads_ = true;
+  for (auto& m : measurements_) m.has_heading = false, m.heading = 0.0;  // what it does not read
+}
+
+const agents::Measurement& Simulation::measurement(int i) const {
+  if (lean_reads_ && world_.attached(i)) fill_measurement(i);
+  return measurements_[i];
+}
+
+void Simulation::fill_measurement(int i) const {
+  if (batch_tick_time_ < 0.0) return;  // nothing read since the batch was made
+  agents::Measurement& m = measurements_[i];
+  m.velocity = batch_->velocity(i);
+  m.last_force = batch_->last_force(i);
+  m.t = batch_tick_time_;
+  m.dt = control_period_;
+}
+
+void Simulation::store_batch() const {
+  batch_->store(agents_);
+  agents_stale_ = false;
 }
 
 void Simulation::apply_failures() {
@@ -66,6 +112,7 @@ void Simulation::apply_failures() {
     for (int i : f.robots) {
       if (actuators_[i].failed() || !world_.attached(i)) continue;
       actuators_[i].fail(f.mode, f.force);
+      if (lean_reads_) fill_measurement(i);  // what it read last, kept from now on
       if (f.mode == FailureMode::Detach) world_.detach_robot(i);
       else world_.set_robot_force(i, actuators_[i].apply(Eigen::Vector2d::Zero()));  // from this step on
     }
@@ -92,6 +139,10 @@ const std::vector<obstacles::RangeRay>& Simulation::rays(int i) const {
 }
 
 void Simulation::set_parameters(const Scenario& edited) {
+  if (agents_stale_) store_batch();
+  if (lean_reads_)
+    for (int i = 0; i < world_.robot_count(); ++i) measurement(i);
+  batch_.reset();  // made again below for the edited agents, from their state
   const Scenario before = scenario_;
   scenario_.controller.gains = edited.controller.gains;
   scenario_.task.v_des = edited.task.v_des;
@@ -110,9 +161,11 @@ void Simulation::set_parameters(const Scenario& edited) {
     for (std::size_t k = 0; k < fresh.size(); ++k)
       if (sensors_[i][k]->changes_with(before, scenario_)) sensors_[i][k] = std::move(fresh[k]);
   }
+  make_batch();
 }
 
 void Simulation::control_tick() {
+  if (batch_) return batch_tick();
   const double t = world_.time();
   for (int i = 0; i < world_.robot_count(); ++i) {
     if (!world_.attached(i)) continue;          // let go: no longer part of the team
@@ -123,6 +176,32 @@ void Simulation::control_tick() {
     m.dt = control_period_;  // exact, so the agents' filters keep their coefficients
     world_.set_robot_force(i, actuators_[i].apply(agents_[i].act(m)));
   }
+}
+
+// control_tick() for a batch of plain agents. Reading the velocity sensors alone, it keeps
+// the readings in the batch; measurement() writes them into a robot's Measurement.
+void Simulation::batch_tick() {
+  const double t = world_.time();
+  for (int i = 0; i < world_.robot_count(); ++i) {
+    if (!world_.attached(i)) continue;
+    if (lean_reads_) {
+      Eigen::Vector2d v = world_.robot_velocity(i);
+      if (VelocitySensor* s = velocity_hardware_[i]) v = s->read(v);
+      batch_->read(i, v, world_.robot_force(i));
+      continue;
+    }
+    agents::Measurement& m = measurements_[i];
+    for (const auto& s : sensors_[i]) s->read(world_, i, m);
+    m.last_force = world_.robot_force(i);
+    m.t = t;
+    m.dt = control_period_;
+    batch_->read(i, m.velocity, m.last_force);
+  }
+  batch_->tick(t, control_period_);
+  batch_tick_time_ = t;
+  for (int i = 0; i < world_.robot_count(); ++i)
+    if (world_.attached(i)) world_.set_robot_force(i, actuators_[i].apply(batch_->force(i)));
+  agents_stale_ = true;
 }
 
 void Simulation::step() {

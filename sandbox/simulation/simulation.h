@@ -18,6 +18,11 @@ namespace carry::sandbox {
 
 class World;   // world.h: the Box2D world, private to carry's libraries
 class Sensor;  // sensor.h
+}  // namespace carry::sandbox
+namespace carry::agents {
+class AgentBatch;  // agent_batch.h
+}  // namespace carry::agents
+namespace carry::sandbox {
 
 /// Errors of the system's centre of mass in the task frame (x along the target
 /// heading d, y to its left), eq. (6): s = [x_o'.d - v_des(t), x_o'.n], sigma = int s;
@@ -84,9 +89,18 @@ class Simulation {
   /// The Box2D world, for carry's own layers (world.h is not installed); an embedding
   /// program reads the state through time(), com_position(), ... below.
   const World& world() const { return world_; }
-  const std::vector<agents::TransportAgent>& agents() const { return agents_; }
-  /// What robot i read at its last control tick: its own sensors' readings (the window shows them).
-  const agents::Measurement& measurement(int i) const { return measurements_[i]; }
+  /// Each robot's agent. Plain agents (agents/agent_batch.h) are stepped as one batch and
+  /// written back here when this is called after a tick: not safe from two threads at once.
+  const std::vector<agents::TransportAgent>& agents() const {
+    if (agents_stale_) store_batch();
+    return agents_;
+  }
+  /// Whether the agents are stepped as one batch (agents/agent_batch.h): every agent plain.
+  bool batched() const { return batch_ != nullptr; }
+  /// What robot i read at its last control tick: its own sensors' readings (the window shows
+  /// them). A batch that reads the velocity sensors alone keeps them and writes them here on
+  /// demand: not safe from two threads at once.
+  const agents::Measurement& measurement(int i) const;
   const Scenario& scenario() const { return scenario_; }
   TrackingErrors tracking() const;
   /// With a planned route, eq. (6) per goal line, in the frame of the line robot 1
@@ -112,14 +126,23 @@ class Simulation {
 
  private:
   void control_tick();
+  void batch_tick();    // control_tick() of a team of plain agents
+  void make_batch();    // batch_, when every agent is plain
+  void store_batch() const;  // the batch's state into agents_
+  void fill_measurement(int i) const;  // measurements_[i] from the batch's readings
   void apply_failures();  // those due by now; sets next_failure_
 
   Scenario scenario_;  // the obstacles and floor of the window's edits live in world_'s definition
   std::unique_ptr<World> world_owner_;  // behind a pointer, so that Box2D stays out of this header
   World& world_;
-  std::vector<agents::TransportAgent> agents_;
+  mutable std::vector<agents::TransportAgent> agents_;  // behind the batch while it runs
+  std::unique_ptr<agents::AgentBatch> batch_;           // null: each agent steps itself
+  bool lean_reads_ = false;   // the batch reads the velocity sensors alone
+  std::vector<VelocitySensor*> velocity_hardware_;  // in sensors_, null for an ideal one (lean_reads_)
+  double batch_tick_time_ = -1.0;  // the batch's last tick [s]; < 0: none since it was made
+  mutable bool agents_stale_ = false;                   // the batch has ticked since store_batch()
   std::vector<std::vector<std::unique_ptr<Sensor>>> sensors_;  // each robot's (sensor.h)
-  std::vector<agents::Measurement> measurements_;         // reused each tick
+  mutable std::vector<agents::Measurement> measurements_;  // reused each tick
   std::vector<Actuator> actuators_;                       // one per robot
   double next_failure_ = INFINITY;                        // [s]
   std::vector<Eigen::Vector2d> line_start_;  // each goal line's corner, in the world

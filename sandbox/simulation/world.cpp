@@ -28,7 +28,7 @@ World::World(const WorldDef& def)
     robot_masses_.push_back(r.mass_of(i));
     robot_inertias_.push_back(0.5 * r.mass_of(i) * r.radius * r.radius);  // a disc; Box2D needs > 0
   }
-  attached_.assign(n, true);
+  attached_.assign(n, 1);
   last_position_.assign(n, Eigen::Vector2d::Zero());
   last_heading_.assign(n, 0.0);
   update_system();
@@ -171,7 +171,7 @@ void World::detach_robot(int i) {
   world_->DestroyBody(robots_[i]);  // and its weld
   robots_[i] = nullptr;
   robot_fixtures_[i] = nullptr;
-  attached_[i] = false;
+  attached_[i] = 0;
   forces_[i].setZero();
   update_system();
   set_floor(def_.floor.mu_f, def_.floor.mu_v);

@@ -45,7 +45,7 @@ class World {
   /// Robot i lets go of the payload (weld mode only): its body leaves the world, the
   /// system's mass, centre of mass and inertia are those of the rest from now on.
   void detach_robot(int i);
-  bool attached(int i) const { return attached_[i]; }
+  bool attached(int i) const { return attached_[i] != 0; }
   /// Sets the force robot i applies at its body from the next step on [N].
   void set_robot_force(int i, const Eigen::Vector2d& force);
   const Eigen::Vector2d& robot_force(int i) const { return forces_[i]; }
@@ -161,7 +161,7 @@ class World {
   double coulomb_limit_ = 0.0, moment_limit_ = 0.0, last_limit_ = 0.0;
   double viscous_gain_ = 0.0;  // c / (1 + h c), c = mu_v / m [1/s]
   std::vector<double> robot_masses_, robot_inertias_;
-  std::vector<bool> attached_;
+  std::vector<unsigned char> attached_;  // not vector<bool>: read per robot per step, bits cost shifts
   std::vector<Eigen::Vector2d> last_position_;  // of detached robots
   std::vector<double> last_heading_;
   SupportPoints support_;  // with friction patches

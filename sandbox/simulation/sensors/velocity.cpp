@@ -16,6 +16,7 @@ class VelocityReading : public Sensor {
     m.velocity = sensor_.read(world.robot_velocity(robot));
   }
   bool changes_with(const Scenario&, const Scenario&) const override { return false; }  // hardware: fixed
+  VelocitySensor& hardware() { return sensor_; }
 
  private:
   VelocitySensor sensor_;
@@ -26,6 +27,11 @@ class VelocityReading : public Sensor {
 std::unique_ptr<Sensor> make_velocity_sensor(const Scenario& s, int robot) {
   const RobotHardwareDef hw = robot_hardware(s.team, s.controller.gains, robot);
   return std::make_unique<VelocityReading>(hw.velocity_sensor, obstacles::substream(s.simulation.seed, 2000 + robot));
+}
+
+VelocitySensor* velocity_hardware(Sensor& s) {
+  auto* v = dynamic_cast<VelocityReading*>(&s);
+  return v ? &v->hardware() : nullptr;
 }
 
 }  // namespace carry::sandbox
