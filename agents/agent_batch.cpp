@@ -100,15 +100,10 @@ AgentBatch::AgentBatch(const std::vector<TransportAgent>& agents) : n_(static_ca
   if (shared_profile_ && n_ > 0) profiles_.resize(1);
 }
 
-void AgentBatch::read(int i, const Eigen::Vector2d& v, const Eigen::Vector2d& last_force) {
+void AgentBatch::check(const Eigen::Vector2d& v, const Eigen::Vector2d& last_force) {
   require(std::isfinite(v.x()) && std::isfinite(v.y()), "measured velocity must be finite, x", v.x());
   require(std::isfinite(last_force.x()) && std::isfinite(last_force.y()), "last force must be finite, x",
           last_force.x());
-  Pair& p = pairs_[i / 2];
-  const int j = i % 2;
-  p.vx[j] = v.x(), p.vy[j] = v.y();
-  p.fx[j] = last_force.x(), p.fy[j] = last_force.y();
-  if (!fresh_[i]) fresh_[i] = 1, ++fresh_count_;
 }
 
 // Lane i (T = double) or lanes i and i + 1 (T = Pack): TransportAgent::act without

@@ -34,16 +34,24 @@ class AgentBatch {
 
   /// Robot i's readings for the next tick: own velocity and own last force. Throws
   /// std::invalid_argument with the agent's words for a non-finite one.
-  void read(int i, const Eigen::Vector2d& v, const Eigen::Vector2d& last_force);
+  void read(int i, const Eigen::Vector2d& v, const Eigen::Vector2d& last_force) {
+    check(v, last_force);
+    Pair& p = pairs_[unsigned(i) / 2];
+    const unsigned j = unsigned(i) % 2;
+    p.vx[j] = v.x(), p.vy[j] = v.y();
+    p.fx[j] = last_force.x(), p.fy[j] = last_force.y();
+    fresh_count_ += fresh_[i] ^ 1;
+    fresh_[i] = 1;
+  }
   /// One control tick at time t, dt after the last, of every lane given readings since its
   /// last tick; the others keep their state (a robot that let go).
   void tick(double t, double dt);
   /// What robot i's lane read for its last tick (its velocity; the agent's last reading
   /// before that when the batch was made), and the last force it was given then.
-  Eigen::Vector2d velocity(int i) const { return {pairs_[i / 2].vx[i % 2], pairs_[i / 2].vy[i % 2]}; }
-  Eigen::Vector2d last_force(int i) const { return {pairs_[i / 2].fx[i % 2], pairs_[i / 2].fy[i % 2]}; }
+  Eigen::Vector2d velocity(int i) const { return {pair(i).vx[unsigned(i) % 2], pair(i).vy[unsigned(i) % 2]}; }
+  Eigen::Vector2d last_force(int i) const { return {pair(i).fx[unsigned(i) % 2], pair(i).fy[unsigned(i) % 2]}; }
   /// Robot i's force u_i from its last tick [N].
-  Eigen::Vector2d force(int i) const { return {pairs_[i / 2].ux[i % 2], pairs_[i / 2].uy[i % 2]}; }
+  Eigen::Vector2d force(int i) const { return {pair(i).ux[unsigned(i) % 2], pair(i).uy[unsigned(i) % 2]}; }
 
   /// Writes every lane's state back into its agent (the same agents as the constructor's).
   void store(std::vector<TransportAgent>& agents) const;
@@ -66,6 +74,8 @@ class AgentBatch {
   };
   template <class T>
   void step(Pair& p, int j, bool started, T speed, double dt);
+  const Pair& pair(int i) const { return pairs_[unsigned(i) / 2]; }
+  static void check(const Eigen::Vector2d& v, const Eigen::Vector2d& last_force);  // the agent's input checks
 
   int n_ = 0;
   Adaptation adaptation_ = Adaptation::Composite;

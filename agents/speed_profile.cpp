@@ -16,7 +16,7 @@ inline void require(bool ok, const char* what, double value) { detail::require(o
 
 }  // namespace
 
-double SpeedProfile::at(double v_des, double t) const {
+double SpeedProfile::varying(double v_des, double t) const {
   switch (kind) {
     case Kind::Constant: return v_des;
     case Kind::Sine: return v_des * (1.0 + amplitude * std::sin(kTwoPi * t / period + phase));

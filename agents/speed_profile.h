@@ -22,11 +22,14 @@ struct SpeedProfile {
   std::vector<Eigen::Vector2d> points;  ///< piecewise: (t [s], v [m/s]), t increasing, v >= 0
 
   /// v_des(t) [m/s], from the task's constant (or mean) v_des; piecewise ignores it.
-  double at(double v_des, double t) const;
+  double at(double v_des, double t) const { return kind == Kind::Constant ? v_des : varying(v_des, t); }
   /// int_0^t v_des(s) ds [m]: how far the task asks the team to have gone by t.
   double distance(double v_des, double t) const;
   /// The speed that sets scales (arrows, bands): v_des, or the piecewise profile's largest.
   double nominal(double v_des) const;
+
+ private:
+  double varying(double v_des, double t) const;  // at() for the sine and piecewise profiles
 };
 
 /// Throws std::invalid_argument naming what is wrong (non-finite, negative speed, ...).

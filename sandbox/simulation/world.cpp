@@ -156,8 +156,6 @@ void World::add_team_fixtures() {
     if (attached_[i]) robot_fixtures_[i] = add_robot_disc(i);
 }
 
-void World::set_robot_force(int i, const Eigen::Vector2d& force) { forces_.at(i) = force; }
-
 void World::detach_robot(int i) {
   if (robots_.empty()) throw std::logic_error("World: robots of a rigid team cannot detach");
   if (!attached_.at(i)) return;

@@ -47,7 +47,7 @@ class World {
   void detach_robot(int i);
   bool attached(int i) const { return attached_[i] != 0; }
   /// Sets the force robot i applies at its body from the next step on [N].
-  void set_robot_force(int i, const Eigen::Vector2d& force);
+  void set_robot_force(int i, const Eigen::Vector2d& force) { forces_[i] = force; }  // i in [0, robot_count())
   const Eigen::Vector2d& robot_force(int i) const { return forces_[i]; }
   /// Zero for a detached robot.
   Eigen::Vector2d robot_velocity(int i) const;
