@@ -30,6 +30,17 @@ void register_sensor(const std::string& name, SensorFactory factory) {
   kinds().emplace_back(name, std::move(factory));
 }
 
+SensorFactory unregister_sensor(const std::string& name) {
+  auto& k = kinds();
+  for (std::size_t i = 3; i < k.size(); ++i)  // the first three are the built-ins
+    if (k[i].first == name) {
+      SensorFactory f = std::move(k[i].second);
+      k.erase(k.begin() + static_cast<std::ptrdiff_t>(i));
+      return f;
+    }
+  throw std::invalid_argument("no sensor '" + name + "' that can be unregistered (the built-ins cannot)");
+}
+
 std::vector<std::unique_ptr<Sensor>> make_sensors(const Scenario& scenario, int robot) {
   std::vector<std::unique_ptr<Sensor>> out;
   for (const auto& [name, make] : kinds()) {

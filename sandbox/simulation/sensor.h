@@ -40,6 +40,9 @@ using SensorFactory = std::function<std::unique_ptr<Sensor>(const Scenario& scen
 
 /// Registers (or replaces) a kind of sensor; with a table its block `sensing.<name>` is read.
 void register_sensor(const std::string& name, SensorFactory factory);
+/// Removes a kind registered with register_sensor() and returns its factory (to register it
+/// again); its keys stay. std::invalid_argument for a built-in or an unknown kind.
+SensorFactory unregister_sensor(const std::string& name);
 /// Robot `robot`'s sensors, one per kind in the order of registration (the built-ins first:
 /// velocity, heading, range_scan).
 std::vector<std::unique_ptr<Sensor>> make_sensors(const Scenario& scenario, int robot);

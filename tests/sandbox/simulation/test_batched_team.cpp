@@ -6,6 +6,7 @@
 
 #include "agents/composite_law.h"
 #include "sandbox/model/scenario_loader.h"
+#include "sandbox/simulation/sensor.h"
 #include "sandbox/simulation/simulation.h"
 #include "sandbox/simulation/world.h"
 #include "test_support.h"
@@ -44,7 +45,20 @@ const carry::agents::ControlLawRegistrar one_by_one("composite_one_by_one", carr
                                                       return std::make_unique<OneByOne>(p);
                                                     });
 
-void compare(const Scenario& sc) {
+// While it lives, the registry holds the built-in sensors alone (this binary registers a
+// test sensor), so that a batch reads the velocity sensors alone.
+struct BuiltinSensorsOnly {
+  BuiltinSensorsOnly() {
+    const auto names = sensor_names();
+    for (std::size_t i = 3; i < names.size(); ++i) removed.emplace_back(names[i], unregister_sensor(names[i]));
+  }
+  ~BuiltinSensorsOnly() {
+    for (auto& [name, factory] : removed) register_sensor(name, factory);
+  }
+  std::vector<std::pair<std::string, SensorFactory>> removed;
+};
+
+void compare_once(const Scenario& sc, bool lean) {
   Simulation batched(sc);
   Scenario by_agent = sc;
   by_agent.controller.gains.law = "composite_one_by_one";
@@ -65,11 +79,24 @@ void compare(const Scenario& sc) {
       REQUIRE(p.estimates() == q.estimates());
       REQUIRE(p.error_integral() == q.error_integral());
       REQUIRE(p.odometry() == q.odometry());
-      REQUIRE(batched.measurement(i).velocity == alone->measurement(i).velocity);
+      const auto &m = batched.measurement(i), &n = alone->measurement(i);  // one that let go: its last
+      REQUIRE(m.velocity == n.velocity);
+      REQUIRE(m.last_force == n.last_force);
+      REQUIRE(m.t == n.t);
     }
     ++compared;
   }
   CHECK(compared >= 10);
+  CHECK(batched.measurement(0).has_heading == !lean);  // a lean batch reads no compass
+}
+
+// Lean (the velocity sensors alone, as `carry run` reads them) and with every sensor read.
+void compare(const Scenario& sc) {
+  {
+    BuiltinSensorsOnly guard;
+    compare_once(sc, true);
+  }
+  compare_once(sc, false);
 }
 
 Scenario scenario(const std::string& name, std::vector<std::string> more = {}) {
@@ -85,7 +112,8 @@ TEST_CASE("sandbox: a batched team moves as its agents do one by one, bit for bi
     compare(scenario("paper_n6", {"robots={count: 100, placement: even, radius: 0.02}", "simulation.attachment=rigid"}));
   }
   SECTION("failures, noisy and delayed sensors, own gains, a speed profile, a control period") {
-    compare(scenario("failures_n6"));
+    compare(scenario("failures_n6", {"robots.failures=[{robots: [2], time: 2.1, mode: detach}, "
+                                     "{robots: [5], time: 3, mode: constant, force: [0.1, 0]}]"}));
     compare(scenario("imperfect_robots"));
     compare(scenario("heterogeneous_team"));
     compare(scenario("speed_profile"));

@@ -116,4 +116,13 @@ TEST_CASE("sandbox: a sensor registered outside the built-ins reads its own bloc
   CHECK(load_scenario(path).sensing.block("test_scale").number("scale") == 0.5);
   CHECK_THROWS_WITH(load_scenario(source_path("assets/scenarios/paper_n6.yaml"), {"sensing.test_scale.gain=2"}),
                     Catch::Matchers::Contains("the sensor 'test_scale' takes scale"));
+  // Unregistered, a robot has no such sensor; registered again, it has.
+  const std::size_t kinds = sensor_names().size();
+  SensorFactory f = unregister_sensor("test_scale");
+  CHECK(sensor_names().size() == kinds - 1);
+  CHECK(make_sensors(half, 0).size() == kinds - 1);
+  register_sensor("test_scale", f);
+  CHECK(sensor_names().back() == "test_scale");
+  CHECK_THROWS_WITH(unregister_sensor("velocity"), Catch::Matchers::Contains("the built-ins cannot"));
+  CHECK_THROWS_AS(unregister_sensor("no_such_sensor"), std::invalid_argument);
 }
