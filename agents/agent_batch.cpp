@@ -1,7 +1,7 @@
 #include "agents/agent_batch.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <typeinfo>
 
@@ -10,9 +10,6 @@
 namespace carry::agents {
 
 namespace {
-
-// TransportAgent's checks, with its words: an error reads the same from either path.
-inline void require(bool ok, const char* what, double value) { detail::require(ok, "TransportAgent", what, value); }
 
 bool same_profile(const SpeedProfile& a, const SpeedProfile& b) {
   return a.kind == b.kind && a.amplitude == b.amplitude && a.period == b.period && a.phase == b.phase &&
@@ -66,7 +63,6 @@ AgentBatch::AgentBatch(const std::vector<TransportAgent>& agents) : n_(static_ca
     const auto& law = static_cast<const CompositeLaw&>(*a.law_);
     const auto& f = law.regressor_.filter_;
     if (i == 0) {
-      adaptation_ = law.adaptation_;
       adapts_ = law.adapts_;
       tracking_ = law.tracking_term_ ? 1.0 : 0.0;
       prediction_ = law.prediction_term_;
@@ -101,9 +97,7 @@ AgentBatch::AgentBatch(const std::vector<TransportAgent>& agents) : n_(static_ca
 }
 
 void AgentBatch::check(const Eigen::Vector2d& v, const Eigen::Vector2d& last_force) {
-  require(std::isfinite(v.x()) && std::isfinite(v.y()), "measured velocity must be finite, x", v.x());
-  require(std::isfinite(last_force.x()) && std::isfinite(last_force.y()), "last force must be finite, x",
-          last_force.x());
+  detail::check_readings(v, last_force);
 }
 
 // Lane i (T = double) or lanes i and i + 1 (T = Pack): TransportAgent::act without
@@ -180,7 +174,7 @@ void AgentBatch::tick(double t, double dt) {
   bool any_started = all_started_;
   for (int i = 0; i < n_ && !any_started; ++i) any_started = fresh_[i] && started_[i];
   if (any_started) {
-    require(std::isfinite(dt) && dt > 0.0, "dt must be finite and > 0", dt);
+    detail::check_step(dt);
     if (adapts_ && dt != h_) {  // FirstOrderFilter::set_step, for every lane at once
       for (int i = 0; i < n_; ++i) {
         Pair& p = pairs_[i / 2];

@@ -75,10 +75,9 @@ class AgentBatch {
   template <class T>
   void step(Pair& p, int j, bool started, T speed, double dt);
   const Pair& pair(int i) const { return pairs_[unsigned(i) / 2]; }
-  static void check(const Eigen::Vector2d& v, const Eigen::Vector2d& last_force);  // the agent's input checks
+  static void check(const Eigen::Vector2d& v, const Eigen::Vector2d& last_force);  // the agent's, detail::check_readings
 
   int n_ = 0;
-  Adaptation adaptation_ = Adaptation::Composite;
   bool adapts_ = true;
   double tracking_ = 1.0;   // 1: the tracking term Y^T s of eq. (21), 0: without
   bool prediction_ = true;  // the prediction term w^T e of eq. (21)

@@ -157,13 +157,11 @@ void TransportAgent::follow_route() {
 
 Eigen::Vector2d TransportAgent::act(const Measurement& m) {
   const Eigen::Vector2d& v = m.velocity;
-  require(std::isfinite(v.x()) && std::isfinite(v.y()), "measured velocity must be finite, x", v.x());
-  require(std::isfinite(m.last_force.x()) && std::isfinite(m.last_force.y()),
-          "last force must be finite, x", m.last_force.x());
+  detail::check_readings(v, m.last_force);
   speed_ = config_.task.profile.at(config_.task.v_des, m.t);  // v_des(t) from own clock
   target_velocity_ = speed_ * direction_;
   if (started_) {
-    require(std::isfinite(m.dt) && m.dt > 0.0, "dt must be finite and > 0", m.dt);
+    detail::check_step(m.dt);
     odometry_ += 0.5 * m.dt * (v_prev_ + v);
     if (!config_.task.route.empty()) follow_route();
   }

@@ -1,5 +1,6 @@
 #include "sandbox/simulation/sensor.h"
 
+#include <iterator>
 #include <stdexcept>
 #include <utility>
 
@@ -10,11 +11,15 @@ namespace carry::sandbox {
 
 namespace {
 
+using BuiltinFactory = std::unique_ptr<Sensor> (*)(const Scenario&, int);
+const std::pair<const char*, BuiltinFactory> kBuiltins[] = {
+    {"velocity", make_velocity_sensor}, {"heading", make_heading_sensor}, {"range_scan", make_range_scan}};
+constexpr std::size_t kBuiltinCount = std::size(kBuiltins);
+
 // By name, in the order of registration; the built-ins are entered on first use so that
 // no static-initialization order or linker pruning can lose them.
 std::vector<std::pair<std::string, SensorFactory>>& kinds() {
-  static std::vector<std::pair<std::string, SensorFactory>> k = {
-      {"velocity", make_velocity_sensor}, {"heading", make_heading_sensor}, {"range_scan", make_range_scan}};
+  static std::vector<std::pair<std::string, SensorFactory>> k(std::begin(kBuiltins), std::end(kBuiltins));
   return k;
 }
 
@@ -32,7 +37,7 @@ void register_sensor(const std::string& name, SensorFactory factory) {
 
 SensorFactory unregister_sensor(const std::string& name) {
   auto& k = kinds();
-  for (std::size_t i = 3; i < k.size(); ++i)  // the first three are the built-ins
+  for (std::size_t i = kBuiltinCount; i < k.size(); ++i)  // the built-ins come first
     if (k[i].first == name) {
       SensorFactory f = std::move(k[i].second);
       k.erase(k.begin() + static_cast<std::ptrdiff_t>(i));
@@ -58,13 +63,11 @@ std::vector<std::string> sensor_names() {
 }
 
 bool only_builtin_sensors() {
-  using Factory = std::unique_ptr<Sensor> (*)(const Scenario&, int);
-  const Factory builtin[] = {make_velocity_sensor, make_heading_sensor, make_range_scan};
   const auto& k = kinds();
-  if (k.size() != 3) return false;
-  for (std::size_t i = 0; i < 3; ++i) {
-    const Factory* f = k[i].second.target<Factory>();
-    if (!f || *f != builtin[i]) return false;
+  if (k.size() != kBuiltinCount) return false;
+  for (std::size_t i = 0; i < kBuiltinCount; ++i) {
+    const BuiltinFactory* f = k[i].second.target<BuiltinFactory>();
+    if (!f || *f != kBuiltins[i].second) return false;  // replaced by register_sensor()
   }
   return true;
 }
