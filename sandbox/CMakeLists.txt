@@ -35,6 +35,7 @@ carry_library(carry_model model COMPONENT core HEADERS
   ${CMAKE_CURRENT_BINARY_DIR}/generated/sandbox/model/version.h)
 
 add_library(carry_simulation
+  simulation/box2d_timer.cpp
   simulation/breakdown.cpp
   simulation/floor_friction.cpp
   simulation/floor_patches.cpp

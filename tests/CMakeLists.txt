@@ -67,8 +67,15 @@ carry_tests(sandbox LIBRARIES carry::app carry_test_support SOURCES
   sandbox/simulation/test_stop_on_stall.cpp
   sandbox/simulation/test_team_fixtures.cpp
   sandbox/simulation/test_batched_team.cpp
+  sandbox/simulation/test_box2d_timer.cpp
   sandbox/simulation/test_world.cpp
   sandbox/model/test_yaml_comments.cpp)
+
+# The same case with Box2D's profile clock asked for: the timed branch.
+add_test(NAME "sandbox: Box2D's step timed in milliseconds with CARRY_BOX2D_PROFILE=1"
+         COMMAND carry_tests_sandbox "Box2D's step times itself only when CARRY_BOX2D_PROFILE asks for it")
+set_tests_properties("sandbox: Box2D's step timed in milliseconds with CARRY_BOX2D_PROFILE=1"
+                     PROPERTIES ENVIRONMENT "CARRY_BOX2D_PROFILE=1")
 
 carry_tests(experiments LIBRARIES carry::experiments carry::video carry_test_support SOURCES
   experiments/test_aggregate.cpp
@@ -146,6 +153,9 @@ if(CARRY_BUILD_PYTHON)
     "test_laws.py|python: laws written in Python run from scenario files, pass the decentralization check, equal the C++ laws"
     "test_interrupt.py|python: Ctrl-C raises KeyboardInterrupt and leaves the outputs valid"
     "test_examples.py|python: the examples in examples/python run and write their figures and MP4")
+  add_test(NAME "sandbox: Box2D's timer calls bind to carry's in the carry executable and the Python module"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sandbox/simulation/box2d_timer_binding.sh
+                   $<TARGET_FILE:carry> ${PROJECT_BINARY_DIR}/python ${Python_EXECUTABLE})
   foreach(entry IN LISTS carry_pytests)
     string(REPLACE "|" ";" parts "${entry}")
     list(GET parts 0 file)
