@@ -15,14 +15,14 @@ namespace carry::sandbox {
 
 namespace {
 
-void append(std::string& row, double x) {
-  // The shortest text that reads back as the same float: Box2D's state is float,
-  // so nothing is lost there; estimates keep 7 significant digits (summary.json
-  // has full precision). The same bytes on every run, and far cheaper than printf.
+// Appends x and a separator: the shortest text that reads back as the same float. Box2D's
+// state is float, so nothing is lost there; estimates keep 7 significant digits (summary.json
+// has full precision). The same bytes on every run, and far cheaper than printf.
+void append(std::string& text, double x, char separator) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<float>(x));
-  if (!row.empty()) row += ',';
-  row.append(buf, r.ptr);
+  *r.ptr = separator;
+  text.append(buf, r.ptr + 1);
 }
 
 }  // namespace
@@ -60,8 +60,7 @@ TelemetryCsv::TelemetryCsv(const std::string& path, int robots, long long rows_e
   if (fd_ < 0) throw std::runtime_error(path + ": cannot write telemetry: " + std::strerror(errno));
   for (const std::string& c : telemetry_columns(robots)) pending_ += (pending_.empty() ? "" : ",") + c;
   pending_ += '\n';
-  flush();
-  rows_ = 0;  // the header is not a row
+  flush();  // the header is not a row
   if (!error_.empty()) {
     close();
     throw std::runtime_error(error_);
@@ -80,6 +79,7 @@ void TelemetryCsv::close() {
 void TelemetryCsv::flush() {
   if (pending_.empty() || fd_ < 0 || !error_.empty()) {
     pending_.clear();
+    pending_rows_ = 0;
     return;
   }
   std::size_t done = 0;
@@ -93,23 +93,24 @@ void TelemetryCsv::flush() {
       error_ = path_ + ": cannot write telemetry: " + std::strerror(err) + "; it keeps the first " +
                std::to_string(rows_) + " rows";
       pending_.clear();
+      pending_rows_ = 0;
       return;
     }
     done += static_cast<std::size_t>(n);
   }
   bytes_ += static_cast<long long>(pending_.size());
-  rows_ += std::count(pending_.begin(), pending_.end(), '\n');
+  rows_ += pending_rows_;
   pending_.clear();
+  pending_rows_ = 0;
 }
 
 void TelemetryCsv::write(const Simulation& sim) {
   if (fd_ < 0 || !error_.empty()) return;  // closed, or lost
   telemetry_values(sim, values_);
-  row_.clear();
-  for (double x : values_) append(row_, x);
-  row_ += '\n';
-  pending_ += row_;
-  if (pending_.size() >= 64 * 1024) flush();
+  for (std::size_t k = 0; k < values_.size(); ++k)
+    append(pending_, values_[k], k + 1 < values_.size() ? ',' : '\n');
+  ++pending_rows_;
+  if (pending_.size() >= 64 * 1024) flush();  // after a whole row only
 }
 
 }  // namespace carry::sandbox

@@ -56,9 +56,9 @@ class TelemetryCsv : public StepObserver {
   long long bytes_ = 0, rows_ = 0;  // written whole so far
   long long rows_every_ = 1, since_row_ = 0;
 
-  std::string row_;
   std::vector<double> values_;  // reused each row
   std::string pending_;  // whole rows not yet written
+  long long pending_rows_ = 0;
 };
 
 }  // namespace carry::sandbox

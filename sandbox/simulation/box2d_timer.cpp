@@ -15,20 +15,29 @@
 #include <cstdlib>
 #include <cstring>
 
-bool carry::sandbox::detail::box2d_profile_timed() {
-  static const bool timed = [] {
-    const char* v = std::getenv("CARRY_BOX2D_PROFILE");
-    return v && *v && std::strcmp(v, "0") != 0;
-  }();
-  return timed;
+namespace {
+
+bool read_setting() {
+  const char* v = std::getenv("CARRY_BOX2D_PROFILE");
+  return v && *v && std::strcmp(v, "0") != 0;
 }
 
-b2Timer::b2Timer() { Reset(); }
+// Read when the program (or the Python module) is loaded, before any b2World can step: a
+// plain flag, not a function-local static, since Box2D asks about a dozen times a step.
+const bool timed = read_setting();
 
-// The members Box2D declares for Linux, holding whole seconds and microseconds.
+}  // namespace
+
+bool carry::sandbox::detail::box2d_profile_timed() { return timed; }
+
+b2Timer::b2Timer() {
+  if (timed) Reset();
+}
+
+// The members Box2D declares for Linux, holding whole seconds and microseconds; untimed,
+// they are never read.
 void b2Timer::Reset() {
-  m_start_sec = m_start_usec = 0;
-  if (!carry::sandbox::detail::box2d_profile_timed()) return;
+  if (!timed) return;
   timespec t;
   clock_gettime(CLOCK_MONOTONIC, &t);
   m_start_sec = static_cast<unsigned long long>(t.tv_sec);
@@ -36,7 +45,7 @@ void b2Timer::Reset() {
 }
 
 float b2Timer::GetMilliseconds() const {
-  if (!carry::sandbox::detail::box2d_profile_timed()) return 0.0f;
+  if (!timed) return 0.0f;
   timespec t;
   clock_gettime(CLOCK_MONOTONIC, &t);
   const double us = (static_cast<double>(t.tv_sec) - static_cast<double>(m_start_sec)) * 1e6 +

@@ -9,7 +9,7 @@
 
 namespace carry::sandbox::detail {
 
-/// Whether Box2D's profile is timed (CARRY_BOX2D_PROFILE), read once per process. World calls it,
+/// Whether Box2D's profile is timed (CARRY_BOX2D_PROFILE), read when carry is loaded. World calls it,
 /// which also links box2d_timer.cpp's b2Timer into every program that makes a World.
 bool box2d_profile_timed();
 
