@@ -12,6 +12,12 @@ pybind11_add_module(carry_python MODULE
   py_simulation.cpp
 )
 target_link_libraries(carry_python PRIVATE carry_commands carry::experiments yaml-cpp nlohmann_json::nlohmann_json)
+# The libraries' symbols stay inside the module, as in the drawing module: exported, each
+# function kept a copy of its own and inlined less (sim.step 5-6 % slower than carry run's
+# loop, 2-3 % without). Box2D's timer alone must be exported for Box2D to bind to it
+# (sandbox/simulation/box2d_timer.h), so its file is the module's own, not the archive's.
+target_sources(carry_python PRIVATE ${PROJECT_SOURCE_DIR}/sandbox/simulation/box2d_timer.cpp)
+target_link_options(carry_python PRIVATE -Wl,--exclude-libs,ALL)
 set(carry_python_dir ${PROJECT_BINARY_DIR}/python/carry)
 set_target_properties(carry_python PROPERTIES OUTPUT_NAME _carry LIBRARY_OUTPUT_DIRECTORY ${carry_python_dir})
 add_dependencies(carry_python carry_drawing_module)
