@@ -153,6 +153,9 @@ install(TARGETS carry_drawing_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
 
 add_executable(carry app/carry_main.cpp)
 target_link_libraries(carry PRIVATE carry_commands CLI11::CLI11)
+# Every symbol bound at start (its 14 libraries: no start-up cost measured), so that a sweep's
+# workers, forked from it, do not each bind the ones the parent never called (6 % of a short run).
+target_link_options(carry PRIVATE -Wl,-z,now)
 add_dependencies(carry carry_drawing_module)
 set_target_properties(carry PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 install(TARGETS carry RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT video)

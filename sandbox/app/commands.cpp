@@ -112,7 +112,7 @@ void say_missing(const AggregateReport& g, bool shard) {
 
 int sweep_command(const SweepArgs& a, StopFlag& stop) {
   if (!a.aggregate_dir.empty()) {
-    const AggregateReport g = aggregate_sweep(a.aggregate_dir, drawing_for_plots());
+    const AggregateReport g = aggregate_sweep(a.aggregate_dir, drawing_for_plots);
     std::cerr << g.complete << " of " << g.points << " runs complete; wrote " << g.results_path << " and "
               << g.aggregate_path;
     if (!g.table_paths.empty()) std::cerr << " and " << g.table_paths.back();
@@ -161,7 +161,7 @@ int sweep_command(const SweepArgs& a, StopFlag& stop) {
   std::cerr << sweep.points.size() << " points";
   if (o.shards > 1) std::cerr << ", shard " << o.shard << "/" << o.shards << " has " << r.selected;
   std::cerr << ": " << r.ran << " ran, " << r.skipped << " complete already, " << r.failed << " failed\n";
-  const AggregateReport g = aggregate_sweep(out, drawing_for_plots());
+  const AggregateReport g = aggregate_sweep(out, drawing_for_plots);
   std::cerr << "wrote " << g.results_path << " and " << g.aggregate_path << " (" << g.complete << " of " << g.points
             << " runs complete)";
   if (!g.plots.empty()) std::cerr << " and " << g.plots.size() << " plots in " << out << "/plots";

@@ -119,6 +119,10 @@ void wilson_interval(int k, int n, double& lo, double& hi) {
 }
 
 AggregateReport aggregate_sweep(const std::string& dir, const Drawing* drawing) {
+  return aggregate_sweep(dir, [drawing] { return drawing; });
+}
+
+AggregateReport aggregate_sweep(const std::string& dir, const std::function<const Drawing*()>& drawing_for_plots) {
   std::ifstream in(fs::path(dir) / "sweep.json");
   if (!in) throw std::runtime_error(dir + ": no sweep.json (not a sweep folder)");
   const Json sweep = Json::parse(in);
@@ -263,7 +267,9 @@ AggregateReport aggregate_sweep(const std::string& dir, const Drawing* drawing) 
     fs::remove(fs::path(dir) / "table.csv");
     fs::remove(fs::path(dir) / "table.md");
   }
-  if (cells.empty() || !drawing) return report;
+  if (cells.empty() || cell_axes.empty()) return report;  // plots are against an axis
+  const Drawing* drawing = drawing_for_plots ? drawing_for_plots() : nullptr;
+  if (!drawing) return report;
 
   AggregatedCells data;
   data.title = fs::path(sweep.at("sweep_file").get<std::string>()).stem().string();

@@ -14,6 +14,7 @@
 // Values are written as summary.json has them, so the files are byte-identical
 // whichever way the runs were made.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,9 @@ struct AggregateReport {
 /// Reads DIR/sweep.json and DIR/runs/; writes DIR/results.csv and DIR/aggregate.csv, and
 /// with a drawing the plots into DIR/plots. Throws std::runtime_error when DIR holds no sweep.
 AggregateReport aggregate_sweep(const std::string& dir, const Drawing* drawing = nullptr);
+/// The same, asking for the drawing only when there are plots to draw: loading carry's drawing
+/// module takes a good part of a second, which a sweep without axes need not pay.
+AggregateReport aggregate_sweep(const std::string& dir, const std::function<const Drawing*()>& drawing);
 
 /// The Wilson score interval of k successes in n trials at 95 % (z = 1.96).
 void wilson_interval(int k, int n, double& lo, double& hi);

@@ -1,5 +1,6 @@
 #include "sandbox/experiments/sweep_runner.h"
 
+#include <malloc.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -114,6 +115,9 @@ SweepReport run_sweep(const Sweep& sweep, const SweepOptions& o) {
       todo.push_back(&p);
   }
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  // The free chunks of loading every point merged here once, not by each worker's first
+  // allocations, which would also copy the pages they touch (measured: 4 % of a short run).
+  malloc_trim(0);
   const bool bar = o.progress && isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   std::map<pid_t, const SweepPoint*> running;

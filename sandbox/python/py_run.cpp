@@ -69,7 +69,6 @@ py::dict sweep(const py::object& path, const py::object& out, int jobs, const st
   o.command_line = "python: carry.sweep(" + file + ")";
   if (!shard.empty()) parse_shard(shard, "shard", o);
   if (sw.def.video || sw.def.figures) o.drawing = &drawing_module();  // loaded before the workers fork
-  const Drawing* plots = drawing_for_plots();
   InterruptGuard guard;
   o.stop = guard.flag();
   SweepReport r;
@@ -77,7 +76,7 @@ py::dict sweep(const py::object& path, const py::object& out, int jobs, const st
   {
     py::gil_scoped_release nogil;
     r = run_sweep(sw, o);
-    g = aggregate_sweep(o.out_dir, plots);
+    g = aggregate_sweep(o.out_dir, drawing_for_plots);  // loaded after the runs, and only for plots
   }
   guard.finish();
   py::dict d;

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -222,4 +224,35 @@ TEST_CASE("experiments: the plots' axes carry the units of the laws' tables and 
   CHECK(y_of.count("controller.k [N s/m], controller.k_i [N/m] | final_drift [m]") == 1);
   CHECK(y_of.count("robots | total_rotation_deg [deg]") == 1);
   CHECK(y_of.count("robots | final_speed_error_fraction") == 1);  // a fraction: no unit
+}
+
+TEST_CASE("experiments: the drawing is asked for only when there are plots to draw", "[experiments][aggregate][plots]") {
+  // Loading carry's drawing module takes a good part of a second: a sweep of seeds alone has no
+  // axis to plot against and must not load it; one with axes asks once.
+  int asked = 0;
+  KeptPlots kept;
+  const std::function<const carry::sandbox::Drawing*()> drawing = [&] {
+    ++asked;
+    return &kept;
+  };
+  const std::string seeds_dir = temp_dir("aggregate_seeds_only");
+  const std::string file = seeds_dir + "/seeds.yaml";
+  {
+    std::ofstream f(file);
+    f << "base: " << carry::test::source_path("assets/scenarios/paper_n6.yaml") << "\n"
+      << "set: {simulation.duration: 1}\nseeds: 2\nmetrics: [final_drift]\n";
+  }
+  const auto r = carry::test::run_carry("sweep '" + file + "' --out '" + seeds_dir + "/out' -j 2");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const carry::sandbox::AggregateReport seeds = carry::sandbox::aggregate_sweep(seeds_dir + "/out", drawing);
+  CHECK(seeds.complete == 2);
+  CHECK(asked == 0);
+  CHECK(seeds.plots.empty());
+
+  const carry::sandbox::AggregateReport axes =
+      carry::sandbox::aggregate_sweep(swept("tests/data/sweeps/small.yaml", "aggregate_lazy"), drawing);
+  CHECK(asked == 1);
+  CHECK_FALSE(axes.plots.empty());
+  CHECK_FALSE(kept.bands.empty());
 }
