@@ -55,9 +55,11 @@ TEST_CASE("sandbox: without its drawing module carry runs, and refuses to draw w
   CHECK(e.exit_code == 1);
   CHECK_THAT(e.output, Catch::Contains("cannot load carry's drawing module"));
 
-  // A sweep: its results and table, no plots, and a note that says why.
+  // A sweep with an axis to plot against: its results and table, no plots, and a note that
+  // says why (a sweep of seeds alone has no plots to draw and asks for no module).
   const std::string sweep = dir + "/sweep.yaml";
-  carry::test::shell("printf 'base: %s\\nset: {simulation.duration: 1}\\nseeds: 2\\n' " + n6 + " > '" + sweep + "'");
+  carry::test::shell("printf 'base: %s\\nset: {simulation.duration: 1}\\ngrid: {controller.k: [0.2, 0.4]}\\nseeds: 1\\n' " +
+                     n6 + " > '" + sweep + "'");
   e = carry::test::run_program(exe, "sweep '" + sweep + "' --out '" + dir + "/sweep' -j 1");
   CHECK(e.exit_code == 0);
   CHECK_THAT(e.output, Catch::Contains("note: no plots"));
