@@ -1,5 +1,9 @@
 // b2Timer for Box2D's profile, declared with default visibility so that it is exported from
 // programs and from the Python module, which is what makes Box2D's calls bind to it.
+#if !defined(__linux__)
+#error "b2Timer's members are Box2D's for Linux"
+#endif
+
 #pragma GCC visibility push(default)
 #include <box2d/b2_timer.h>
 #pragma GCC visibility pop
@@ -7,10 +11,6 @@
 #include "sandbox/simulation/box2d_timer.h"
 
 #include <time.h>
-
-#if !defined(__linux__)
-#error "b2Timer's members are Box2D's for Linux"
-#endif
 
 #include <cstdlib>
 #include <cstring>

@@ -20,7 +20,7 @@ World::World(const WorldDef& def)
   const auto& r = def_.robots;
   const int n = static_cast<int>(r.attach.size());
   if (n == 0) throw std::invalid_argument("World: the scenario has no robots");
-  detail::box2d_profile_timed();  // Box2D's profile clock off unless asked for (box2d_timer.h)
+  detail::box2d_profile_timed();  // links in carry's b2Timer, which reads no clock unless asked (box2d_timer.h)
   dt_ = def_.dt;
   world_->SetAllowSleeping(false);
   world_->SetContactListener(&contacts_);
