@@ -63,6 +63,7 @@ add_library(carry_recording
   recording/scene_capture.cpp
   recording/summary.cpp
   recording/summary_json.cpp
+  recording/float_text.cpp
   recording/telemetry.cpp
   recording/video_options.cpp
 )

@@ -62,6 +62,7 @@ carry_tests(sandbox LIBRARIES carry::app carry_test_support SOURCES
   sandbox/simulation/test_safety_team.cpp
   sandbox/simulation/test_sensors.cpp
   sandbox/simulation/test_sensor_errors.cpp
+  sandbox/recording/test_float_text.cpp
   sandbox/recording/test_recording.cpp
   sandbox/simulation/test_steady_state.cpp
   sandbox/simulation/test_stop_on_stall.cpp

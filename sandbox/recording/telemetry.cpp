@@ -1,4 +1,5 @@
 #include "sandbox/recording/telemetry.h"
+#include "sandbox/recording/float_text.h"
 #include "sandbox/simulation/world.h"
 
 #include <fcntl.h>
@@ -7,7 +8,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <charconv>
 #include <cstring>
 #include <stdexcept>
 
@@ -15,16 +15,9 @@ namespace carry::sandbox {
 
 namespace {
 
-// Appends x and a separator: the shortest text that reads back as the same float. Box2D's
-// state is float, so nothing is lost there; estimates keep 7 significant digits (summary.json
-// has full precision). The same bytes on every run, and far cheaper than printf.
-void append(std::string& text, double x, char separator) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<float>(x));
-  *r.ptr = separator;
-  text.append(buf, r.ptr + 1);
-}
-
+// The shortest text that reads back as the same float (float_text.h). Box2D's state is float,
+// so nothing is lost there; estimates keep 7 significant digits (summary.json has full
+// precision). The same bytes on every run, and far cheaper than printf.
 }  // namespace
 
 std::vector<std::string> telemetry_columns(int robots) {
@@ -107,8 +100,16 @@ void TelemetryCsv::flush() {
 void TelemetryCsv::write(const Simulation& sim) {
   if (fd_ < 0 || !error_.empty()) return;  // closed, or lost
   telemetry_values(sim, values_);
-  for (std::size_t k = 0; k < values_.size(); ++k)
-    append(pending_, values_[k], k + 1 < values_.size() ? ',' : '\n');
+  // Written in place: room for every number made once, the row's end cut back to the text.
+  const std::size_t start = pending_.size();
+  pending_.resize(start + values_.size() * (kFloatTextRoom / 2) + kFloatTextRoom);
+  char* p = pending_.data() + start;
+  for (double x : values_) {
+    p = shortest_float_text(p, static_cast<float>(x));
+    *p++ = ',';
+  }
+  p[-1] = '\n';
+  pending_.resize(static_cast<std::size_t>(p - pending_.data()));
   ++pending_rows_;
   if (pending_.size() >= 64 * 1024) flush();  // after a whole row only
 }
