@@ -21,8 +21,9 @@ void SummaryRecorder::end(const Simulation& sim, const RunInfo&) {
 
 void SummaryRecorder::step(const Simulation& sim) {
   const World& w = sim.world();
-  const TrackingErrors e = sim.tracking();
-  max_drift_ = std::max(max_drift_, std::abs(e.sigma.y()));
+  // sigma_y of tracking() (eq. (6)), without the rest of it: this runs at every step.
+  const double drift = (w.com_position() - sim.initial_com()).dot(sim.normal());
+  max_drift_ = std::max(max_drift_, std::abs(drift));
   max_rotation_ = std::max(max_rotation_, std::abs(w.payload_angle() - sim.initial_angle()));
   max_attachment_error_ = std::max(max_attachment_error_, w.max_attachment_error());
   const Eigen::Vector2d& c = w.com_position();
