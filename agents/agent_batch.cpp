@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <typeinfo>
 
@@ -16,25 +17,29 @@ bool same_profile(const SpeedProfile& a, const SpeedProfile& b) {
          a.points == b.points;
 }
 
-// Two lanes in one SSE2 register; each operation is the lanes' own IEEE double operation,
-// so a lane's bits are those of the scalar code. A field of lane j of a pair, or both.
-using Pack = double __attribute__((vector_size(16)));
+// Four lanes in one vector; each operation is the lanes' own IEEE double operation (no
+// fused multiply-add: neither the default target nor "avx2" has one), so a lane's bits are
+// those of the scalar code. A field of lane j of a group, or all four.
+using Pack = double __attribute__((vector_size(32)));
+// Always inlined, so that no Pack crosses a call, whose ABI differs with AVX (hence -Wpsabi off).
+#define CARRY_LANES_INLINE inline __attribute__((always_inline))
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 template <class T>
-inline T splat(double x);
+CARRY_LANES_INLINE T splat(double x);
 template <>
-inline double splat<double>(double x) { return x; }
+CARRY_LANES_INLINE double splat<double>(double x) { return x; }
 template <>
-inline Pack splat<Pack>(double x) { return Pack{x, x}; }
+CARRY_LANES_INLINE Pack splat<Pack>(double x) { return Pack{x, x, x, x}; }
 
 template <class T>
-inline T get(const Pack& f, int j);
+CARRY_LANES_INLINE T get(const Pack& f, int j);
 template <>
-inline double get<double>(const Pack& f, int j) { return f[j]; }
+CARRY_LANES_INLINE double get<double>(const Pack& f, int j) { return f[j]; }
 template <>
-inline Pack get<Pack>(const Pack& f, int) { return f; }
-inline void put(Pack& f, int j, double x) { f[j] = x; }
-inline void put(Pack& f, int, Pack x) { f = x; }
+CARRY_LANES_INLINE Pack get<Pack>(const Pack& f, int) { return f; }
+CARRY_LANES_INLINE void put(Pack& f, int j, double x) { f[j] = x; }
+CARRY_LANES_INLINE void put(Pack& f, int, Pack x) { f = x; }
 
 }  // namespace
 
@@ -53,7 +58,7 @@ bool AgentBatch::takes(const std::vector<TransportAgent>& agents) {
 
 AgentBatch::AgentBatch(const std::vector<TransportAgent>& agents) : n_(static_cast<int>(agents.size())) {
   if (!takes(agents)) throw std::invalid_argument("AgentBatch: every agent must be plain, with the same law");
-  pairs_.assign((n_ + 1) / 2, Pair{});
+  groups_.assign((n_ + kLanes - 1) / kLanes, Group{});
   fresh_.assign(n_, 0);
   started_.assign(n_, 0);
   shared_profile_ = true;
@@ -69,8 +74,8 @@ AgentBatch::AgentBatch(const std::vector<TransportAgent>& agents) : n_(static_ca
       h_ = f.h_;
     }
     if (f.h_ != h_) h_ = -1.0;  // weights for different steps: made anew at the first tick
-    Pair& p = pairs_[i / 2];
-    const int j = i % 2;
+    Group& p = groups_[i / kLanes];
+    const int j = i % kLanes;
     p.dir_x[j] = a.direction_.x(), p.dir_y[j] = a.direction_.y(), p.speed[j] = a.speed_;
     p.odo_x[j] = a.odometry_.x(), p.odo_y[j] = a.odometry_.y();
     p.vp_x[j] = a.v_prev_.x(), p.vp_y[j] = a.v_prev_.y();  // the law's v_prev_ is the same reading
@@ -104,7 +109,7 @@ void AgentBatch::check(const Eigen::Vector2d& v, const Eigen::Vector2d& last_for
 // avoidance and goal lines, with CompositeLaw::act, PowerRegressor::update and
 // FirstOrderFilter::step inside it, each expression in the order of those files.
 template <class T>
-void AgentBatch::step(Pair& p, int j, bool started, T speed, double dt) {
+CARRY_LANES_INLINE void AgentBatch::step(Group& p, int j, bool started, T speed, double dt) {
   const T vx = get<T>(p.vx, j), vy = get<T>(p.vy, j);
   const T fx = get<T>(p.fx, j), fy = get<T>(p.fy, j);
   put(p.speed, j, speed);                    // v_des(t), from own clock
@@ -169,6 +174,19 @@ void AgentBatch::step(Pair& p, int j, bool started, T speed, double dt) {
   put(p.r3, j, -get<T>(p.g3, j) * (t * (vx * sx + vy * sy) + pe * y2));
 }
 
+bool AgentBatch::uses_avx2() {
+  static const bool avx2 = __builtin_cpu_supports("avx2") && !std::getenv("CARRY_NO_AVX2");
+  return avx2;
+}
+
+// The same loop twice, compiled for two targets: AVX2 where the processor has it, else SSE2.
+void AgentBatch::step_groups(double shared, double dt) {
+  for (Group& p : groups_) step<Pack>(p, 0, true, shared_profile_ ? splat<Pack>(shared) : p.speed, dt);
+}
+__attribute__((target("avx2"))) void AgentBatch::step_groups_avx2(double shared, double dt) {
+  for (Group& p : groups_) step<Pack>(p, 0, true, shared_profile_ ? splat<Pack>(shared) : p.speed, dt);
+}
+
 void AgentBatch::tick(double t, double dt) {
   if (fresh_count_ == 0) return;
   bool any_started = all_started_;
@@ -177,8 +195,8 @@ void AgentBatch::tick(double t, double dt) {
     detail::check_step(dt);
     if (adapts_ && dt != h_) {  // FirstOrderFilter::set_step, for every lane at once
       for (int i = 0; i < n_; ++i) {
-        Pair& p = pairs_[i / 2];
-        const int j = i % 2;
+        Group& p = groups_[i / kLanes];
+        const int j = i % kLanes;
         const FilterWeights w = filter_weights(p.lambda[j], dt);
         p.a[j] = w.decay, p.b_prev[j] = w.on_previous, p.b_next[j] = w.on_next;
       }
@@ -189,15 +207,16 @@ void AgentBatch::tick(double t, double dt) {
   const double shared = shared_profile_ ? profiles_.front().at(v_des_.front(), t) : 0.0;
   if (!shared_profile_)
     for (int i = 0; i < n_; ++i)
-      if (fresh_[i]) pairs_[i / 2].speed[i % 2] = profiles_[i].at(v_des_[i], t);
+      if (fresh_[i]) groups_[i / kLanes].speed[i % kLanes] = profiles_[i].at(v_des_[i], t);
 
-  if (fresh_count_ == n_ && all_started_) {  // the common tick: every lane, two at a time
-    for (Pair& p : pairs_) step<Pack>(p, 0, true, shared_profile_ ? splat<Pack>(shared) : p.speed, dt);
+  if (fresh_count_ == n_ && all_started_) {  // the common tick: every lane, four at a time
+    if (uses_avx2()) step_groups_avx2(shared, dt);
+    else step_groups(shared, dt);
   } else {
     all_started_ = true;
     for (int i = 0; i < n_; ++i) {
-      Pair& p = pairs_[i / 2];
-      const int j = i % 2;
+      Group& p = groups_[i / kLanes];
+      const int j = i % kLanes;
       if (fresh_[i]) step<double>(p, j, started_[i] != 0, shared_profile_ ? shared : p.speed[j], dt), started_[i] = 1;
       all_started_ = all_started_ && started_[i];
     }
@@ -212,8 +231,8 @@ void AgentBatch::store(std::vector<TransportAgent>& agents) const {
     TransportAgent& a = agents[i];
     auto& law = static_cast<CompositeLaw&>(*a.law_);
     auto& f = law.regressor_.filter_;
-    const Pair& p = pairs_[i / 2];
-    const int j = i % 2;
+    const Group& p = groups_[i / kLanes];
+    const int j = i % kLanes;
     a.odometry_ = {p.odo_x[j], p.odo_y[j]};
     a.v_prev_ = law.v_prev_ = {p.vp_x[j], p.vp_y[j]};
     a.started_ = law.started_ = started_[i] != 0;

@@ -3,9 +3,10 @@
 // composite_law.h (the paper's eq. (3) with eqs. (17)-(22), or an ablation), the same one
 // for every robot (their gains may differ), no avoidance and no goal lines. Lane i is
 // robot i's TransportAgent with its law, its regressor and its filter, their state laid out
-// field by field next to its teammates' (two lanes at a time in one SSE2 register) instead
-// of behind each agent's own pointers. Each lane computes exactly what TransportAgent::act
-// computes from robot i's own velocity and last force, in the same operations and order;
+// field by field next to its teammates' (four lanes at a time: one AVX2 register where the
+// processor has it, two SSE2 ones where not) instead of behind each agent's own pointers.
+// Each lane computes exactly what TransportAgent::act computes from robot i's own velocity
+// and last force, in the same operations and order;
 // tests/agents/test_agent_batch.cpp compares them bit for bit. It changes where the state
 // lives, not what any robot knows: no lane reads another's.
 //
@@ -36,8 +37,8 @@ class AgentBatch {
   /// std::invalid_argument with the agent's words for a non-finite one.
   void read(int i, const Eigen::Vector2d& v, const Eigen::Vector2d& last_force) {
     check(v, last_force);
-    Pair& p = pairs_[unsigned(i) / 2];
-    const unsigned j = unsigned(i) % 2;
+    Group& p = groups_[unsigned(i) / kLanes];
+    const unsigned j = unsigned(i) % kLanes;
     p.vx[j] = v.x(), p.vy[j] = v.y();
     p.fx[j] = last_force.x(), p.fy[j] = last_force.y();
     fresh_count_ += fresh_[i] ^ 1;
@@ -48,21 +49,28 @@ class AgentBatch {
   void tick(double t, double dt);
   /// What robot i's lane read for its last tick (its velocity; the agent's last reading
   /// before that when the batch was made), and the last force it was given then.
-  Eigen::Vector2d velocity(int i) const { return {pair(i).vx[unsigned(i) % 2], pair(i).vy[unsigned(i) % 2]}; }
-  Eigen::Vector2d last_force(int i) const { return {pair(i).fx[unsigned(i) % 2], pair(i).fy[unsigned(i) % 2]}; }
+  Eigen::Vector2d velocity(int i) const { return {group(i).vx[lane(i)], group(i).vy[lane(i)]}; }
+  Eigen::Vector2d last_force(int i) const { return {group(i).fx[lane(i)], group(i).fy[lane(i)]}; }
   /// Robot i's force u_i from its last tick [N].
-  Eigen::Vector2d force(int i) const { return {pair(i).ux[unsigned(i) % 2], pair(i).uy[unsigned(i) % 2]}; }
+  Eigen::Vector2d force(int i) const { return {group(i).ux[lane(i)], group(i).uy[lane(i)]}; }
 
   /// Writes every lane's state back into its agent (the same agents as the constructor's).
   void store(std::vector<TransportAgent>& agents) const;
 
+  /// Whether the common tick (every lane read and started) runs on AVX2: where the processor
+  /// has it and the environment does not set CARRY_NO_AVX2 (read once). The bits are the
+  /// same either way; the variable is there so that the SSE2 code is tested on any machine.
+  static bool uses_avx2();
+
   int size() const { return n_; }
 
  private:
-  // Two lanes side by side, every field a pair of doubles (an SSE2 register): lanes 2p and
-  // 2p + 1 are pairs_[p]; an odd team's last pair has a lane that is stepped and never read.
-  using Pack = double __attribute__((vector_size(16)));
-  struct Pair {
+  // Four lanes side by side, every field a vector of four doubles: lanes 4g ... 4g + 3 are
+  // groups_[g]; a team of another size has lanes in its last group that are stepped and
+  // never read.
+  static constexpr int kLanes = 4;
+  using Pack = double __attribute__((vector_size(8 * kLanes)));
+  struct alignas(32) Group {  // aligned by hand: without AVX, GCC aligns such vectors to 16 bytes only
     Pack vx, vy, fx, fy, ux, uy;               // readings in, forces out
     Pack dir_x, dir_y, speed;                  // the task: d, v_des(t)
     Pack odo_x, odo_y, vp_x, vp_y;             // own odometry, last velocity
@@ -73,8 +81,11 @@ class AgentBatch {
     Pack a, b_prev, b_next;                    // the filter's weights for the step h_
   };
   template <class T>
-  void step(Pair& p, int j, bool started, T speed, double dt);
-  const Pair& pair(int i) const { return pairs_[unsigned(i) / 2]; }
+  void step(Group& p, int j, bool started, T speed, double dt);
+  void step_groups(double shared, double dt);  // the common tick: every lane started and read
+  void step_groups_avx2(double shared, double dt);
+  const Group& group(int i) const { return groups_[unsigned(i) / kLanes]; }
+  static unsigned lane(int i) { return unsigned(i) % kLanes; }
   static void check(const Eigen::Vector2d& v, const Eigen::Vector2d& last_force);  // the agent's, detail::check_readings
 
   int n_ = 0;
@@ -84,7 +95,7 @@ class AgentBatch {
   bool all_started_ = false;
   int fresh_count_ = 0;
   double h_ = -1.0;  // the step the filters' weights are for
-  std::vector<Pair> pairs_;
+  std::vector<Group> groups_;
   std::vector<unsigned char> fresh_, started_;  // per lane: read since the last tick; started
   std::vector<double> v_des_;
   std::vector<SpeedProfile> profiles_;  // each lane's, or one shared by all

@@ -35,6 +35,12 @@ carry_tests(agents LIBRARIES carry::agents SOURCES
   agents/test_escape_law.cpp
   agents/test_transport_agent.cpp)
 
+# The batch's common tick once more on its SSE2 code, whatever the processor has.
+add_test(NAME "agents: a batch of plain agents steps as each agent does, on SSE2 (CARRY_NO_AVX2=1)"
+         COMMAND carry_tests_agents "agents: a batch of plain agents steps as each agent does\\, bit for bit" --warn NoTests)
+set_tests_properties("agents: a batch of plain agents steps as each agent does, on SSE2 (CARRY_NO_AVX2=1)"
+                     PROPERTIES ENVIRONMENT "CARRY_NO_AVX2=1")
+
 # Every file here: a shape's own test (obstacles/shapes/) is its file alone.
 file(GLOB carry_obstacle_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/obstacles/test_*.cpp)
 carry_tests(obstacles LIBRARIES carry::obstacles carry::simulation carry_test_support SOURCES ${carry_obstacle_tests})
@@ -74,7 +80,7 @@ carry_tests(sandbox LIBRARIES carry::app carry_test_support SOURCES
 
 # The same case with Box2D's profile clock asked for: the timed branch.
 add_test(NAME "sandbox: Box2D's step timed in milliseconds with CARRY_BOX2D_PROFILE=1"
-         COMMAND carry_tests_sandbox "Box2D's step times itself only when CARRY_BOX2D_PROFILE asks for it")
+         COMMAND carry_tests_sandbox "Box2D's step times itself only when CARRY_BOX2D_PROFILE asks for it" --warn NoTests)
 set_tests_properties("sandbox: Box2D's step timed in milliseconds with CARRY_BOX2D_PROFILE=1"
                      PROPERTIES ENVIRONMENT "CARRY_BOX2D_PROFILE=1")
 

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 #include <vector>
 
@@ -26,7 +27,7 @@ AgentConfig config(const std::string& law, double k, const Eigen::Vector4d& thet
   return c;
 }
 
-// Nine robots (four pairs of lanes and one alone), each with its own gains and heading.
+// Nine robots (two groups of four lanes and one alone), each with its own gains and heading.
 std::vector<TransportAgent> team(const std::string& law, const SpeedProfile& profile, bool own_v_des) {
   std::vector<TransportAgent> agents;
   for (int i = 0; i < 9; ++i) {
@@ -97,6 +98,9 @@ void run_both(std::vector<TransportAgent> agents, int ticks) {
 }  // namespace
 
 TEST_CASE("agents: a batch of plain agents steps as each agent does, bit for bit", "[agents][batch]") {
+  // ctest runs this case twice: as the processor allows, and with CARRY_NO_AVX2 set (SSE2).
+  if (std::getenv("CARRY_NO_AVX2")) CHECK_FALSE(AgentBatch::uses_avx2());
+  INFO("the common tick on " << (AgentBatch::uses_avx2() ? "AVX2" : "SSE2"));
   const std::string law = GENERATE("composite", "teb", "peb", "pi");
   SECTION("constant v_des") { run_both(team(law, SpeedProfile{}, false), 600); }
   SECTION("a sine profile, one robot's own v_des") {
