@@ -6,7 +6,7 @@
 # (loading, planning, writing the summary) cancels out. Says which grew; exit 1 if any
 # is over its budget.
 #   tests/bench/instructions.sh [build/carry]
-# The budgets are the counts at 947ce59 on an "AMD EPYC" (2026-12-23) plus 5 %: counts are
+# The budgets are the counts at 284faac on an "AMD EPYC" (2026-12-23) plus 5 %: counts are
 # exact from run to run, but glibc picks its string and maths routines by CPU, so another
 # machine may count a few per cent apart. When a change makes a run dearer or cheaper on
 # purpose, rerun and move its budget in the same commit (docs/performance.md).
@@ -19,9 +19,9 @@ trap 'rm -rf "$work"' EXIT
 
 # name | scenario | overrides | short and long duration [s] | budget [instructions per step]; dt 2 ms
 runs=(
-  "paper_n6|assets/scenarios/paper_n6.yaml||2|6|19040"
-  "paper_n6, 100 robots|assets/scenarios/paper_n6.yaml|robots={count: 100, placement: even, radius: 0.02}|1|3|262100"
-  "clutter course (sparse, realistic sensor, compass gap law)|assets/courses/clutter.yaml|simulation.seed=9|2|6|48320"
+  "paper_n6|assets/scenarios/paper_n6.yaml||2|6|18430"
+  "paper_n6, 100 robots|assets/scenarios/paper_n6.yaml|robots={count: 100, placement: even, radius: 0.02}|1|3|252770"
+  "clutter course (sparse, realistic sensor, compass gap law)|assets/courses/clutter.yaml|simulation.seed=9|2|6|48010"
 )
 
 instructions() {  # total Ir of one `carry run` under callgrind
