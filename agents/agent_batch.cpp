@@ -39,7 +39,7 @@ CARRY_LANES_INLINE double get<double>(const Pack& f, int j) { return f[j]; }
 template <>
 CARRY_LANES_INLINE Pack get<Pack>(const Pack& f, int) { return f; }
 CARRY_LANES_INLINE void put(Pack& f, int j, double x) { f[j] = x; }
-CARRY_LANES_INLINE void put(Pack& f, int, Pack x) { f = x; }
+CARRY_LANES_INLINE void put(Pack& f, int, const Pack& x) { f = x; }
 
 }  // namespace
 
@@ -109,7 +109,7 @@ void AgentBatch::check(const Eigen::Vector2d& v, const Eigen::Vector2d& last_for
 // avoidance and goal lines, with CompositeLaw::act, PowerRegressor::update and
 // FirstOrderFilter::step inside it, each expression in the order of those files.
 template <class T>
-CARRY_LANES_INLINE void AgentBatch::step(Group& p, int j, bool started, T speed, double dt) {
+CARRY_LANES_INLINE void AgentBatch::step(Group& p, int j, bool started, const T& speed, double dt) {
   const T vx = get<T>(p.vx, j), vy = get<T>(p.vy, j);
   const T fx = get<T>(p.fx, j), fy = get<T>(p.fy, j);
   put(p.speed, j, speed);                    // v_des(t), from own clock
@@ -175,7 +175,10 @@ CARRY_LANES_INLINE void AgentBatch::step(Group& p, int j, bool started, T speed,
 }
 
 bool AgentBatch::uses_avx2() {
-  static const bool avx2 = __builtin_cpu_supports("avx2") && !std::getenv("CARRY_NO_AVX2");
+  static const bool avx2 = [] {
+    __builtin_cpu_init();  // GCC's CPU table, in case this runs before the constructors that fill it
+    return __builtin_cpu_supports("avx2") && !std::getenv("CARRY_NO_AVX2");
+  }();
   return avx2;
 }
 

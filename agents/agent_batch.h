@@ -81,7 +81,7 @@ class AgentBatch {
     Pack a, b_prev, b_next;                    // the filter's weights for the step h_
   };
   template <class T>
-  void step(Group& p, int j, bool started, T speed, double dt);
+  void step(Group& p, int j, bool started, const T& speed, double dt);
   void step_groups(double shared, double dt);  // the common tick: every lane started and read
   void step_groups_avx2(double shared, double dt);
   const Group& group(int i) const { return groups_[unsigned(i) / kLanes]; }
