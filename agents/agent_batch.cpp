@@ -174,21 +174,34 @@ CARRY_LANES_INLINE void AgentBatch::step(Group& p, int j, bool started, const T&
   put(p.r3, j, -get<T>(p.g3, j) * (t * (vx * sx + vy * sy) + pe * y2));
 }
 
+#if defined(__x86_64__) || defined(__i386__)
+#define CARRY_BATCH_AVX2 1
+#endif
+
 bool AgentBatch::uses_avx2() {
+#ifdef CARRY_BATCH_AVX2
   static const bool avx2 = [] {
     __builtin_cpu_init();  // GCC's CPU table, in case this runs before the constructors that fill it
     return __builtin_cpu_supports("avx2") && !std::getenv("CARRY_NO_AVX2");
   }();
   return avx2;
+#else
+  return false;  // another architecture: its default target's vectors
+#endif
 }
 
-// The same loop twice, compiled for two targets: AVX2 where the processor has it, else SSE2.
+// The same loop twice, compiled for two targets: AVX2 where the processor has it, else the
+// default (two SSE2 operations per vector on x86-64).
 void AgentBatch::step_groups(double shared, double dt) {
   for (Group& p : groups_) step<Pack>(p, 0, true, shared_profile_ ? splat<Pack>(shared) : p.speed, dt);
 }
+#ifdef CARRY_BATCH_AVX2
 __attribute__((target("avx2"))) void AgentBatch::step_groups_avx2(double shared, double dt) {
   for (Group& p : groups_) step<Pack>(p, 0, true, shared_profile_ ? splat<Pack>(shared) : p.speed, dt);
 }
+#else
+void AgentBatch::step_groups_avx2(double shared, double dt) { step_groups(shared, dt); }
+#endif
 
 void AgentBatch::tick(double t, double dt) {
   if (fresh_count_ == 0) return;
