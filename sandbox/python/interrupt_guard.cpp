@@ -1,6 +1,7 @@
 #include "sandbox/python/interrupt_guard.h"
 
 #include <pybind11/pybind11.h>
+#include <pthread.h>
 
 namespace carry::python {
 
@@ -10,9 +11,20 @@ std::atomic<bool> g_interrupted{false};
 
 void on_sigint(int) { g_interrupted.store(true); }
 
+// Python's main thread, asked of its threading module once (and again in a forked child,
+// where the forking thread is the main one): asking at every step(n) cost a few
+// microseconds a call, most of the cost of stepping in short pieces. Called with the GIL.
+bool g_main_known = false;
+unsigned long g_main_ident = 0;
+
 bool on_main_thread() {
-  auto threading = pybind11::module_::import("threading");
-  return threading.attr("current_thread")().is(threading.attr("main_thread")());
+  if (!g_main_known) {
+    static const int reset_in_child = pthread_atfork(nullptr, nullptr, [] { g_main_known = false; });
+    (void)reset_in_child;
+    g_main_ident = pybind11::module_::import("threading").attr("main_thread")().attr("ident").cast<unsigned long>();
+    g_main_known = true;
+  }
+  return PyThread_get_thread_ident() == g_main_ident;
 }
 
 }  // namespace

@@ -86,3 +86,26 @@ def test_ctrl_c_during_a_sweep_keeps_the_complete_runs_and_resumes(tmp_path):
     # The same call again resumes: the complete runs are not run again.
     res = carry.sweep(sweep, jobs=2, out=tmp_path / "out")
     assert res.complete == 4 and res.skipped == states.count(False)
+
+
+def test_stepping_from_another_thread_leaves_sigint_to_python():
+    # Only the main thread may set signal handlers: from another one, step() installs none
+    # (carry asks Python's threading module which thread is its main one, once).
+    import threading
+    sim = carry.Simulation(carry.load(str(N6)))
+    sim.step(5)  # on the main thread first, so that the answer is remembered
+    before = signal.getsignal(signal.SIGINT)
+    errors = []
+
+    def worker():
+        try:
+            sim.step(100)
+        except Exception as e:  # noqa: BLE001 - reported below
+            errors.append(e)
+
+    t = threading.Thread(target=worker)
+    t.start()
+    t.join()
+    assert not errors, errors
+    assert sim.steps == 105
+    assert signal.getsignal(signal.SIGINT) is before
