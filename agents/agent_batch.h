@@ -70,7 +70,7 @@ class AgentBatch {
   // never read.
   static constexpr int kLanes = 4;
   using Pack = double __attribute__((vector_size(8 * kLanes)));
-  struct alignas(32) Group {  // aligned by hand: without AVX, GCC aligns such vectors to 16 bytes only
+  struct alignas(sizeof(Pack)) Group {  // by hand: without AVX, GCC aligns such vectors to 16 bytes only
     Pack vx, vy, fx, fy, ux, uy;               // readings in, forces out
     Pack dir_x, dir_y, speed;                  // the task: d, v_des(t)
     Pack odo_x, odo_y, vp_x, vp_y;             // own odometry, last velocity

@@ -10,8 +10,9 @@ namespace {
 
 // Schubfach (R. Giulietti, "The Schubfach way to render doubles", 2020), binary32: the
 // decimals of the rounding interval of c 2^q found with one 64-bit approximation g of 10^-k
-// per bound, g = floor(10^e 2^-r) + 1 with 2^125 <= g < 2^126, of which these are the top
-// 63 bits, for e = -31 ... 45 (generated with Python's exact fractions).
+// per bound, g = floor(10^e 2^-r) + 1 with r = floor_log2_pow10(e) - 125, so that
+// 2^125 <= g < 2^126, of which these are the top 63 bits, for e = -31 ... 45 (generated with
+// Python's exact fractions; the tests compare the writer with std::to_chars).
 __extension__ using UInt128 = unsigned __int128;
 
 constexpr int kMinE = -31;
@@ -126,7 +127,7 @@ char* shortest_float_text(char* out, float value) {
   // Inf, nan, zeros and subnormals: rare, and as to_chars writes them. (Below 1e-43 the
   // shortest decimal of a subnormal can be two digits shorter than Schubfach's: its
   // interval is wide against the value.)
-  if (bq == 0xff || bq == 0) return std::to_chars(out, out + 15, value).ptr;
+  if (bq == 0xff || bq == 0) return std::to_chars(out, out + kFloatTextMax, value).ptr;
   const int mq = 150 - bq;  // -q
   const std::uint32_t c = (1u << 23) | t;
   Decimal d;
@@ -138,7 +139,7 @@ char* shortest_float_text(char* out, float value) {
   const int scientific = n + (n > 1) + 4;  // "d.ddde-07"; |e10| <= 45
   const int fixed = d.exponent >= 0 ? n + d.exponent : e10 >= 0 ? n + 1 : n - e10 + 1;
   if (fixed <= scientific && d.exponent > 0)  // zeros after the digits: to_chars's own rule there
-    return std::to_chars(out, out + 15, value).ptr;
+    return std::to_chars(out, out + kFloatTextMax, value).ptr;
   char field[32] = {};  // the digits at field + 10 - n, and room for the fixed-size copies below
   ten_digits(field, d.digits);
   const char* digits = field + 10 - n;

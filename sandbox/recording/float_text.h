@@ -6,8 +6,9 @@
 
 namespace carry::sandbox {
 
-/// Room that `out` needs: the text is at most 15 characters, but it is put together with
-/// fixed-size copies that may write past its end.
+/// The longest text ("-1.17549435e-38"), and the room that `out` needs: the text is put
+/// together with fixed-size copies that may write past its end.
+constexpr int kFloatTextMax = 15;
 constexpr int kFloatTextRoom = 32;
 
 /// Writes `value` at `out` (no terminator) and returns the end of the text.

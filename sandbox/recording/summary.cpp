@@ -21,9 +21,7 @@ void SummaryRecorder::end(const Simulation& sim, const RunInfo&) {
 
 void SummaryRecorder::step(const Simulation& sim) {
   const World& w = sim.world();
-  // sigma_y of tracking() (eq. (6)), without the rest of it: this runs at every step.
-  const double drift = (w.com_position() - sim.initial_com()).dot(sim.normal());
-  max_drift_ = std::max(max_drift_, std::abs(drift));
+  max_drift_ = std::max(max_drift_, std::abs(sim.lateral_drift()));  // sigma_y of eq. (6)
   max_rotation_ = std::max(max_rotation_, std::abs(w.payload_angle() - sim.initial_angle()));
   max_attachment_error_ = std::max(max_attachment_error_, w.max_attachment_error());
   const Eigen::Vector2d& c = w.com_position();

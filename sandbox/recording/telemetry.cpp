@@ -13,13 +13,6 @@
 
 namespace carry::sandbox {
 
-namespace {
-
-// The shortest text that reads back as the same float (float_text.h). Box2D's state is float,
-// so nothing is lost there; estimates keep 7 significant digits (summary.json has full
-// precision). The same bytes on every run, and far cheaper than printf.
-}  // namespace
-
 std::vector<std::string> telemetry_columns(int robots) {
   std::vector<std::string> c = {"t", "x", "y", "theta", "vx", "vy", "omega", "sigma_x", "sigma_y", "s_x", "s_y"};
   for (int i = 1; i <= robots; ++i) {
@@ -100,9 +93,12 @@ void TelemetryCsv::flush() {
 void TelemetryCsv::write(const Simulation& sim) {
   if (fd_ < 0 || !error_.empty()) return;  // closed, or lost
   telemetry_values(sim, values_);
-  // Written in place: room for every number made once, the row's end cut back to the text.
+  // Each number as the shortest text that reads back as the same float (float_text.h): Box2D's
+  // state is float, so nothing is lost there; estimates keep 7 significant digits
+  // (summary.json has full precision). Written in place: room for the whole row made once,
+  // the row cut back to its text.
   const std::size_t start = pending_.size();
-  pending_.resize(start + values_.size() * (kFloatTextRoom / 2) + kFloatTextRoom);
+  pending_.resize(start + values_.size() * (kFloatTextMax + 1) + kFloatTextRoom);
   char* p = pending_.data() + start;
   for (double x : values_) {
     p = shortest_float_text(p, static_cast<float>(x));

@@ -224,13 +224,15 @@ void Simulation::step() {
   }
 }
 
+double Simulation::lateral_drift() const { return (world_.com_position() - com0_).dot(normal_); }
+
 TrackingErrors Simulation::tracking() const {
   const Eigen::Vector2d dx = world_.com_position() - com0_;
   const Eigen::Vector2d v = world_.com_velocity();
   const Scenario& sc = scenario();
   const double t = world_.time();
   TrackingErrors e;
-  e.sigma = {dx.dot(heading_) - sc.task.profile.distance(sc.task.v_des, t), dx.dot(normal_)};
+  e.sigma = {dx.dot(heading_) - sc.task.profile.distance(sc.task.v_des, t), lateral_drift()};
   e.s = {v.dot(heading_) - desired_speed(sc, t), v.dot(normal_)};
   return e;
 }

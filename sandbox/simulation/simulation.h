@@ -112,8 +112,9 @@ class Simulation {
   /// tracking() without a route.
   TrackingErrors path_tracking() const;
   const Eigen::Vector2d& heading() const { return heading_; }
-  /// The heading turned 90 degrees to its left: sigma_y of tracking() is (x_o - x_o(0)).n.
-  const Eigen::Vector2d& normal() const { return normal_; }
+  /// sigma_y of tracking(), alone: the centre of mass's distance left of the desired line
+  /// (x_o - x_o(0)).n [m], for what needs it at every step (the summary).
+  double lateral_drift() const;
 
   /// Interactive changes (the window): the controller, task speed, avoidance, sensing and
   /// floor coefficients of `edited` become the run's, so that what the HUD, sigma and a

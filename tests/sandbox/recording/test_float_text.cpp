@@ -37,7 +37,7 @@ float from_bits(std::uint32_t bits) {
 std::string ours(float f) {
   char buf[carry::sandbox::kFloatTextRoom];
   char* end = shortest_float_text(buf, f);
-  REQUIRE(end - buf <= 15);
+  REQUIRE(end - buf <= carry::sandbox::kFloatTextMax);
   return std::string(buf, end);
 }
 
