@@ -23,6 +23,8 @@ constexpr double kFollowSpeed = 0.3;           // over v_des: slower, the own ve
 constexpr double kDeferFloor = 0.1;            // the least weight of a robot's own choice: a team of blind robots still moves
 constexpr double kDeferTau = 0.5;              // [s] each of the two low-passes of what a deferring robot follows
 constexpr double kDeferStart = 0.5;            // over v_des: the team's translation first this fast, a deferring robot follows it
+constexpr double kSlideSpeed = 0.5;            // over v_des: a robot blocked slower than this slides (slide), at this speed
+constexpr int kSlideSteps = 9;                 // slide: headings from 90 degrees in kStep, round to 135
 constexpr int kCorridorAlong = 8, kCorridorAcross = 5;  // the corridor's grid of sampled points
 
 Eigen::Vector2d rotated(const Eigen::Vector2d& d, double a) {
@@ -47,6 +49,9 @@ const ParamTable& GapLaw::table() {
       {"lead", "1/s", ParamRange::non_negative(), {0.0},
        "a robot turning the team round an obstacle adds the integral, at this rate, of the team's heading "
        "falling short of its choice; 0: off"},
+      {"slide", "m", ParamRange::non_negative(), {0.0},
+       "blocked on its side within max_turn, slide at half speed along the freest heading from 90 to 135 deg "
+       "on that side when it is free this far; 0: off"},
       {"defer", "", {0.0, 1.0, false, true}, {0.0},
        "a robot that sees less than this fraction of the corridor ahead past the payload (its ring seeing the "
        "team) tracks the team's motion from its own velocity, by as much as it is blind; 0: off"},
@@ -56,7 +61,8 @@ const ParamTable& GapLaw::table() {
 
 void GapLaw::set_params(const Params& p) {
   const GapGains g = {p.number("clearance"), p.number("lookahead"), p.number("max_turn_deg"), p.number("return_gain"),
-                      p.number("heading_hold"), p.number("follow"), p.number("lead"), p.number("defer")};
+                      p.number("heading_hold"), p.number("follow"), p.number("lead"), p.number("defer"),
+                      p.number("slide")};
   // What a deferring robot follows is the payload's translation, its turn taken out by the
   // compass; followed with the turn, the team's turn would be sustained and grow.
   if (g.defer > 0.0 && !(g.heading_hold > 0.0))
@@ -133,7 +139,14 @@ double GapLaw::corridor_visibility(const Eigen::Vector2d& heading, const Grasp& 
   if (!grasp.known) return 1.0;
   // In the footprint's frame: the payload's box at the origin, the robot at its grasp point.
   const Eigen::Vector2d e = grasp.half_extents, h = rotated(heading, -grasp.angle), n(-h.y(), h.x());
-  const Eigen::Vector2d eye = rotated(grasp.offset, -grasp.angle);
+  // The robot holds the payload at its edge: its eye is where the ray from the centre through
+  // its arm meets the box. With the grasp known only roughly (avoidance.grasp_error) the arm
+  // and the box disagree; taken as they are, a front corner held 5 % inside a box assumed 5 %
+  // large looked through the payload's front face, and every robot of a team deferred.
+  const Eigen::Vector2d arm = rotated(grasp.offset, -grasp.angle);
+  const double onto = std::min(std::abs(arm.x()) > 0.0 ? e.x() / std::abs(arm.x()) : INFINITY,
+                               std::abs(arm.y()) > 0.0 ? e.y() / std::abs(arm.y()) : INFINITY);
+  const Eigen::Vector2d eye = std::isfinite(onto) ? Eigen::Vector2d(onto * arm) : arm;
   const double front = std::abs(e.x() * h.x()) + std::abs(e.y() * h.y());  // the box's leading face along h
   const double half = std::abs(e.x() * n.x()) + std::abs(e.y() * n.y()) + clearance;
   // The robot sits on the box's side: a sight line that only grazes the box is not hidden.
@@ -235,6 +248,20 @@ void GapLaw::decide(const AvoidanceInput& in, const Eigen::Vector2d& d, double v
     want_ = freest[k];
     speed_fraction_ = std::clamp((most[k] / gains_.lookahead - kStopFraction) / (1.0 - kStopFraction), 0.0, 1.0);
     mode_ = Blocked;
+    if (gains_.slide > 0.0 && speed_fraction_ < kSlideSpeed) {
+      // Too near to turn away within max_turn (its clearance crossed: every heading that
+      // advances meets what is ahead), slide along it: the freest heading on our side from
+      // square to the task's round to 135 degrees, if it is free for `slide` metres.
+      double best = -1.0, best_a = 0.0;
+      for (int j = 0; j <= kSlideSteps; ++j) {
+        const double a = side_ * (0.5 * M_PI + j * kStep), f = free_at(a);
+        if (f > best) best = f, best_a = a;
+      }
+      if (best >= gains_.slide) {
+        want_ = best_a;
+        speed_fraction_ = kSlideSpeed;
+      }
+    }
   }
 }
 

@@ -58,6 +58,11 @@ struct GapGains {
   /// own velocity shows it rather than its own choice, by as much as it is blind; in [0, 1),
   /// 0: off. The team then goes where the robots that see the way ahead steer it.
   double defer = 0.0;
+  /// A robot blocked on its side (no heading within max_turn free for `lookahead`, slowing under
+  /// half of v_des) slides instead, at half of v_des, along the freest heading on that side from
+  /// square to the task's round to 135 degrees, if that heading is free for this many metres:
+  /// once inside its clearance every heading that advances meets the obstacle [m], >= 0; 0: off.
+  double slide = 0.0;
 };
 
 class GapLaw : public AvoidanceLaw {

@@ -66,6 +66,7 @@ carry_tests(sandbox LIBRARIES carry::app carry_test_support SOURCES
   sandbox/model/test_law_parameters.cpp
   sandbox/simulation/test_self_filter.cpp
   sandbox/simulation/test_safety_team.cpp
+  sandbox/simulation/test_defer_team.cpp
   sandbox/simulation/test_sensors.cpp
   sandbox/simulation/test_sensor_errors.cpp
   sandbox/recording/test_float_text.cpp

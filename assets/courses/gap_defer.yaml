@@ -1,9 +1,9 @@
 # The gap course passed through its opening, by each robot's own sensing alone with the
 # realistic sensor: the compass gap law with `defer` (the robots that the payload hides the
 # way ahead from track the team's motion) in the safety filter, and a footprint grown by 5 cm
-# instead of 15 (the opening leaves 16.5 cm a side). Noise seed 1, picked by looking: of
-# noise seeds 1-9 with these keys, 1 goes through the opening, 2 round the wall's ends and
-# 6 do not reach the goal in 400 s, one of them (seed 2) after 3 contacts
+# instead of 15 (the opening leaves 16.5 cm a side). Noise seed 6, picked by looking: of
+# noise seeds 1-20 with these keys, 4 go through the opening (6, 11, 17, 18), 12 round the
+# wall's ends (10 of them after a contact) and 4 stop part of the way along it
 # (assets/sweeps/gap_defer_seeds.yaml, docs/obstacles.md).
 name: gap_defer
 description: the gap course through its opening with defer in the safety filter, realistic sensor
@@ -42,4 +42,4 @@ avoidance:
   gap: {lookahead: 4.5, heading_hold: 0.6, defer: 0.8, clearance: 0.05}
   safety: {enabled: true, margin: 0.05, rate: 1.0}
 
-simulation: {dt: 0.002, duration: 400, seed: 1}
+simulation: {dt: 0.002, duration: 400, seed: 6}

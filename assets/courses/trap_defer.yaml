@@ -1,11 +1,12 @@
 # trap.yaml's course of seed 1 (two concave obstacles across the line) with the gap law
 # deferring to the robots that see (avoidance.gap.defer, docs/obstacles.md) inside the safety
 # filter, realistic sensor: the robots that the payload hides the way ahead from track the
-# payload's translation, from their own velocity and compass, instead of pulling home. Seed 1
-# is a tuning seed (the held-out rates: assets/sweeps/avoidance_defer.yaml); on it the compass
-# gap law alone runs into the first trap (3603 contacts in 400 s).
+# payload's translation, from their own velocity and compass, instead of pulling home; a front
+# robot blocked on its side slides along what blocks it (avoidance.gap.slide). Seed 1 is a
+# tuning seed (the held-out rates: assets/sweeps/avoidance_defer.yaml); on it the compass gap
+# law alone runs into the first trap (3603 contacts in 400 s), and without slide the team stalls.
 name: trap_defer
-description: concave traps across the line; the gap law deferring to the robots that see, in the safety filter
+description: concave traps across the line; the gap law deferring to the robots that see and sliding when blocked, in the safety filter
 
 payload: {size: [2.0, 0.8944], mass: 1.0, inertia: 0.4}
 robots:
@@ -37,7 +38,7 @@ avoidance:
   enabled: true
   law: gap
   grasp_error: 0.05
-  gap: {lookahead: 4.5, heading_hold: 0.6, defer: 0.8}
+  gap: {lookahead: 4.5, heading_hold: 0.6, defer: 0.8, slide: 0.5}
   safety: {enabled: true, margin: 0.1, rate: 1.0}
 
 simulation: {dt: 0.002, duration: 400, seed: 1}

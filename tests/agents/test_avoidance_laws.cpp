@@ -511,3 +511,33 @@ TEST_CASE("agents: with lead a turning gap-law robot turns further while the tea
   CHECK_THAT(led, WithinAbs(alone * (1.0 + 0.5 * 20.0), 1e-9));
   CHECK(std::abs(led) <= 80.0 * M_PI / 180.0);
 }
+
+TEST_CASE("agents: with slide a gap-law robot inside its clearance of a wall slides back along it", "[agents][gap]") {
+  // The front robot of a 2 m x 1 m box, at the middle of its front face (1, 0); a wall across
+  // the way 0.1 m from that face (x = 1.1, points every 0.25 m from y = -2.75 to 2.75): inside
+  // the 0.15 m clearance, so every heading within max_turn advances into it (free length 0) and
+  // the law stops. With slide it takes the freest heading on its side (on the line: the right)
+  // from -90 degrees round to -135: by hand, at -110 and -115 degrees the grown box's side
+  // reaches the wall point at y = -0.75 (0.1 m beyond it) before its front has backed out of
+  // the clearance (0.05 m), at -120 degrees it has (the point would need y >= -0.7366): the
+  // slide goes at -120 degrees, at half of v_des.
+  std::vector<Eigen::Vector2d> wall;
+  for (int k = 0; k <= 22; ++k) wall.emplace_back(1.1, -2.75 + 0.25 * k);
+  const Grasp grasp = grasp_at({1.0, 0.0});
+  const auto scan = seen_from({1.0, 0.0}, wall);
+  for (const double slide : {0.0, 0.5}) {
+    AvoidanceGains g = gains("gap");
+    g.laws[g.law].set("slide", slide);
+    GapLaw law(avoidance_law_params(g));
+    AvoidanceCommand c;
+    for (int k = 0; k <= 1000; ++k) c = law.act(input(scan, grasp, 0.01 * k));  // the 20 deg/s turn has settled
+    INFO("slide " << slide << ": target " << c.target_velocity.transpose());
+    CHECK(c.mode == GapLaw::Blocked);
+    if (slide == 0.0) {
+      CHECK(c.target_velocity.norm() < 1e-12);
+    } else {
+      CHECK_THAT(c.target_velocity.norm(), WithinAbs(0.05, 1e-12));
+      CHECK_THAT(std::atan2(c.target_velocity.y(), c.target_velocity.x()), WithinAbs(-120.0 * M_PI / 180.0, 1e-9));
+    }
+  }
+}

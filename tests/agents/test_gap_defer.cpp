@@ -74,6 +74,29 @@ TEST_CASE("gap defer: the corridor a robot sees past the payload, by hand", "[ag
   CHECK(GapLaw::corridor_visibility(ahead, Grasp{}, kClearance, kLength) == 1.0);
 }
 
+TEST_CASE("gap defer: a grasp known roughly still puts the robot on the box's edge", "[agents][gap][defer]") {
+  const Eigen::Vector2d ahead(1.0, 0.0);
+  // A front corner whose arm it takes 5 % short on a box it takes 5 % large: as given, its
+  // eye (0.95, 0.475) lies 0.1 m behind the box's front face (1.05) and 0.05 m inside its side
+  // (0.525), and every sight line ahead would cross the box. On the ray through its arm the box's
+  // edge is at (1.05, 0.525), its front corner: it sees the whole corridor.
+  Grasp g = grasp_at({0.95, 0.475});
+  g.half_extents = {1.05, 0.525};
+  CHECK(GapLaw::corridor_visibility(ahead, g, kClearance, kLength) == 1.0);
+  // Its arm taken 5 % long on a box taken 5 % small: the eye (1.05, 0.525) outside the box
+  // (0.95, 0.475) comes back to the corner (0.95, 0.475): the same.
+  g = grasp_at({1.05, 0.525});
+  g.half_extents = {0.95, 0.475};
+  CHECK(GapLaw::corridor_visibility(ahead, g, kClearance, kLength) == 1.0);
+  // The middle of the left side taken 5 % inside: on its side, (0, 0.525), blind as the exact
+  // one (0.2; the corridor is 0.025 m wider, its line beyond the side still the one seen).
+  g = grasp_at({0.0, 0.475});
+  g.half_extents = {1.05, 0.525};
+  const Grasp exact = grasp_at({0.0, 0.5});
+  CHECK_THAT(GapLaw::corridor_visibility(ahead, g, kClearance, kLength),
+             WithinAbs(GapLaw::corridor_visibility(ahead, exact, kClearance, kLength), 1e-12));
+}
+
 TEST_CASE("gap defer: a blind robot tracks the team's translation, a seeing one its own choice", "[agents][gap][defer]") {
   const auto r = empty_ring();
   bool held = false;  // whether the last command held the robot's integrators and estimates

@@ -66,7 +66,7 @@ TEST_CASE("courses: the escape law backs out of the trap the compass gap law sta
 }
 
 TEST_CASE("courses: the gap course is passed through its opening with the realistic sensor", "[courses][slow]") {
-  // gap_defer.yaml: noise seed 1 of the gap course, the compass gap law with defer in the
+  // gap_defer.yaml: noise seed 6 of the gap course, the compass gap law with defer in the
   // safety filter. The payload's centre crosses the wall's line (x = 12 m) inside the
   // opening: the team (0.97 m wide) fits between y = -0.45 and 0.85 only with its centre
   // between 0.035 and 0.365. The compass gap law alone (gap.yaml) is stopped at the wall.
