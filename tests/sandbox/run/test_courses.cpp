@@ -87,3 +87,18 @@ TEST_CASE("courses: the gap course is passed through its opening with the realis
   CHECK(sim.goal_time() > 0.0);
   CHECK(alone.goal_time < 0.0);
 }
+
+TEST_CASE("courses: the trap course is passed by local sensing alone with the realistic sensor", "[courses][slow]") {
+  // trap_defer.yaml: the trap family's seed 1, the compass gap law with defer and slide in the
+  // safety filter. The team enters the first trap's mouth, slides out and goes round both
+  // traps; without slide it stands inside the first one, and the compass gap law alone
+  // (trap.yaml) runs into it.
+  const Pass slide = run("trap_defer");
+  const Pass stands = run("trap_defer", {"avoidance.gap.slide=0"});
+  INFO("slide: " << slide.contacts << " contacts, clearance " << slide.clearance << " m, goal at " << slide.goal_time
+                 << " s; without: goal at " << stands.goal_time << " s");
+  CHECK(slide.goal_time > 0.0);
+  CHECK(slide.contacts == 0);
+  CHECK(slide.clearance > 0.1);
+  CHECK(stands.goal_time < 0.0);
+}
