@@ -1,10 +1,10 @@
 # Tuning runs of the options of issue 25 (docs/obstacles.md): the compass gap law with the
 # realistic sensor, plain, with `follow` and `lead`, wrapped in the safety filter (with and
-# without its brake), with `defer` (alone, in the safety filter, and there with `slide`), and
-# the escape law at its defaults. On tuning seeds 1-20 of every family: these are the seeds looked at
+# without its brake), with `defer` (alone, in the safety filter, there with `slide`, and with
+# the filter's brake too), and the escape law at its defaults. On tuning seeds 1-20 of every family: these are the seeds looked at
 # while the options were built and their values picked; the held-out figures are
 # avoidance_benchmark.yaml's (seeds 5001-5100).
-#   carry sweep assets/sweeps/avoidance_tuning.yaml --out out/tuning   # 640 runs; out/tuning/table.md
+#   carry sweep assets/sweeps/avoidance_tuning.yaml --out out/tuning   # 720 runs; out/tuning/table.md
 set:
   simulation.stop_on_stall: 30   # a team still for 30 s ends its run there: a stall
   avoidance.law: gap
@@ -30,6 +30,8 @@ variants:
                    avoidance.safety: {enabled: true, margin: 0.1, rate: 1.0}}
     defer_safety_slide: {avoidance.gap: {lookahead: 4.5, heading_hold: 0.6, defer: 0.8, slide: 0.5},
                          avoidance.safety: {enabled: true, margin: 0.1, rate: 1.0}}
+    defer_safety_slide_brake: {avoidance.gap: {lookahead: 4.5, heading_hold: 0.6, defer: 0.8, slide: 0.5},
+                               avoidance.safety: {enabled: true, margin: 0.1, rate: 1.0, brake: 5}}
     escape: {avoidance.law: escape, avoidance.escape: {lookahead: 4.5, heading_hold: 0.6}}
 seeds: {from: 1, count: 20}
 metrics: [obstacles.contacts, obstacles.min_clearance, goal.time, stalled]
