@@ -62,20 +62,32 @@ std::vector<VelocityConstraint> safety_constraints(const std::vector<RangeReadin
 
 std::vector<VelocityConstraint> footprint_constraints(const std::vector<RangeReading>& readings, const Grasp& grasp,
                                                       double turn, const Eigen::Vector2d& wanted, double age,
-                                                      double speed, const SafetyGains& g) {
+                                                      double speed, const SafetyGains& g,
+                                                      const std::vector<double>& team_distance) {
   if (!grasp.known) return safety_constraints(readings, wanted, age, speed, g);
   const double a = grasp.angle + turn, c = std::cos(a), s = std::sin(a);
   const double ct = std::cos(turn), st = std::sin(turn);
   const Eigen::Vector2d arm(ct * grasp.offset.x() - st * grasp.offset.y(), st * grasp.offset.x() + ct * grasp.offset.y());
   const Eigen::Vector2d& e = grasp.half_extents;
   std::vector<VelocityConstraint> cs;
-  for (const auto& r : readings) {
+  for (std::size_t j = 0; j < readings.size(); ++j) {
+    const RangeReading& r = readings[j];
     if (!r.hit) continue;
     const Eigen::Vector2d w = arm + r.distance * r.direction;        // from the footprint's centre, world frame
     const Eigen::Vector2d q(c * w.x() + s * w.y(), -s * w.x() + c * w.y());  // in the footprint's frame
-    const Eigen::Vector2d out(q.x() - std::clamp(q.x(), -e.x(), e.x()), q.y() - std::clamp(q.y(), -e.y(), e.y()));
+    Eigen::Vector2d out(q.x() - std::clamp(q.x(), -e.x(), e.x()), q.y() - std::clamp(q.y(), -e.y(), e.y()));
     const double h = out.norm();
-    if (h <= 0.0) continue;
+    if (h <= 0.0) {
+      // Inside the assumed box. On a ray that meets the team: the team's range noise (kept by
+      // TeamSilhouette when nearer than its tolerance), skipped. On any other: an obstacle that
+      // the grasp's error (avoidance.grasp_error) draws inside, whose side of the box the
+      // robot cannot tell; it keeps its own point off it along the ray, the hit's clearance
+      // taken as minus its depth below the box's nearest face.
+      if (j < team_distance.size() && team_distance[j] >= 0.0) continue;
+      const double depth = std::min(e.x() - std::abs(q.x()), e.y() - std::abs(q.y()));
+      cs.push_back({r.direction, g.rate * (-depth - speed * std::max(0.0, age) - g.margin)});
+      continue;
+    }
     const Eigen::Vector2d n(c * out.x() - s * out.y(), s * out.x() + c * out.y());  // back to the world frame
     cs.push_back({n / h, g.rate * (h - speed * std::max(0.0, age) - g.margin)});
   }

@@ -57,11 +57,15 @@ std::vector<VelocityConstraint> safety_constraints(const std::vector<RangeReadin
 /// without turning: hit j's clearance from the footprint (the grasp's box, turned by `turn`
 /// [rad]), h_j, closes at n_j . v, n_j the unit normal from the box's nearest point; so
 ///   n_j . v <= rate (h_j - speed * age - margin).
-/// Hits within the box are skipped (the team's own, if any is left). Without a known grasp,
-/// safety_constraints() of the robot's own point.
+/// A hit within the box on a ray whose entry of `team_distance` is >= 0 (it meets the team:
+/// TeamSilhouette::team_distance) is the team's range noise, skipped; any other (an obstacle
+/// that a rough grasp draws inside) bounds the velocity along its ray u_j:
+///   u_j . v <= rate (-depth_j - speed * age - margin), depth_j below the box's nearest face.
+/// Without a known grasp, safety_constraints() of the robot's own point.
 std::vector<VelocityConstraint> footprint_constraints(const std::vector<RangeReading>& readings, const Grasp& grasp,
                                                       double turn, const Eigen::Vector2d& wanted, double age,
-                                                      double speed, const SafetyGains& g);
+                                                      double speed, const SafetyGains& g,
+                                                      const std::vector<double>& team_distance = {});
 
 /// The velocity nearest to `wanted` meeting every constraint; zero if none does.
 Eigen::Vector2d nearest_safe_velocity(const std::vector<VelocityConstraint>& constraints,

@@ -39,6 +39,8 @@ class TeamSilhouette {
   bool learnt() const { return scans_ >= kLearnScans; }
   /// The learnt distance at which ray j meets the team [m]; negative for a ray that does not.
   double team_distance(std::size_t j) const { return j < distance_.size() ? distance_[j] : -1.0; }
+  /// Every ray's team_distance(), by ray.
+  const std::vector<double>& team_distances() const { return distance_; }
 
  private:
   void restart(std::size_t rays);

@@ -204,14 +204,19 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
     cmd = avoidance_->act(in);
     if (safety_) {  // avoidance.safety: the tracked velocity kept within the barriers of the own hits
       const auto& readings = self_filter ? own_readings(m, turn) : m.ranges;
+      static const std::vector<double> kNoTeam;  // without occlusion the ring does not see the team
+      const auto& team = self_filter ? silhouette_.team_distances() : kNoTeam;
       const double speed = std::max(v.norm(), cmd.target_velocity.norm());
-      const auto cs = footprint_constraints(readings, grasp_, turn, cmd.target_velocity, m.range_age, speed, *safety_);
+      const auto cs =
+          footprint_constraints(readings, grasp_, turn, cmd.target_velocity, m.range_age, speed, *safety_, team);
       cmd.target_velocity = nearest_safe_velocity(cs, cmd.target_velocity);
       // The team moves as the sum of its robots' forces: a robot that sees the team's own
       // velocity break a barrier brakes it, whatever its teammates (which may not see the
       // obstacle) push.
       if (safety_->brake > 0.0)
-        brake = nearest_safe_velocity(footprint_constraints(readings, grasp_, turn, v, m.range_age, speed, *safety_), v) - v;
+        brake = nearest_safe_velocity(
+                    footprint_constraints(readings, grasp_, turn, v, m.range_age, speed, *safety_, team), v) -
+                v;
     }
   }
   turn_with_steering(cmd.target_velocity);

@@ -154,11 +154,10 @@ TEST_CASE("safety: the footprint's constraints are the clearances of the grasp's
     return r;
   };
   const Eigen::Vector2d fast(5.0, 0.0);  // wanted far beyond every bound: nothing pruned
-  SECTION("unturned: ahead of the front edge, beside the side, and the team's own hit") {
+  SECTION("unturned: ahead of the front edge, beside the side, and inside the box") {
     // Ahead, 3 m from the robot: 1 m beyond the front edge, normal +x, bound 2 (1 - 0.1).
     // Left, 1.5 m: (-1, 1.5) from the centre, 1 m beyond the side, normal +y.
-    // Ahead 0.5 m: (-0.5, 0) lies inside the box, the payload itself: skipped.
-    const auto cs = footprint_constraints({hit(0, 3.0), hit(90, 1.5), hit(0, 0.5)}, grasp, 0.0, fast, 0.0, 0.0, g);
+    const auto cs = footprint_constraints({hit(0, 3.0), hit(90, 1.5)}, grasp, 0.0, fast, 0.0, 0.0, g);
     REQUIRE(cs.size() == 2);
     CHECK_THAT(cs[0].u.x(), WithinAbs(1.0, 1e-15));
     CHECK_THAT(cs[0].u.y(), WithinAbs(0.0, 1e-15));
@@ -166,6 +165,23 @@ TEST_CASE("safety: the footprint's constraints are the clearances of the grasp's
     CHECK_THAT(cs[1].u.x(), WithinAbs(0.0, 1e-15));
     CHECK_THAT(cs[1].u.y(), WithinAbs(1.0, 1e-15));
     CHECK_THAT(cs[1].bound, WithinAbs(1.8, 1e-12));
+    // Ahead 1.95 m: (0.95, 0), 5 cm inside the front edge (an obstacle that a grasp known only
+    // roughly draws inside the box): bound 2 (-0.05 - 0.1) along its ray +x, which asks the
+    // robot to back off. At (0.5, 0.2), along the ray to it: 0.3 m below the side y = 0.5.
+    const double up = std::atan2(0.2, 1.5);
+    const auto inside = footprint_constraints({hit(0, 1.95), hit(up * 180.0 / M_PI, std::hypot(1.5, 0.2))}, grasp,
+                                              0.0, fast, 0.0, 0.0, g);
+    REQUIRE(inside.size() == 2);
+    CHECK_THAT(inside[0].u.x(), WithinAbs(1.0, 1e-15));
+    CHECK_THAT(inside[0].u.y(), WithinAbs(0.0, 1e-15));
+    CHECK_THAT(inside[0].bound, WithinAbs(2.0 * (-0.05 - 0.1), 1e-12));
+    CHECK_THAT(inside[1].u.x(), WithinAbs(std::cos(up), 1e-12));
+    CHECK_THAT(inside[1].u.y(), WithinAbs(std::sin(up), 1e-12));
+    CHECK_THAT(inside[1].bound, WithinAbs(2.0 * (-0.3 - 0.1), 1e-12));
+    CHECK(nearest_safe_velocity(inside, {0.1, 0.0}).x() < 0.0);  // backs off
+    // The same hits on rays that meet the team (a learnt distance >= 0): its range noise, skipped.
+    CHECK(footprint_constraints({hit(0, 1.95), hit(0, 3.0)}, grasp, 0.0, fast, 0.0, 0.0, g, {0.02, -1.0}).size() == 1);
+    CHECK(footprint_constraints({hit(0, 1.95)}, grasp, 0.0, fast, 0.0, 0.0, g, {-1.0}).size() == 1);
     // A corner: 45 deg, 2 sqrt(2) m: (1, 2) from the centre, (0, 1.5) beyond the corner (1, 0.5).
     const auto corner = footprint_constraints({hit(45, 2.0 * std::sqrt(2.0))}, grasp, 0.0, fast, 0.0, 0.0, g);
     REQUIRE(corner.size() == 1);

@@ -66,3 +66,23 @@ TEST_CASE("safety filter: without it the same team runs into the wall", "[sensor
   while (!sim.finished()) sim.step();
   CHECK(sim.state().contacts > 0);
 }
+
+// The course as shipped: the realistic ring (occluded, noisy), the compass's errors and the
+// grasp known to 5 %, so the wall is drawn inside the box of the robots nearest it. Those hits
+// are obstacles, not the team (safety_filter.h): skipped, the team touched the wall 182 times.
+TEST_CASE("safety filter: with the realistic sensor and a rough grasp the team does not touch the wall",
+          "[sensors][safety]") {
+  Simulation sim(load_scenario(carry::test::source_path("assets/courses/wall.yaml")));
+  const Eigen::Vector2d half = 0.5 * Eigen::Vector2d(2.0, 0.8944);
+  double least = INFINITY, y_at_wall = NAN;
+  while (!sim.finished()) {
+    sim.step();
+    least = std::min(least, clearance(sim.state(), half));
+    if (std::isnan(y_at_wall) && least < 2.0 * kMargin) y_at_wall = sim.state().payload_position.y();
+  }
+  CHECK(sim.state().contacts == 0);
+  CHECK(least > 0.0);
+  CHECK(least < kMargin);  // it came up to the wall: the margin is not kept (the hidden robots push)
+  // and slid along it, up the goal line's side
+  CHECK(sim.state().payload_position.y() - y_at_wall > 1.0);
+}
