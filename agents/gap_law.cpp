@@ -25,6 +25,7 @@ constexpr double kDeferTau = 0.5;              // [s] each of the two low-passes
 constexpr double kDeferStart = 0.5;            // over v_des: the team's translation first this fast, a deferring robot follows it
 constexpr double kSlideSpeed = 0.5;            // over v_des: a robot blocked slower than this slides (slide), at this speed
 constexpr int kSlideSteps = 9;                 // slide: headings from 90 degrees in kStep, round to 135
+constexpr double kStill = 0.1;                 // over v_des: own velocity under this, the team stands (agree)
 constexpr int kCorridorAlong = 8, kCorridorAcross = 5;  // the corridor's grid of sampled points
 
 Eigen::Vector2d rotated(const Eigen::Vector2d& d, double a) {
@@ -52,6 +53,9 @@ const ParamTable& GapLaw::table() {
       {"slide", "m", ParamRange::non_negative(), {0.0},
        "blocked on its side within max_turn, slide at half speed along the freest heading from 90 to 135 deg "
        "on that side when it is free this far; 0: off"},
+      {"agree", "s", ParamRange::non_negative(), {0.0},
+       "going round or blocked while its own velocity stays under a tenth of v_des this long, take the side "
+       "towards the goal line (the same for every robot) while the team stands; 0: off"},
       {"defer", "", {0.0, 1.0, false, true}, {0.0},
        "a robot that sees less than this fraction of the corridor ahead past the payload (its ring seeing the "
        "team) tracks the team's motion from its own velocity, by as much as it is blind; 0: off"},
@@ -62,7 +66,7 @@ const ParamTable& GapLaw::table() {
 void GapLaw::set_params(const Params& p) {
   const GapGains g = {p.number("clearance"), p.number("lookahead"), p.number("max_turn_deg"), p.number("return_gain"),
                       p.number("heading_hold"), p.number("follow"), p.number("lead"), p.number("defer"),
-                      p.number("slide")};
+                      p.number("slide"), p.number("agree")};
   // What a deferring robot follows is the payload's translation, its turn taken out by the
   // compass; followed with the turn, the team's turn would be sustained and grow.
   if (g.defer > 0.0 && !(g.heading_hold > 0.0))
@@ -209,6 +213,7 @@ void GapLaw::decide(const AvoidanceInput& in, const Eigen::Vector2d& d, double v
   if (free_at(home) >= gains_.lookahead) {
     mode_ = Free;
     free_for_ += since;
+    still_for_ = 0.0;
     if (free_for_ > kRelease) side_ = 0;
     return;
   }
@@ -224,6 +229,11 @@ void GapLaw::decide(const AvoidanceInput& in, const Eigen::Vector2d& d, double v
     if (f >= gains_.lookahead && std::abs(a - home) < std::abs(nearest[k] - home)) nearest[k] = a;
   }
   const bool open[2] = {nearest[0] != kNone, nearest[1] != kNone};
+  // The team standing while robots go round: the fixed rule's side, every robot's alike.
+  if (gains_.agree > 0.0) {
+    still_for_ = std::hypot(forward_, lateral_) < kStill * v ? still_for_ + since : 0.0;
+    if (still_for_ >= gains_.agree) side_ = in.line_offset < -kBand ? 1 : -1;
+  }
   // Which way the team already goes: followed by a robot that has not chosen, and by
   // one that chose the other way if it sees that way open (the team agrees through
   // the payload's motion, not by messages).

@@ -63,6 +63,12 @@ struct GapGains {
   /// square to the task's round to 135 degrees, if that heading is free for this many metres:
   /// once inside its clearance every heading that advances meets the obstacle [m], >= 0; 0: off.
   double slide = 0.0;
+  /// A robot going round or blocked while its own velocity, low-passed, stays under a tenth
+  /// of v_des for this long [s] takes the side of the fixed rule (towards the goal line, or
+  /// to the right on it) and keeps it while the team stands: the same side for every robot,
+  /// from the goal-line offset all of them compute alike; >= 0, 0: off. Two front robots
+  /// that each chose a side round what *it* saw otherwise push the team both ways at once.
+  double agree = 0.0;
 };
 
 class GapLaw : public AvoidanceLaw {
@@ -118,6 +124,7 @@ class GapLaw : public AvoidanceLaw {
   bool rate_started_ = false;
   double weight_ = 1.0;     // how much the robot's own choice counts against the team's motion (defer)
   double free_for_ = 0.0; // time the way home has been free [s]
+  double still_for_ = 0.0;  // time the own velocity has stayed under a tenth of v_des, not free (agree) [s]
   double t_prev_ = 0.0;
   bool started_ = false;
   bool moved_ = false;      // the team's translation has once reached half of v_des (defer)

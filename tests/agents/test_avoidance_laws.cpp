@@ -20,6 +20,7 @@ namespace {
 
 // A ring of `rays` missed rays, the first along +x, with the readings of `hits` put in.
 std::vector<RangeReading> ring(int rays, std::vector<std::pair<double, double>> hits = {}) {
+  REQUIRE(hits.size() <= static_cast<std::size_t>(rays));  // one ray each
   std::vector<RangeReading> r(rays);
   for (int j = 0; j < rays; ++j) r[j].direction = {std::cos(2 * M_PI * j / rays), std::sin(2 * M_PI * j / rays)};
   for (std::size_t k = 0; k < hits.size(); ++k)
@@ -540,4 +541,38 @@ TEST_CASE("agents: with slide a gap-law robot inside its clearance of a wall sli
       CHECK_THAT(std::atan2(c.target_velocity.y(), c.target_velocity.x()), WithinAbs(-120.0 * M_PI / 180.0, 1e-9));
     }
   }
+}
+
+TEST_CASE("agents: with agree a gap-law robot whose team stands takes the goal line's side", "[agents][gap]") {
+  // The front robot of a 2 m x 1 m box at the middle of its front face; a wall across the way
+  // 2 m ahead reaching 6 m to the right of the line and 0.25 m to the left: the shorter way
+  // round is the left (free for a 4 m lookahead from 30 degrees left, from 65 right: more
+  // than the 30 degrees by which a turn counts as clearly shorter). On the goal line (offset 0) the fixed rule's side is the right. While
+  // the robot's own velocity says the team moves it keeps the left; standing still for
+  // `agree` seconds (zero velocity from the start: the low-pass settles within a second) it
+  // takes the right, as every teammate computing the same offset does.
+  std::vector<Eigen::Vector2d> wall;
+  for (int k = 0; k <= 20; ++k) wall.emplace_back(3.0, -6.0 + 0.3125 * k);  // 21 of the 24 rays
+  const Grasp grasp = grasp_at({1.0, 0.0});
+  const auto scan = seen_from({1.0, 0.0}, wall);
+  const auto side_after = [&](double agree, const Eigen::Vector2d& velocity, double seconds) {
+    AvoidanceGains g = gains("gap");
+    g.laws[g.law].set("agree", agree);
+    g.laws[g.law].set("lookahead", 4.0);
+    GapLaw law(avoidance_law_params(g));
+    AvoidanceCommand c;
+    for (int k = 0; k <= static_cast<int>(std::lround(seconds / 0.01)); ++k) {
+      AvoidanceInput in = input(scan, grasp, 0.01 * k);
+      in.velocity = velocity;
+      c = law.act(in);
+    }
+    INFO("agree " << agree << ", velocity " << velocity.transpose() << ": mode " << c.mode << ", target "
+                  << c.target_velocity.transpose());
+    return c.mode;
+  };
+  const Eigen::Vector2d still(0.0, 0.0), moving(0.1, 0.0);
+  CHECK(side_after(0.0, still, 5.0) == GapLaw::Left);     // off: its own choice
+  CHECK(side_after(1.5, moving, 5.0) == GapLaw::Left);    // the team moves: its own choice
+  CHECK(side_after(1.5, still, 1.0) == GapLaw::Left);     // not yet 1.5 s
+  CHECK(side_after(1.5, still, 5.0) == GapLaw::Right);    // the common side
 }
