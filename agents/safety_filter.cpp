@@ -75,7 +75,7 @@ std::vector<VelocityConstraint> footprint_constraints(const std::vector<RangeRea
     if (!r.hit) continue;
     const Eigen::Vector2d w = arm + r.distance * r.direction;        // from the footprint's centre, world frame
     const Eigen::Vector2d q(c * w.x() + s * w.y(), -s * w.x() + c * w.y());  // in the footprint's frame
-    Eigen::Vector2d out(q.x() - std::clamp(q.x(), -e.x(), e.x()), q.y() - std::clamp(q.y(), -e.y(), e.y()));
+    const Eigen::Vector2d out(q.x() - std::clamp(q.x(), -e.x(), e.x()), q.y() - std::clamp(q.y(), -e.y(), e.y()));
     const double h = out.norm();
     if (h <= 0.0) {
       // Inside the assumed box. On a ray that meets the team: the team's range noise (kept by
