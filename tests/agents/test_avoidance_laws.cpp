@@ -547,10 +547,11 @@ TEST_CASE("agents: with agree a gap-law robot whose team stands takes the goal l
   // The front robot of a 2 m x 1 m box at the middle of its front face; a wall across the way
   // 2 m ahead reaching 6 m to the right of the line and 0.25 m to the left: the shorter way
   // round is the left (free for a 4 m lookahead from 30 degrees left, from 65 right: more
-  // than the 30 degrees by which a turn counts as clearly shorter). On the goal line (offset 0) the fixed rule's side is the right. While
-  // the robot's own velocity says the team moves it keeps the left; standing still for
-  // `agree` seconds (zero velocity from the start: the low-pass settles within a second) it
-  // takes the right, as every teammate computing the same offset does.
+  // than the 30 degrees by which a turn counts as clearly shorter). On the goal line (offset
+  // 0) the fixed rule's side is the right. While the robot's own velocity says the team
+  // moves it keeps the left; standing still for `agree` seconds (zero velocity from the
+  // start: the low-pass settles within a second) it takes the right, as every teammate
+  // computing the same offset does.
   std::vector<Eigen::Vector2d> wall;
   for (int k = 0; k <= 20; ++k) wall.emplace_back(3.0, -6.0 + 0.3125 * k);  // 21 of the 24 rays
   const Grasp grasp = grasp_at({1.0, 0.0});

@@ -69,7 +69,8 @@ TEST_CASE("safety filter: without it the same team runs into the wall", "[sensor
 
 // The course as shipped: the realistic ring (occluded, noisy), the compass's errors and the
 // grasp known to 5 %, so the wall is drawn inside the box of the robots nearest it. Those hits
-// are obstacles, not the team (safety_filter.h): skipped, the team touched the wall 182 times.
+// are obstacles, not the team (safety_filter.h); when the filter skipped them the team touched
+// the wall 182 times.
 TEST_CASE("safety filter: with the realistic sensor and a rough grasp the team does not touch the wall",
           "[sensors][safety]") {
   Simulation sim(load_scenario(carry::test::source_path("assets/courses/wall.yaml")));
