@@ -10,6 +10,7 @@
 #include "agents/control_law.h"
 #include "agents/escape_law.h"
 #include "agents/gap_law.h"
+#include "agents/map_law.h"
 #include "agents/repulsive_term.h"
 #include "agents/vortex_law.h"
 
@@ -89,7 +90,8 @@ AvoidanceLaws& avoidance_laws() {
       {{"firas", {FirasLaw::table(), [](const Params& p) { return std::make_unique<FirasLaw>(p); }}},
        {"vortex", {VortexLaw::table(), [](const Params& p) { return std::make_unique<VortexLaw>(p); }}},
        {"gap", {GapLaw::table(), [](const Params& p) { return std::make_unique<GapLaw>(p); }}},
-       {"escape", {EscapeLaw::table(), [](const Params& p) { return std::make_unique<EscapeLaw>(p); }}}});
+       {"escape", {EscapeLaw::table(), [](const Params& p) { return std::make_unique<EscapeLaw>(p); }}},
+       {"map", {MapLaw::table(), [](const Params& p) { return std::make_unique<MapLaw>(p); }}}});
   return r;
 }
 

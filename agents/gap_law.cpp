@@ -203,7 +203,9 @@ void GapLaw::decide(const AvoidanceInput& in, const Eigen::Vector2d& d, double v
   // The sensed points in the footprint's frame, once per scan: every candidate heading tests them.
   footprint_points(*in.readings, grasp, points_);
   if (gains_.defer > 0.0) {  // a ring that sees through the team has nothing hidden from it
-    const double seen = in.team_in_view ? corridor_visibility(d, grasp, gains_.clearance, gains_.lookahead) : 1.0;
+    const double seen = sight_ >= 0.0     ? sight_
+                        : in.team_in_view ? corridor_visibility(d, grasp, gains_.clearance, gains_.lookahead)
+                                          : 1.0;
     weight_ = std::clamp((seen - gains_.defer) / (1.0 - gains_.defer), kDeferFloor, 1.0);
   }
   const auto free_at = [&](double a) { return free_length(points_, rotated(d, a), grasp, gains_.clearance); };

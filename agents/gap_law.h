@@ -84,6 +84,17 @@ class GapLaw : public AvoidanceLaw {
   const char* mode_name(int mode) const override;
   bool reads_scan(bool new_scan) const override { return new_scan || !decided_; }
   bool uses_compass() const override { return gains_.heading_hold > 0.0; }
+  /// The direction the law is given (AvoidanceInput::target_velocity) turns by `angle` [rad]
+  /// from the next tick on: the heading tracked, and the one decided, kept where they point
+  /// (the map law turns its gap law's task along its plan).
+  void rebase(double angle) {
+    chosen_ -= angle;
+    want_ -= angle;
+  }
+  /// What `defer` weighs instead of the corridor's visibility past the payload, in [0, 1]; < 0:
+  /// that visibility again (the map law's robot, steering by its plan, says how much of the
+  /// way ahead it has seen, now or before).
+  void set_sight(double seen) { sight_ = seen; }
 
   /// How far the footprint (the payload's at its start pose, grown by `clearance`, or the
   /// robot's own square of half-size `clearance` when the grasp is unknown) can move along
@@ -122,6 +133,7 @@ class GapLaw : public AvoidanceLaw {
   Eigen::Vector2d team_translation_ = Eigen::Vector2d::Zero();  // what a deferring robot follows [m/s]
   double angle_lp_ = 0.0, omega_ = 0.0;  // own compass's angle low-passed [rad], the team's turn rate [rad/s]
   bool rate_started_ = false;
+  double sight_ = -1.0;     // set_sight
   double weight_ = 1.0;     // how much the robot's own choice counts against the team's motion (defer)
   double free_for_ = 0.0; // time the way home has been free [s]
   double still_for_ = 0.0;  // time the own velocity has stayed under a tenth of v_des, not free (agree) [s]

@@ -33,6 +33,8 @@ carry_tests(agents LIBRARIES carry::agents SOURCES
   agents/test_safety_filter.cpp
   agents/test_team_silhouette.cpp
   agents/test_escape_law.cpp
+  agents/test_local_map.cpp
+  agents/test_map_law.cpp
   agents/test_transport_agent.cpp)
 
 # The batch's common tick once more on its SSE2 code, whatever the processor has.
