@@ -102,3 +102,22 @@ TEST_CASE("courses: the trap course is passed by local sensing alone with the re
   CHECK(slide.clearance > 0.1);
   CHECK(stands.goal_time < 0.0);
 }
+
+TEST_CASE("courses: the map law plans out of a trap that the compass gap law stands in", "[courses][slow]") {
+  // trap_map.yaml: the trap family's seed 18, the map law with the realistic sensor. The team
+  // stands inside the first U; its robots plan back out of the mouth and round both traps from
+  // what each has seen. The compass gap law with the same keys stands in the U until the run
+  // ends at its 30 s stall.
+  const Pass map = run("trap_map");
+  Simulation gap(load_scenario(source_path("assets/courses/trap_map.yaml"),
+                               {"avoidance.law=gap",
+                                "avoidance.gap={lookahead: 4.5, heading_hold: 0.6, defer: 0.8, slide: 0.5, agree: 1.5}"}));
+  carry::test::run_loop(gap, [](const Simulation&) {});
+  INFO("map: " << map.contacts << " contacts, clearance " << map.clearance << " m, goal at " << map.goal_time
+               << " s; gap: goal at " << gap.goal_time() << " s, stopped still at " << gap.world().time() << " s");
+  CHECK(map.goal_time > 0.0);
+  CHECK(map.contacts == 0);
+  CHECK(map.clearance > 0.05);
+  CHECK(gap.goal_time() < 0.0);
+  CHECK(gap.world().time() < 400.0 - 30.0);  // ended before the duration: still for 30 s
+}
