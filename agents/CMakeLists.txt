@@ -23,4 +23,4 @@ add_library(carry::agents ALIAS carry_agents)
 target_link_libraries(carry_agents PUBLIC Eigen3::Eigen)
 carry_library(carry_agents agents COMPONENT core HEADERS
   agent_batch.h avoidance_law.h composite_law.h control_law.h controller_config.h escape_law.h first_order_filter.h gap_law.h
-  law_check.h local_map.h map_law.h measurement.h parameters.h power_regressor.h repulsive_term.h safety_filter.h speed_profile.h team_silhouette.h transport_agent.h vortex_law.h)
+  law_check.h local_map.h map_law.h measurement.h parameters.h power_regressor.h repulsive_term.h rotated.h safety_filter.h speed_profile.h team_silhouette.h transport_agent.h vortex_law.h)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "agents/rotated.h"
+
 namespace carry::agents {
 
 namespace {
@@ -12,11 +14,6 @@ constexpr double kSpeedTau = 1.0;    // [s] low-pass of the own speed
 constexpr double kBand = 0.2;        // [m] on the goal line for the first side
 constexpr double kMinLeg = 0.5;      // [m] sideways before the way ahead may end the leg
 constexpr double kJoin = 0.3;        // backing at this fraction of v_des: the team escapes
-
-Eigen::Vector2d rotated(const Eigen::Vector2d& d, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return {c * d.x() - s * d.y(), s * d.x() + c * d.y()};
-}
 
 }  // namespace
 

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "agents/rotated.h"
+
 
 namespace carry::agents {
 
@@ -27,11 +29,6 @@ constexpr double kSlideSpeed = 0.5;            // over v_des: a robot blocked sl
 constexpr int kSlideSteps = 9;                 // slide: headings from 90 degrees in kStep, round to 135
 constexpr double kStill = 0.1;                 // over v_des: own velocity under this, the team stands (agree)
 constexpr int kCorridorAlong = 8, kCorridorAcross = 5;  // the corridor's grid of sampled points
-
-Eigen::Vector2d rotated(const Eigen::Vector2d& d, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return {c * d.x() - s * d.y(), s * d.x() + c * d.y()};
-}
 
 }  // namespace
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "agents/rotated.h"
+
 namespace carry::agents {
 
 namespace {
@@ -16,11 +18,6 @@ constexpr double kVelocityTau = 1.0;  // [s] low-pass of the own velocity
 constexpr double kSeeEvery = 0.5;     // [s] between scans whose rays mark what they passed
 constexpr double kSightLength = 3.0;  // [m] of the planned path whose footprint's sight counts
 constexpr double kPast = 1.0;         // [m] beyond where the team stood, along the line, before the plans end
-
-Eigen::Vector2d rotated(const Eigen::Vector2d& d, double a) {
-  const double c = std::cos(a), s = std::sin(a);
-  return {c * d.x() - s * d.y(), s * d.x() + c * d.y()};
-}
 
 double angle_from_to(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
@@ -165,7 +162,6 @@ AvoidanceCommand MapLaw::act(const AvoidanceInput& in) {
       plan(in, d, rotated(d, home));
       if (!planned_ && centre_.dot(d) >= stood_at_ + kPast) escaping_ = false;  // the way home clear, and past
     }
-    if (gains_.stand > 0.0 && !escaping_) planned_ = false;
     dir = d;
     if (planned_) {  // the plan's way is the task, straight along it
       dir = steer_;
