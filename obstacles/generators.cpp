@@ -15,7 +15,11 @@ std::vector<ObstacleDef> random_clutter(const ClutterDef& d, std::uint64_t seed)
   const long long max_tries = 200LL * std::max(1, count);
   for (long long tries = 0; static_cast<int>(out.size()) < count && tries < max_tries; ++tries) {
     ObstacleDef o;
-    o.center = d.region_min + Eigen::Vector2d(uniform01(rng) * span.x(), uniform01(rng) * span.y());
+    // y drawn first: the order GCC gave the two draws of one constructor call before, which
+    // the language leaves open (clang's differs); in sequence, a seed is one course everywhere.
+    const double uy = uniform01(rng);
+    const double ux = uniform01(rng);
+    o.center = d.region_min + Eigen::Vector2d(ux * span.x(), uy * span.y());
     const double size = uniform(rng, d.size_min, d.size_max);
     const bool box = d.boxes && (!d.circles || uniform01(rng) < 0.5);
     const double angle = uniform(rng, 0.0, M_PI);  // drawn either way: same stream

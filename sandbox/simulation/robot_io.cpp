@@ -9,7 +9,13 @@ VelocitySensor::VelocitySensor(const VelocitySensorDef& def, std::uint64_t seed)
 
 Eigen::Vector2d VelocitySensor::measure(const Eigen::Vector2d& truth) {
   Eigen::Vector2d r = truth + def_.bias;
-  if (def_.noise > 0.0) r += def_.noise * Eigen::Vector2d(obstacles::normal(rng_), obstacles::normal(rng_));
+  if (def_.noise > 0.0) {
+    // Drawn in sequence, y first: the order GCC gave the two draws of one expression before,
+    // which the language leaves open (clang's differs), so results stay as they were.
+    const double ny = obstacles::normal(rng_);
+    const double nx = obstacles::normal(rng_);
+    r += def_.noise * Eigen::Vector2d(nx, ny);
+  }
   if (def_.quantization > 0.0) r = (r / def_.quantization).array().round().matrix() * def_.quantization;
   ring_[next_] = r;
   next_ = (next_ + 1) % ring_.size();

@@ -4,6 +4,7 @@
 
 #include "obstacles/generators.h"
 #include "obstacles/obstacle.h"
+#include "obstacles/random.h"
 
 using namespace carry::obstacles;
 
@@ -47,6 +48,31 @@ TEST_CASE("obstacles: clutter repeats for a seed and keeps out of the zones", "[
   }
   d.keep_out = {{{10, 0}, 100.0}};
   CHECK_THROWS_AS(random_clutter(d, 5), std::invalid_argument);
+}
+
+TEST_CASE("obstacles: clutter draws each obstacle from its stream in one order (y, x, size, shape, angle)",
+          "[obstacles][generators]") {
+  // The draws are sequenced in the code, so that a seed is the same course whatever the
+  // compiler (the language leaves the order of a call's arguments open).
+  ClutterDef d;
+  d.count = 1;
+  d.region_min = {0, -5};
+  d.region_max = {20, 5};
+  Rng rng(substream(5, 0xC1u));
+  const double uy = uniform01(rng), ux = uniform01(rng);
+  const double size = uniform(rng, d.size_min, d.size_max);
+  const bool box = uniform01(rng) < 0.5;
+  const double angle = uniform(rng, 0.0, M_PI);
+  const auto o = random_clutter(d, 5);
+  REQUIRE(o.size() == 1);
+  CHECK(o[0].center == d.region_min + Eigen::Vector2d(ux * 20.0, uy * 10.0));
+  CHECK(o[0].shape == (box ? "box" : "circle"));
+  if (box) {
+    CHECK(o[0].size == Eigen::Vector2d(size, size));
+    CHECK(o[0].angle == angle);
+  } else {
+    CHECK(o[0].radius == 0.5 * size);
+  }
 }
 
 TEST_CASE("obstacles: corridor walls and slalom posts sit where they are asked", "[obstacles][generators]") {
