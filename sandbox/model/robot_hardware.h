@@ -18,7 +18,12 @@ struct VelocitySensorDef {
   Eigen::Vector2d bias = Eigen::Vector2d::Zero();   ///< [m/s]
   double quantization = 0.0;                        ///< step of the reading [m/s]; 0: none
   int delay = 0;                                    ///< control ticks, >= 0
-  bool ideal() const { return noise == 0.0 && bias.isZero() && quantization == 0.0 && delay == 0; }
+  /// Sigma of each robot's own scale factor error s_i, drawn once: the reading is (1 + s_i) x_i'
+  /// (an optical-flow sensor's height, a wheel's radius) [-], >= 0.
+  double scale_error = 0.0;
+  bool ideal() const {
+    return noise == 0.0 && bias.isZero() && quantization == 0.0 && delay == 0 && scale_error == 0.0;
+  }
 };
 
 enum class FailureMode {

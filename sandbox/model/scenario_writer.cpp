@@ -98,7 +98,7 @@ void velocity_sensor(YAML::Emitter& e, const VelocitySensorDef& d) {
   e << YAML::Key << "noise" << YAML::Value << d.noise << YAML::Key << "bias" << YAML::Value;
   vec(e, d.bias);
   e << YAML::Key << "quantization" << YAML::Value << d.quantization << YAML::Key << "delay" << YAML::Value << d.delay
-    << YAML::EndMap;
+    << YAML::Key << "scale_error" << YAML::Value << d.scale_error << YAML::EndMap;
 }
 
 // The robots block's keys beyond the bodies, where they differ from the paper's team.

@@ -11,6 +11,7 @@ VelocitySensorDef read_velocity_sensor(Section sec, VelocitySensorDef d) {
   d.bias = sec.vec2("bias", d.bias, limits::between(-100.0, 100.0));
   d.quantization = sec.number("quantization", d.quantization, limits::between(0.0, 100.0));
   d.delay = sec.integer("delay", d.delay, 0, 10000);
+  d.scale_error = sec.number("scale_error", d.scale_error, limits::between(0.0, 0.5));
   sec.finish();
   return d;
 }

@@ -5,10 +5,13 @@
 namespace carry::sandbox {
 
 VelocitySensor::VelocitySensor(const VelocitySensorDef& def, std::uint64_t seed)
-    : def_(def), ideal_(def.ideal()), rng_(seed), ring_(static_cast<std::size_t>(def.delay) + 1, Eigen::Vector2d::Zero()) {}
+    : def_(def), ideal_(def.ideal()), rng_(seed), ring_(static_cast<std::size_t>(def.delay) + 1, Eigen::Vector2d::Zero()) {
+  // Drawn first, and only when asked for, so that the noise of a sensor without it is as before.
+  if (def.scale_error > 0.0) scale_ = 1.0 + def.scale_error * obstacles::normal(rng_);
+}
 
 Eigen::Vector2d VelocitySensor::measure(const Eigen::Vector2d& truth) {
-  Eigen::Vector2d r = truth + def_.bias;
+  Eigen::Vector2d r = scale_ * truth + def_.bias;
   if (def_.noise > 0.0) {
     // Drawn in sequence, y first: the order GCC gave the two draws of one expression before,
     // which the language leaves open (clang's differs), so results stay as they were.

@@ -12,7 +12,7 @@
 
 namespace carry::sandbox {
 
-/// Robot i's velocity reading at a control tick: x_i' + bias + N(0, noise^2) per axis,
+/// Robot i's velocity reading at a control tick: (1 + s_i) x_i' + bias + N(0, noise^2) per axis,
 /// rounded to the quantization step, and `delay` ticks old (the first reading until
 /// that many ticks have passed). Its noise comes from its own stream of the seed.
 class VelocitySensor {
@@ -22,6 +22,8 @@ class VelocitySensor {
   Eigen::Vector2d read(const Eigen::Vector2d& truth) { return ideal_ ? truth : measure(truth); }
   /// The paper's sensor: every reading is the truth, and reading keeps no state.
   bool ideal() const { return ideal_; }
+  /// 1 + s_i: the robot's own scale factor, N(1, scale_error^2), drawn once from its stream.
+  double scale() const { return scale_; }
 
  private:
   Eigen::Vector2d measure(const Eigen::Vector2d& truth);
@@ -29,6 +31,7 @@ class VelocitySensor {
   VelocitySensorDef def_;
   bool ideal_ = true;  // the paper's sensor: the reading is the truth
   obstacles::Rng rng_;
+  double scale_ = 1.0;
   std::vector<Eigen::Vector2d> ring_;  // the last delay + 1 readings
   std::size_t next_ = 0, filled_ = 0;
 };

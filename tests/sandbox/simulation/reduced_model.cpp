@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "obstacles/obstacle.h"
+#include "obstacles/random.h"
 
 namespace carry::test {
 
@@ -56,6 +57,11 @@ ReducedModel::ReducedModel(const sandbox::Scenario& s) : scenario_(s) {
   heading_ = config.task.heading;
   v_des_ = config.task.v_des;
   for (int i = 0; i < n; ++i) agents_.emplace_back(sandbox::agent_config(s, i));
+  for (int i = 0; i < n; ++i) {  // robot i's own scale factor: N(1, scale_error^2) from its stream 2000 + i
+    const double sigma = sandbox::robot_hardware(s.team, s.controller.gains, i).velocity_sensor.scale_error;
+    obstacles::Rng rng(obstacles::substream(s.simulation.seed, 2000 + static_cast<std::uint64_t>(i)));
+    scales_.push_back(sigma > 0.0 ? 1.0 + sigma * obstacles::normal(rng) : 1.0);
+  }
   forces_.assign(r.attach.size(), Eigen::Vector2d::Zero());
 }
 
@@ -93,7 +99,7 @@ void ReducedModel::step() {
   if (until_tick_ == 0) {
     for (int i = 0; i < static_cast<int>(agents_.size()); ++i) {
       agents::Measurement m;
-      m.velocity = robot_velocity(i);
+      m.velocity = scales_[i] * robot_velocity(i);
       m.last_force = forces_[i];
       m.t = t;
       m.dt = control_every_ * h_;

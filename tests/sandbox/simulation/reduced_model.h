@@ -19,8 +19,9 @@
 // |u_i|; v_des(t), with sigma_x against its running sum; and friction patches, with the
 // weight on support points (the payload's mass over the cells of the floor's
 // support_grid, each robot's at its attachment point) and the Coulomb force at their
-// mu-weighted centroid, the rule of docs/model.md. No velocity noise (its draws are
-// World's own).
+// mu-weighted centroid, the rule of docs/model.md; and each robot's velocity reading
+// scaled by its own factor (velocity_sensor.scale_error, drawn here again from the robot's
+// stream). No velocity noise (its draws are World's own).
 
 #include <Eigen/Core>
 #include <vector>
@@ -61,6 +62,7 @@ class ReducedModel {
   std::vector<agents::TransportAgent> agents_;
   std::vector<Eigen::Vector2d> local_arms_;  // a_i - c
   std::vector<Eigen::Vector2d> forces_;
+  std::vector<double> scales_;  // 1 + s_i: robot i's velocity reading over the truth
   Eigen::Vector2d x_, x0_, v_, heading_;
   double theta_ = 0.0, w_ = 0.0;
   double m_ = 0.0, J_ = 0.0, c_ = 0.0, limit_ = 0.0, h_ = 0.0, v_des_ = 0.0;

@@ -3,6 +3,7 @@
 // the reduced model (reduced_model.h, its own implementation of the same rules) where
 // the rule is deterministic, and against the behaviour the issue asks for.
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -305,6 +306,73 @@ TEST_CASE("sandbox: the velocity sensor adds its bias and noise, rounds and dela
   CHECK(sd == Approx(0.005).epsilon(0.03));
 }
 
+TEST_CASE("sandbox: the velocity sensor's scale error is each robot's own, drawn once", "[sandbox][robustness]") {
+  VelocitySensorDef def;
+  def.scale_error = 0.02;
+  VelocitySensor one(def, 5);
+  CHECK_FALSE(one.ideal());
+  for (int k = 0; k < 50; ++k) {  // the same factor at every tick
+    const Eigen::Vector2d truth(0.01 * k, -0.005 * k);
+    CHECK(one.read(truth) == one.scale() * truth);
+  }
+  // Over robots (seeds) the factor is N(1, 0.02^2).
+  double sum = 0.0, sum2 = 0.0;
+  const int robots = 4000;
+  for (int seed = 0; seed < robots; ++seed) {
+    const double s = VelocitySensor(def, static_cast<std::uint64_t>(seed)).scale() - 1.0;
+    sum += s, sum2 += s * s;
+  }
+  const double mean = sum / robots, sd = std::sqrt(sum2 / robots - mean * mean);
+  CHECK(std::abs(mean) < 4 * 0.02 / std::sqrt(robots));
+  CHECK(sd == Approx(0.02).epsilon(0.05));
+  // Drawn only when asked for: a sensor with noise alone reads the stream's normals as before.
+  VelocitySensorDef noisy;
+  noisy.noise = 0.005;
+  VelocitySensor n(noisy, 11);
+  CHECK(n.scale() == 1.0);
+  carry::obstacles::Rng rng(11);
+  for (int k = 0; k < 20; ++k) {
+    const double ey = 0.005 * carry::obstacles::normal(rng);  // y drawn first (robot_io.cpp)
+    const double ex = 0.005 * carry::obstacles::normal(rng);
+    const Eigen::Vector2d r = n.read(Eigen::Vector2d(0.1, 0.0));
+    CHECK(r.x() == 0.1 + ex);
+    CHECK(r.y() == ey);
+  }
+}
+
+TEST_CASE("sandbox: robots whose velocity sensors disagree in scale settle between their targets and push apart",
+          "[sandbox][robustness]") {
+  // Robot i regulates its own reading (1 + e_i) v to v_des. A team moving steadily cannot
+  // have every robot's error of one sign (each integral would move its force the same way),
+  // so its speed lies between v_des / (1 + max e) and v_des / (1 + min e); the robots'
+  // integrals and estimates then move apart for good: the one that reads slowest pushes
+  // hardest, the one that reads fastest least, ever more so.
+  const Scenario sc = shipped("paper_n6", {"robots.velocity_sensor.scale_error=0.03"});
+  const int n = static_cast<int>(sc.robots.attach.size());
+  std::vector<double> e(n);
+  for (int i = 0; i < n; ++i) {  // each robot's factor from its own stream (sensors/velocity.cpp)
+    carry::obstacles::Rng rng(carry::obstacles::substream(sc.simulation.seed, 2000 + static_cast<std::uint64_t>(i)));
+    e[i] = 0.03 * carry::obstacles::normal(rng);
+  }
+  const int slow = static_cast<int>(std::min_element(e.begin(), e.end()) - e.begin());
+  const int fast = static_cast<int>(std::max_element(e.begin(), e.end()) - e.begin());
+  const Eigen::Vector2d d(std::cos(sc.task.heading), std::sin(sc.task.heading));
+  double spread_100 = 0.0, spread_end = 0.0;  // the slowest reader's push less the fastest's [N]
+  const Trace tr = run(sc, 0.0, 0.0, [&](const Simulation& s) {
+    spread_end = (s.world().robot_force(slow) - s.world().robot_force(fast)).dot(d);
+    if (spread_100 == 0.0 && s.world().time() >= 100.0) spread_100 = spread_end;
+  });
+  const double v = tr.velocity.norm(), v_des = sc.task.v_des;
+  INFO("speed " << v << " between " << v_des / (1 + e[fast]) << " and " << v_des / (1 + e[slow]));
+  CHECK(v > v_des / (1.0 + e[fast]));
+  CHECK(v < v_des / (1.0 + e[slow]));
+  CHECK(std::abs(tr.velocity.dot(d) - v) < 1e-3 * v);  // along the heading, no sidewise slide to speak of
+  INFO("push of the slowest reader less the fastest's: " << spread_100 << " N at 100 s, " << spread_end << " N at the end");
+  CHECK(spread_100 > 0.0);
+  CHECK(spread_end > 2.0 * spread_100);
+  check_reduced_model(sc, tr, 0.01, 1e-4, 1e-5);  // the second integrator, with the factors drawn again
+}
+
 TEST_CASE("sandbox: the actuator caps the force's norm and fails to zero or to its constant", "[sandbox][robustness]") {
   Actuator a(0.5);
   CHECK(a.apply({0.3, 0.4}) == Eigen::Vector2d(0.3, 0.4));  // |u| = 0.5: not capped
@@ -339,7 +407,7 @@ TEST_CASE("sandbox: a patch that covers everything with the floor's coefficients
 TEST_CASE("sandbox: a saved scenario keeps its sensors, caps, failures, overrides, patches, profile and description",
           "[sandbox][robustness][scenario]") {
   const Scenario a = shipped("friction_patch", {
-      "robots.velocity_sensor={noise: 0.005, bias: [0.001, 0], quantization: 0.0005, delay: 2}",
+      "robots.velocity_sensor={noise: 0.005, bias: [0.001, 0], quantization: 0.0005, delay: 2, scale_error: 0.03}",
       "robots.max_force=0.5",
       "robots.failures=[{robots: [2], time: 50, mode: constant, force: [0.1, 0]}, {count: 2, time: 80, mode: detach}]",
       "robots.overrides=[{robot: 4, mass: 0.08, max_force: 0.3, controller: {k: 0.3}, velocity_sensor: {noise: 0.01}}]",
@@ -354,6 +422,7 @@ TEST_CASE("sandbox: a saved scenario keeps its sensors, caps, failures, override
   CHECK(b.team.velocity_sensor.bias == a.team.velocity_sensor.bias);
   CHECK(b.team.velocity_sensor.quantization == a.team.velocity_sensor.quantization);
   CHECK(b.team.velocity_sensor.delay == a.team.velocity_sensor.delay);
+  CHECK(b.team.velocity_sensor.scale_error == a.team.velocity_sensor.scale_error);
   CHECK(b.team.max_force == a.team.max_force);
   REQUIRE(b.team.failures.size() == 2);
   for (std::size_t k = 0; k < 2; ++k) {
