@@ -37,6 +37,9 @@ const ParamTable& safety_filter_table() {
       {"brake", "N s/m", ParamRange::non_negative(), {0.0},
        "force per m/s by which the robot's own velocity breaks a barrier, against it; 0: only the tracked "
        "velocity is filtered"},
+      {"brake_integral", "N/m", ParamRange::non_negative(), {0.0},
+       "force per metre of the breach's integral while the own velocity keeps breaking a barrier (reset once none "
+       "is): holds a push the robot cannot see; 0: none"},
   };
   return t;
 }
@@ -48,7 +51,9 @@ Params safety_params(const Params& given) {
   return p;
 }
 
-SafetyGains safety_gains(const Params& p) { return {p.number("margin"), p.number("rate"), p.number("brake")}; }
+SafetyGains safety_gains(const Params& p) {
+  return {p.number("margin"), p.number("rate"), p.number("brake"), p.number("brake_integral")};
+}
 
 std::vector<VelocityConstraint> safety_constraints(const std::vector<RangeReading>& readings,
                                                    const Eigen::Vector2d& wanted, double age, double speed,

@@ -31,9 +31,13 @@ struct SafetyGains {
   /// Force per m/s by which the robot's own velocity breaks the barriers [N s/m], >= 0; 0:
   /// only the tracked velocity is filtered.
   double brake = 0.0;
+  /// Force per metre of the brake's integral over a breach [N/m], >= 0: while the own velocity
+  /// keeps breaking a barrier the brake grows with the integral of the breach (reset once
+  /// none is broken), so that a push the robot cannot see, its teammates', is held. 0: none.
+  double brake_integral = 0.0;
 };
 
-/// The keys of `avoidance.safety`: enabled, margin, rate, brake.
+/// The keys of `avoidance.safety`: enabled, margin, rate, brake, brake_integral.
 const ParamTable& safety_filter_table();
 /// `given` over the table's defaults, checked: throws std::invalid_argument
 /// "avoidance.safety: <key> must be ..." for an unknown key or a bad value.

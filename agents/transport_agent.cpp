@@ -62,7 +62,8 @@ TransportAgent::TransportAgent(const TransportAgent& o)
       heading_start_(o.heading_start_),
       heading_known_(o.heading_known_),
       silhouette_(o.silhouette_),
-      learnt_scan_(o.learnt_scan_) {}
+      learnt_scan_(o.learnt_scan_),
+      breach_integral_(o.breach_integral_) {}
 
 TransportAgent& TransportAgent::operator=(const TransportAgent& o) {
   if (this != &o) *this = TransportAgent(o);
@@ -213,7 +214,7 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
       // The team moves as the sum of its robots' forces: a robot that sees the team's own
       // velocity break a barrier brakes it, whatever its teammates (which may not see the
       // obstacle) push.
-      if (safety_->brake > 0.0)
+      if (safety_->brake > 0.0 || safety_->brake_integral > 0.0)
         brake = nearest_safe_velocity(
                     footprint_constraints(readings, grasp_, turn, v, m.range_age, speed, *safety_, team), v) -
                 v;
@@ -228,10 +229,17 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
   mode_ = cmd.mode;
   frozen_ = avoidance_ && ((config_.avoidance.windup == Windup::Freeze && cmd.near) || cmd.hold);
   u += repulsion_;
+  // The breach's integral [m]: over a breach that lasts, the brake grows until it holds what
+  // pushes the team on (a PI on the barrier); a new breach starts from nothing.
+  if (brake.isZero())
+    breach_integral_.setZero();
+  else
+    breach_integral_ += m.dt * brake;
   if (!brake.isZero()) {
     const Eigen::Vector2d e = brake.normalized();
     u -= std::min(0.0, u.dot(e)) * e;  // no push towards the barrier broken
     u += safety_->brake * brake;
+    if (safety_->brake_integral > 0.0) u += safety_->brake_integral * breach_integral_;
   }
   return u;
 }

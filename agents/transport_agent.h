@@ -115,6 +115,7 @@ class TransportAgent {
   unsigned long long learnt_scan_ = 0;      // the last scan it learnt from
   unsigned long long filtered_scan_ = 0;    // the scan *filtered_ holds (0: none)
   const std::vector<RangeReading>* filtered_ = nullptr;  // into silhouette_; not copied with the agent
+  Eigen::Vector2d breach_integral_ = Eigen::Vector2d::Zero();  // of the safety brake's velocity over a breach [m]
 };
 
 }  // namespace carry::agents

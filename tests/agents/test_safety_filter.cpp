@@ -221,9 +221,16 @@ TEST_CASE("safety: avoidance.safety's keys take their defaults and reject bad va
   CHECK(g.margin == 0.1);
   CHECK(g.rate == 1.0);
   CHECK(g.brake == 0.0);
+  CHECK(g.brake_integral == 0.0);
   Params bad;
   bad.set("rate", 0.0);
   CHECK_THROWS_WITH(safety_params(bad), Catch::Contains("avoidance.safety") && Catch::Contains("rate"));
+  Params negative;
+  negative.set("brake_integral", -1.0);
+  CHECK_THROWS_WITH(safety_params(negative), Catch::Contains("avoidance.safety") && Catch::Contains("brake_integral"));
+  Params given;
+  given.set("brake_integral", 50.0);
+  CHECK(safety_gains(safety_params(given)).brake_integral == 50.0);
   Params unknown;
   unknown.set("gain", 1.0);
   CHECK_THROWS_WITH(safety_params(unknown), Catch::Contains("gain"));

@@ -7,6 +7,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/simulation/simulation.h"
@@ -65,6 +67,41 @@ TEST_CASE("safety filter: without it the same team runs into the wall", "[sensor
   Simulation sim(wall_ahead(false));
   while (!sim.finished()) sim.step();
   CHECK(sim.state().contacts > 0);
+}
+
+// Two robots that push on regardless (failed to a constant 3 N each towards the wall: the
+// blind teammates of an occluded team, or wound-up ones) against four that see the wall and
+// brake (brake 5 N s/m). The proportional brake gives way to the 6 N: a breach velocity it
+// could hold that with would need 0.3 m/s. With brake_integral k each seeing robot's brake
+// grows with the breach's integral, like a spring of stiffness k on how far the team has gone
+// past the safe motion; four such springs hold the push within F / 4k (by hand: 6 N / 200 N/m
+// = 3 cm) of the margin, less the robots' radius by which their discs stick out of the box.
+// The integral keeps growing while the team rests inside the margin, so it does not stay there.
+TEST_CASE("safety filter: the brake's integral holds a push the team's other robots keep up", "[sensors][safety]") {
+  const auto pushed = [](double k) {
+    const Scenario s = load_scenario(carry::test::source_path("assets/courses/wall.yaml"),
+                      {"sensing={rays: 144, range: 8.0, rate: 20, noise: 0.0, occlusion: false, "
+                       "heading: {enabled: true, noise_deg: 0.0, bias_deg: 0.0, drift_deg: 0.0}}",
+                       "avoidance.grasp_error=0", "avoidance.safety.brake=5",
+                       "avoidance.safety.brake_integral=" + std::to_string(k),
+                       "robots.failures=[{robots: [1, 6], time: 0, mode: constant, force: [3.0, 0]}]"});
+    Simulation sim(s);
+    const Eigen::Vector2d half = 0.5 * Eigen::Vector2d(2.0, 0.8944);
+    double least = INFINITY;
+    while (!sim.finished()) {
+      sim.step();
+      least = std::min(least, clearance(sim.state(), half));
+    }
+    return std::make_pair(sim.state().contacts, least);
+  };
+  const auto [contacts_p, least_p] = pushed(0.0);
+  INFO("proportional brake alone: least clearance " << least_p);
+  CHECK(contacts_p > 0);
+  const double k = 50.0, push = 6.0, seeing = 4.0;
+  const auto [contacts_pi, least_pi] = pushed(k);
+  INFO("with the integral: least clearance " << least_pi);
+  CHECK(contacts_pi == 0);
+  CHECK(least_pi >= kMargin - kRobotRadius - push / (seeing * k));
 }
 
 // The course as shipped: the realistic ring (occluded, noisy), the compass's errors and the
