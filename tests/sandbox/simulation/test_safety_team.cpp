@@ -9,6 +9,7 @@
 #include <cmath>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "sandbox/model/scenario_loader.h"
 #include "sandbox/simulation/simulation.h"
@@ -21,12 +22,15 @@ namespace {
 constexpr double kFace = 3.8;  // the wall's face: a 0.4 m box centred at x = 4
 constexpr double kMargin = 0.1, kRobotRadius = 0.04;
 
-// assets/courses/wall.yaml with the ideal ring: through the team, exact compass and grasp.
-Scenario wall_ahead(bool safety) {
-  return load_scenario(carry::test::source_path("assets/courses/wall.yaml"),
-                       {"sensing={rays: 144, range: 8.0, rate: 20, noise: 0.0, occlusion: false, "
-                        "heading: {enabled: true, noise_deg: 0.0, bias_deg: 0.0, drift_deg: 0.0}}",
-                        "avoidance.grasp_error=0", std::string("avoidance.safety.enabled=") + (safety ? "true" : "false")});
+// assets/courses/wall.yaml with the ideal ring: through the team, exact compass and grasp;
+// `more` overrides after these.
+Scenario wall_ahead(bool safety, const std::vector<std::string>& more = {}) {
+  std::vector<std::string> overrides = {
+      "sensing={rays: 144, range: 8.0, rate: 20, noise: 0.0, occlusion: false, "
+      "heading: {enabled: true, noise_deg: 0.0, bias_deg: 0.0, drift_deg: 0.0}}",
+      "avoidance.grasp_error=0", std::string("avoidance.safety.enabled=") + (safety ? "true" : "false")};
+  overrides.insert(overrides.end(), more.begin(), more.end());
+  return load_scenario(carry::test::source_path("assets/courses/wall.yaml"), overrides);
 }
 
 // The footprint's least clearance from the wall's face: the payload's corners and the robots' discs.
@@ -40,17 +44,22 @@ double clearance(const SimulationState& s, const Eigen::Vector2d& half) {
   return least;
 }
 
-}  // namespace
-
-TEST_CASE("safety filter: a team driven at a wall stops at the margin and slides along it", "[sensors][safety]") {
-  const Scenario s = wall_ahead(true);
-  Simulation sim(s);
+// Runs sim to its end: the footprint's least clearance from the wall's face on the way.
+double least_clearance_to_end(Simulation& sim) {
   const Eigen::Vector2d half = 0.5 * Eigen::Vector2d(2.0, 0.8944);
   double least = INFINITY;
   while (!sim.finished()) {
     sim.step();
     least = std::min(least, clearance(sim.state(), half));
   }
+  return least;
+}
+
+}  // namespace
+
+TEST_CASE("safety filter: a team driven at a wall stops at the margin and slides along it", "[sensors][safety]") {
+  Simulation sim(wall_ahead(true));
+  const double least = least_clearance_to_end(sim);
   const auto end = sim.state();
   CHECK(end.contacts == 0);
   // The front robots' rays bind at the margin from the box; their discs stick out of it by
@@ -79,19 +88,9 @@ TEST_CASE("safety filter: without it the same team runs into the wall", "[sensor
 // The integral keeps growing while the team rests inside the margin, so it does not stay there.
 TEST_CASE("safety filter: the brake's integral holds a push the team's other robots keep up", "[sensors][safety]") {
   const auto pushed = [](double k) {
-    const Scenario s = load_scenario(carry::test::source_path("assets/courses/wall.yaml"),
-                      {"sensing={rays: 144, range: 8.0, rate: 20, noise: 0.0, occlusion: false, "
-                       "heading: {enabled: true, noise_deg: 0.0, bias_deg: 0.0, drift_deg: 0.0}}",
-                       "avoidance.grasp_error=0", "avoidance.safety.brake=5",
-                       "avoidance.safety.brake_integral=" + std::to_string(k),
-                       "robots.failures=[{robots: [1, 6], time: 0, mode: constant, force: [3.0, 0]}]"});
-    Simulation sim(s);
-    const Eigen::Vector2d half = 0.5 * Eigen::Vector2d(2.0, 0.8944);
-    double least = INFINITY;
-    while (!sim.finished()) {
-      sim.step();
-      least = std::min(least, clearance(sim.state(), half));
-    }
+    Simulation sim(wall_ahead(true, {"avoidance.safety.brake=5", "avoidance.safety.brake_integral=" + std::to_string(k),
+                                     "robots.failures=[{robots: [1, 6], time: 0, mode: constant, force: [3.0, 0]}]"}));
+    const double least = least_clearance_to_end(sim);
     return std::make_pair(sim.state().contacts, least);
   };
   const auto [contacts_p, least_p] = pushed(0.0);
