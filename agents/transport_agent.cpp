@@ -229,17 +229,18 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
   mode_ = cmd.mode;
   frozen_ = avoidance_ && ((config_.avoidance.windup == Windup::Freeze && cmd.near) || cmd.hold);
   u += repulsion_;
-  // The breach's integral [m]: over a breach that lasts, the brake grows until it holds what
-  // pushes the team on (a PI on the barrier); a new breach starts from nothing.
-  if (brake.isZero())
-    breach_integral_.setZero();
-  else
-    breach_integral_ += m.dt * brake;
-  if (!brake.isZero()) {
+  if (brake.isZero()) {
+    breach_integral_.setZero();  // a new breach starts from nothing
+  } else {
     const Eigen::Vector2d e = brake.normalized();
     u -= std::min(0.0, u.dot(e)) * e;  // no push towards the barrier broken
     u += safety_->brake * brake;
-    if (safety_->brake_integral > 0.0) u += safety_->brake_integral * breach_integral_;
+    // Over a breach that lasts the brake grows until it holds what pushes the team on: a PI
+    // on the barrier, its integral [m] the breach's.
+    if (safety_->brake_integral > 0.0) {
+      breach_integral_ += m.dt * brake;
+      u += safety_->brake_integral * breach_integral_;
+    }
   }
   return u;
 }
