@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace carry::agents {
 
@@ -40,6 +41,9 @@ const ParamTable& safety_filter_table() {
       {"brake_integral", "N/m", ParamRange::non_negative(), {0.0},
        "force per metre of the breach's integral while the own velocity keeps breaking a barrier (reset once none "
        "is): holds a push the robot cannot see; 0: none"},
+      {"speed_limit", "v_des", ParamRange::non_negative(), {0.0},
+       "the own speed beyond this multiple of the task's v_des is braked as a breach (with brake and "
+       "brake_integral); 0: none"},
   };
   return t;
 }
@@ -48,11 +52,15 @@ Params safety_params(const Params& given) {
   Params p(safety_filter_table());
   for (const auto& [key, v] : given.entries()) p.set(key, v);
   check_params(safety_filter_table(), p, "avoidance.safety");
+  if (p.number("speed_limit") > 0.0 && p.number("brake") == 0.0 && p.number("brake_integral") == 0.0)
+    throw std::invalid_argument("avoidance.safety: speed_limit needs brake or brake_integral > 0 (it is a barrier "
+                                "of the brake)");
   return p;
 }
 
 SafetyGains safety_gains(const Params& p) {
-  return {p.number("margin"), p.number("rate"), p.number("brake"), p.number("brake_integral")};
+  return {p.number("margin"), p.number("rate"), p.number("brake"), p.number("brake_integral"),
+          p.number("speed_limit")};
 }
 
 std::vector<VelocityConstraint> safety_constraints(const std::vector<RangeReading>& readings,

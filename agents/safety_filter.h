@@ -35,9 +35,13 @@ struct SafetyGains {
   /// keeps breaking a barrier the brake grows with the integral of the breach (reset once
   /// none is broken), so that a push the robot cannot see, its teammates', is held. 0: none.
   double brake_integral = 0.0;
+  /// A cap on the own speed as one more barrier of the brake, in multiples of the task's v_des
+  /// [-], >= 0: the part of the own velocity beyond it is braked like a breach (a team that
+  /// bursts free after a stand is slowed before it meets what it cannot stop for). 0: none.
+  double speed_limit = 0.0;
 };
 
-/// The keys of `avoidance.safety`: enabled, margin, rate, brake, brake_integral.
+/// The keys of `avoidance.safety`: enabled, margin, rate, brake, brake_integral, speed_limit.
 const ParamTable& safety_filter_table();
 /// `given` over the table's defaults, checked: throws std::invalid_argument
 /// "avoidance.safety: <key> must be ..." for an unknown key or a bad value.

@@ -214,10 +214,12 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
       // The team moves as the sum of its robots' forces: a robot that sees the team's own
       // velocity break a barrier brakes it, whatever its teammates (which may not see the
       // obstacle) push.
-      if (safety_->brake > 0.0 || safety_->brake_integral > 0.0)
-        brake = nearest_safe_velocity(
-                    footprint_constraints(readings, grasp_, turn, v, m.range_age, speed, *safety_, team), v) -
-                v;
+      if (safety_->brake > 0.0 || safety_->brake_integral > 0.0) {
+        auto own = footprint_constraints(readings, grasp_, turn, v, m.range_age, speed, *safety_, team);
+        const double cap = safety_->speed_limit * config_.task.v_des;  // speed_limit: one more barrier
+        if (cap > 0.0 && v.norm() > cap) own.push_back({v.normalized(), cap});
+        brake = nearest_safe_velocity(own, v) - v;
+      }
     }
   }
   turn_with_steering(cmd.target_velocity);

@@ -222,6 +222,7 @@ TEST_CASE("safety: avoidance.safety's keys take their defaults and reject bad va
   CHECK(g.rate == 1.0);
   CHECK(g.brake == 0.0);
   CHECK(g.brake_integral == 0.0);
+  CHECK(g.speed_limit == 0.0);
   Params bad;
   bad.set("rate", 0.0);
   CHECK_THROWS_WITH(safety_params(bad), Catch::Contains("avoidance.safety") && Catch::Contains("rate"));
@@ -231,6 +232,14 @@ TEST_CASE("safety: avoidance.safety's keys take their defaults and reject bad va
   Params given;
   given.set("brake_integral", 50.0);
   CHECK(safety_gains(safety_params(given)).brake_integral == 50.0);
+  given.set("speed_limit", 2.0);
+  CHECK(safety_gains(safety_params(given)).speed_limit == 2.0);
+  Params limit_alone;  // a barrier of the brake: without brake or brake_integral it would do nothing
+  limit_alone.set("speed_limit", 2.0);
+  CHECK_THROWS_WITH(safety_params(limit_alone), Catch::Contains("speed_limit") && Catch::Contains("brake"));
+  negative.set("brake_integral", 0.0);
+  negative.set("speed_limit", -1.0);
+  CHECK_THROWS_WITH(safety_params(negative), Catch::Contains("speed_limit"));
   Params unknown;
   unknown.set("gain", 1.0);
   CHECK_THROWS_WITH(safety_params(unknown), Catch::Contains("gain"));

@@ -103,6 +103,38 @@ TEST_CASE("safety filter: the brake's integral holds a push the team's other rob
   CHECK(least_pi >= kMargin - kRobotRadius - push / (seeing * k));
 }
 
+// The same two robots failed in open floor (the wall taken away), from the start: the burst of
+// a team whose estimates wound up while it stood. Without a limit the team is soon far faster
+// than v_des, until the four others' estimates take the push up. With speed_limit 2 each of
+// them brakes the part of its own speed beyond 2 v_des like a breach: the proportional brake
+// alone would hold the push within 6 N / (4 x 5 N s/m) = 0.3 m/s of that (by hand), and the
+// integral only adds to it while the speed is over. Once the estimates have taken the push up
+// the limit no longer binds: the team ends at v_des either way.
+TEST_CASE("safety filter: the speed limit holds a burst to near the limit", "[sensors][safety]") {
+  const double v_des = 0.1, limit = 2.0, push = 6.0, braking = 4.0, brake = 5.0;
+  const auto peak_and_end = [&](double speed_limit) {
+    Simulation sim(wall_ahead(true, {"course.obstacles=[]", "simulation.duration=40", "avoidance.safety.brake=5",
+                                     "avoidance.safety.brake_integral=500",
+                                     "avoidance.safety.speed_limit=" + std::to_string(speed_limit),
+                                     "robots.failures=[{robots: [1, 6], time: 0, mode: constant, "
+                                     "force: [2.598, 1.5]}]"}));  // 3 N each along the heading
+    double peak = 0.0;
+    while (!sim.finished()) {
+      sim.step();
+      peak = std::max(peak, sim.state().com_velocity.norm());
+    }
+    return std::make_pair(peak, sim.state().com_velocity.norm());
+  };
+  const auto [peak_free, end_free] = peak_and_end(0.0);
+  const auto [peak_limited, end_limited] = peak_and_end(limit);
+  INFO("peak speed without the limit " << peak_free << " m/s, with it " << peak_limited << " m/s");
+  CHECK(peak_free > 10.0 * v_des);
+  CHECK(peak_limited <= limit * v_des + push / (braking * brake));
+  CHECK(peak_limited > limit * v_des);  // it did bind
+  CHECK(end_free == Approx(v_des).epsilon(0.01));
+  CHECK(end_limited == Approx(v_des).epsilon(0.01));
+}
+
 // The course as shipped: the realistic ring (occluded, noisy), the compass's errors and the
 // grasp known to 5 %, so the wall is drawn inside the box of the robots nearest it. Those hits
 // are obstacles, not the team (safety_filter.h); when the filter skipped them the team touched
