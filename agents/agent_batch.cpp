@@ -45,7 +45,8 @@ CARRY_LANES_INLINE void put(Pack& f, int, const Pack& x) { f = x; }
 
 bool AgentBatch::takes(const TransportAgent& a) {
   return !a.avoidance_ && a.config_.task.route.empty() && typeid(*a.law_) == typeid(CompositeLaw) &&
-         a.steer_ == 0.0 && !a.frozen_ && static_cast<const CompositeLaw&>(*a.law_).started_ == a.started_;
+         a.steer_ == 0.0 && !a.frozen_ && static_cast<const CompositeLaw&>(*a.law_).started_ == a.started_ &&
+         static_cast<const CompositeLaw&>(*a.law_).coulomb_bound_ == 0.0;  // the batch does not project
 }
 
 bool AgentBatch::takes(const std::vector<TransportAgent>& agents) {

@@ -14,6 +14,9 @@ const ParamTable& composite_law_table() {
       {"lambda", "1/s", ParamRange::positive(), {1.0}, "pole of the 1/(s + lambda) regressor filter, eqs. (17)-(19)"},
       {"theta0", "kg, N, N, N s/m", ParamRange::any(), {0.0, 0.0, 0.0, 0.0},
        "initial estimates Theta_i(0) = [m_i, a_ifx, a_ify, a_iv]", false, false},
+      {"coulomb_bound", "N", ParamRange::non_negative(), {0.0},
+       "the Coulomb estimate [a_ifx, a_ify] projected onto the disc of this radius after each step of eq. (21) "
+       "(a bound on a robot's share, assumed known); 0: none"},
   };
   return t;
 }
@@ -40,6 +43,7 @@ CompositeLaw::CompositeLaw(Adaptation adaptation, const Params& params)
       k_(params.number("k")),
       k_i_(params.number("k_i")),
       lambda_(params.number("lambda")),
+      coulomb_bound_(params.number("coulomb_bound")),
       gamma_(params.vec4("gamma")),
       regressor_(lambda_),
       theta_(params.vec4("theta0")) {
@@ -57,6 +61,7 @@ void CompositeLaw::set_params(const Params& params) {
   lambda_ = lambda;
   k_ = params.number("k");
   k_i_ = params.number("k_i");
+  coulomb_bound_ = params.number("coulomb_bound");
   gamma_ = params.vec4("gamma");
 }
 
@@ -79,6 +84,16 @@ void CompositeLaw::corner(CornerIntegral rule, const Eigen::Matrix2d& turn, cons
   }
 }
 
+void CompositeLaw::project_coulomb() {
+  // Projection (Ioannou & Sun, Robust Adaptive Control, 4.11.3): an estimate that leaves the
+  // disc |a_f| <= bound is put back on its edge. With the true share inside the disc (and
+  // gamma the same for a_fx and a_fy) the step moves the estimate no farther from it, so the
+  // Lyapunov argument of eq. (21) holds; and a robot that stands against
+  // something cannot wind its push up beyond the bound.
+  const double n = theta_.segment<2>(1).norm();
+  if (n > coulomb_bound_) theta_.segment<2>(1) *= coulomb_bound_ / n;
+}
+
 Eigen::Vector2d CompositeLaw::act(const Measurement& m, const Eigen::Vector2d& target, bool hold) {
   const Eigen::Vector2d& v = m.velocity;
   const Eigen::Vector2d s = v - target;
@@ -93,6 +108,7 @@ Eigen::Vector2d CompositeLaw::act(const Measurement& m, const Eigen::Vector2d& t
     if (!hold) {
       integral_ += 0.5 * h * (s_prev_ + s);  // trapezoidal int_0^t s_i
       theta_ += h * theta_rate_;             // explicit Euler of eq. (21)
+      if (coulomb_bound_ > 0.0) project_coulomb();
     }
   }
   s_prev_ = s;

@@ -49,8 +49,11 @@ class CompositeLaw final : public ControlLaw {
 
  private:
   friend class AgentBatch;  // keeps the laws of a team of plain agents side by side
+  void project_coulomb();   // controller.coulomb_bound
+
   Adaptation adaptation_;
   double k_, k_i_, lambda_;
+  double coulomb_bound_ = 0.0;  // [N], 0: no projection
   Eigen::Vector4d gamma_;
   PowerRegressor regressor_;
   Eigen::Vector4d theta_;

@@ -118,6 +118,9 @@ TEST_CASE("agents: the batch takes plain agents only", "[agents][batch]") {
   AgentConfig route = plain;
   route.task.route.push_back({Eigen::Vector2d::UnitX(), 1.0});
   CHECK_FALSE(AgentBatch::takes(TransportAgent(route)));
+  AgentConfig bounded = plain;  // the batch does not project the Coulomb estimate
+  bounded.gains.params.set("coulomb_bound", 1.0);
+  CHECK_FALSE(AgentBatch::takes(TransportAgent(bounded)));
   AgentConfig avoiding = plain;
   avoiding.avoidance.enabled = true;
   CHECK_FALSE(AgentBatch::takes(TransportAgent(avoiding)));

@@ -201,3 +201,44 @@ TEST_CASE("agents: adaptation drives the Coulomb estimate to the true resistance
   // (c v_des = 0.03 N here), so a_f^ lands near, not on, Fc: 90 % of the way from 0.
   CHECK_THAT(af.dot(c.task.heading), WithinAbs(body.Fc, 0.1 * body.Fc));
 }
+
+// controller.coulomb_bound: the projection of the Coulomb estimate onto a disc after each step
+// of eq. (21). A body the robot cannot move (Fc = 0.5 N > k v_des) makes the estimate grow
+// along the heading without end (the test above); with a bound of 0.3 N it stops on the disc's
+// edge, still along the heading, and the robot's push k v_des + 0.3 N stays short of Fc, so the
+// body never moves (by hand). With a bound beyond every estimate reached the run is the same
+// to the last bit.
+TEST_CASE("agents: the Coulomb bound keeps the estimate on its disc", "[agents][adaptation]") {
+  const auto run = [](double bound, double seconds) {
+    AgentConfig c = config(Adaptation::Composite);
+    c.gains.params.set("k_i", 0.0);
+    c.gains.params.set("coulomb_bound", bound);
+    c.task.heading = Eigen::Vector2d(std::cos(M_PI / 6), std::sin(M_PI / 6));
+    TransportAgent agent(c);
+    PointMass body;
+    const double h = 1e-3;
+    Eigen::Vector2d u = Eigen::Vector2d::Zero();
+    double largest = 0.0;
+    for (int k = 0; k * h <= seconds; ++k) {
+      Measurement m;
+      m.velocity = body.v;
+      m.last_force = u;
+      m.dt = h;
+      u = agent.act(m);
+      body.step(u, h);
+      largest = std::max(largest, agent.estimates().segment<2>(1).norm());
+    }
+    return std::make_tuple(agent.estimates(), body.v, largest, c.task.heading);
+  };
+  const auto [bounded, v, largest, d] = run(0.3, 60.0);
+  CHECK(v.norm() == 0.0);  // stuck: 0.2 x 0.1 + 0.3 N < 0.5 N
+  CHECK(largest <= 0.3 + 1e-15);
+  CHECK_THAT(bounded.segment<2>(1).dot(d), WithinAbs(0.3, 1e-12));  // on the edge, along the heading
+  const auto [free_est, free_v, free_largest, d2] = run(0.0, 60.0);
+  CHECK(free_largest > 0.5);  // without the bound it grows past Fc and the body moves
+  CHECK(free_v.norm() > 0.0);
+  const auto [wide_est, wide_v, wide_largest, d3] = run(10.0, 60.0);
+  CHECK(wide_largest < 10.0);
+  CHECK(wide_est == free_est);
+  CHECK(wide_v == free_v);
+}

@@ -124,6 +124,15 @@ TEST_CASE("sandbox: a batched team moves as its agents do one by one, bit for bi
 TEST_CASE("sandbox: only plain teams are batched, and edits carry the state across", "[sandbox][batch]") {
   CHECK_FALSE(Simulation(load_scenario(source_path("assets/courses/clutter.yaml"))).batched());  // avoidance
   CHECK_FALSE(Simulation(scenario("paper_n6", {"controller.kind=composite_one_by_one"})).batched());
+  {  // the batch does not project the estimates (controller.coulomb_bound): one by one, the same
+     // run while no estimate reaches the bound
+    Simulation bounded(scenario("paper_n6", {"controller.coulomb_bound=10"})), batched(scenario("paper_n6"));
+    CHECK_FALSE(bounded.batched());
+    CHECK(batched.batched());
+    while (!batched.finished()) bounded.step(), batched.step();
+    CHECK(bounded.world().com_position() == batched.world().com_position());
+    CHECK(bounded.agents()[3].estimates() == batched.agents()[3].estimates());
+  }
   // The window's edits: the batch's state goes to the agents and on, in a new batch with the
   // new gains, as it does for a team stepped agent by agent.
   Scenario by_agent = scenario("paper_n6");
