@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "agents/avoidance_law.h"
 #include "agents/control_law.h"
@@ -80,6 +82,12 @@ void read_avoidance(Section sec, agents::AvoidanceGains& a) {
     if (given && !block.yaml().IsMap() && !block.yaml().IsNull()) sec.fail("safety", "expected a map: enabled, margin, rate");
     a.safety = read_params(block, agents::safety_filter_table(), a.safety);
     block.finish("the safety filter avoidance.safety takes " + agents::param_keys(agents::safety_filter_table()));
+    try {
+      agents::safety_params(a.safety);  // keys that contradict each other
+    } catch (const std::invalid_argument& e) {
+      const std::string why = e.what(), own = "avoidance.safety: ";
+      sec.fail("safety", why.rfind(own, 0) == 0 ? why.substr(own.size()) : why);
+    }
   }
   for (const auto& name : agents::avoidance_law_names()) {
     const auto& table = agents::avoidance_law_table(name);

@@ -135,3 +135,11 @@ TEST_CASE("sandbox: the gap law's defer without its compass hold is refused wher
                     Catch::Matchers::Contains("clutter.yaml:") && Catch::Matchers::Contains("defer needs heading_hold > 0"));
   CHECK_NOTHROW(load_scenario(course, {"avoidance.gap.defer=0.8"}));
 }
+
+TEST_CASE("sandbox: the safety filter's speed limit without a brake is refused where it is written",
+          "[sandbox][scenario][laws]") {
+  const std::string course = source_path("assets/courses/wall.yaml");  // its filter has no brake
+  CHECK_THROWS_WITH(load_scenario(course, {"avoidance.safety.speed_limit=2"}),
+                    Catch::Matchers::Contains("avoidance.safety") && Catch::Matchers::Contains("speed_limit needs brake"));
+  CHECK_NOTHROW(load_scenario(course, {"avoidance.safety.speed_limit=2", "avoidance.safety.brake=5"}));
+}
