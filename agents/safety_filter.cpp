@@ -52,10 +52,14 @@ Params safety_params(const Params& given) {
   Params p(safety_filter_table());
   for (const auto& [key, v] : given.entries()) p.set(key, v);
   check_params(safety_filter_table(), p, "avoidance.safety");
-  if (p.number("speed_limit") > 0.0 && p.number("brake") == 0.0 && p.number("brake_integral") == 0.0)
-    throw std::invalid_argument("avoidance.safety: speed_limit needs brake or brake_integral > 0 (it is a barrier "
-                                "of the brake)");
+  if (const std::string why = safety_conflict(p); !why.empty()) throw std::invalid_argument("avoidance.safety: " + why);
   return p;
+}
+
+std::string safety_conflict(const Params& p) {
+  if (p.number("speed_limit") > 0.0 && p.number("brake") == 0.0 && p.number("brake_integral") == 0.0)
+    return "speed_limit needs brake or brake_integral > 0 (it is a barrier of the brake)";
+  return "";
 }
 
 SafetyGains safety_gains(const Params& p) {

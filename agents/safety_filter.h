@@ -17,6 +17,7 @@
 // welded team's robot follows the team), nor of noise beyond the margin.
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "agents/controller_config.h"
@@ -46,6 +47,8 @@ const ParamTable& safety_filter_table();
 /// `given` over the table's defaults, checked: throws std::invalid_argument
 /// "avoidance.safety: <key> must be ..." for an unknown key or a bad value.
 Params safety_params(const Params& given);
+/// Why a block of every key, each checked, contradicts itself (speed_limit without a brake), or "".
+std::string safety_conflict(const Params& p);
 /// The gains of a block of safety_filter_table()'s keys (every key present, checked).
 SafetyGains safety_gains(const Params& p);
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 #include "agents/avoidance_law.h"
@@ -82,12 +81,7 @@ void read_avoidance(Section sec, agents::AvoidanceGains& a) {
     if (given && !block.yaml().IsMap() && !block.yaml().IsNull()) sec.fail("safety", "expected a map: enabled, margin, rate");
     a.safety = read_params(block, agents::safety_filter_table(), a.safety);
     block.finish("the safety filter avoidance.safety takes " + agents::param_keys(agents::safety_filter_table()));
-    try {
-      agents::safety_params(a.safety);  // keys that contradict each other
-    } catch (const std::invalid_argument& e) {
-      const std::string why = e.what(), own = "avoidance.safety: ";
-      sec.fail("safety", why.rfind(own, 0) == 0 ? why.substr(own.size()) : why);
-    }
+    if (const std::string why = agents::safety_conflict(a.safety); !why.empty()) sec.fail("safety", why);
   }
   for (const auto& name : agents::avoidance_law_names()) {
     const auto& table = agents::avoidance_law_table(name);

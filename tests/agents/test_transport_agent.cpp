@@ -163,27 +163,42 @@ struct PointMass {
   }
 };
 
-}  // namespace
-
-TEST_CASE("agents: adaptation drives the Coulomb estimate to the true resistance", "[agents][adaptation]") {
-  const Adaptation a = GENERATE(Adaptation::TrackingError, Adaptation::Composite);
+// The point mass's task: heading 30 deg, k_i = 0 so that the steady force is carried by the
+// estimates alone.
+AgentConfig point_mass_config(Adaptation a) {
   AgentConfig c = config(a);
-  c.gains.params.set("k_i", 0.0);  // so the steady force is carried by the estimates alone
+  c.gains.params.set("k_i", 0.0);
   c.task.heading = Eigen::Vector2d(std::cos(M_PI / 6), std::sin(M_PI / 6));
-  TransportAgent agent(c);
-  PointMass body;
+  return c;
+}
+
+// The agent drives `body` from rest, ticks 0..last of h = 1 ms; on_tick(k) after each.
+template <class OnTick>
+void drive(TransportAgent& agent, PointMass& body, int last, OnTick on_tick) {
   const double h = 1e-3;
   Eigen::Vector2d u = Eigen::Vector2d::Zero();
-  double last_along = -1.0;
-  for (int k = 0; k <= 300000; ++k) {
+  for (int k = 0; k <= last; ++k) {
     Measurement m;
     m.velocity = body.v;
     m.last_force = u;
     m.dt = h;
     u = agent.act(m);
     body.step(u, h);
+    on_tick(k);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("agents: adaptation drives the Coulomb estimate to the true resistance", "[agents][adaptation]") {
+  const Adaptation a = GENERATE(Adaptation::TrackingError, Adaptation::Composite);
+  const AgentConfig c = point_mass_config(a);
+  TransportAgent agent(c);
+  PointMass body;
+  double last_along = -1.0;
+  drive(agent, body, 300000, [&](int k) {  // 300 s
     const double along = agent.estimates().segment<2>(1).dot(c.task.heading);
-    if (k > 0 && k * h < 1.0) {
+    if (k > 0 && k < 1000) {  // the first second
       // Stuck (k v_des = 0.02 N < Fc): too slow, so the estimate grows along d, never across.
       REQUIRE(body.v.norm() == 0.0);
       REQUIRE(along > last_along);
@@ -191,7 +206,7 @@ TEST_CASE("agents: adaptation drives the Coulomb estimate to the true resistance
       REQUIRE(std::abs(agent.estimates().segment<2>(1).dot(across)) < 1e-12);
     }
     last_along = along;
-  }
+  });
   // Converged: moving at v_des, and u = Fc d + c v_des d is split between a_f^ and a_v^ x'.
   CHECK((body.v - c.task.v_des * c.task.heading).norm() < 1e-4);
   const Eigen::Vector2d af = agent.estimates().segment<2>(1);
@@ -209,36 +224,32 @@ TEST_CASE("agents: adaptation drives the Coulomb estimate to the true resistance
 // body never moves (by hand). With a bound beyond every estimate reached the run is the same
 // to the last bit.
 TEST_CASE("agents: the Coulomb bound keeps the estimate on its disc", "[agents][adaptation]") {
-  const auto run = [](double bound, double seconds) {
-    AgentConfig c = config(Adaptation::Composite);
-    c.gains.params.set("k_i", 0.0);
+  struct Run {
+    Eigen::Vector4d estimates;
+    Eigen::Vector2d v;
+    double largest = 0.0;  // |a_f^| over the run
+  };
+  const Eigen::Vector2d d = point_mass_config(Adaptation::Composite).task.heading;
+  const auto run = [](double bound) {
+    AgentConfig c = point_mass_config(Adaptation::Composite);
     c.gains.params.set("coulomb_bound", bound);
-    c.task.heading = Eigen::Vector2d(std::cos(M_PI / 6), std::sin(M_PI / 6));
     TransportAgent agent(c);
     PointMass body;
-    const double h = 1e-3;
-    Eigen::Vector2d u = Eigen::Vector2d::Zero();
-    double largest = 0.0;
-    for (int k = 0; k * h <= seconds; ++k) {
-      Measurement m;
-      m.velocity = body.v;
-      m.last_force = u;
-      m.dt = h;
-      u = agent.act(m);
-      body.step(u, h);
-      largest = std::max(largest, agent.estimates().segment<2>(1).norm());
-    }
-    return std::make_tuple(agent.estimates(), body.v, largest, c.task.heading);
+    Run r;
+    drive(agent, body, 60000, [&](int) { r.largest = std::max(r.largest, agent.estimates().segment<2>(1).norm()); });
+    r.estimates = agent.estimates();
+    r.v = body.v;
+    return r;
   };
-  const auto [bounded, v, largest, d] = run(0.3, 60.0);
-  CHECK(v.norm() == 0.0);  // stuck: 0.2 x 0.1 + 0.3 N < 0.5 N
-  CHECK(largest <= 0.3 + 1e-15);
-  CHECK_THAT(bounded.segment<2>(1).dot(d), WithinAbs(0.3, 1e-12));  // on the edge, along the heading
-  const auto [free_est, free_v, free_largest, d2] = run(0.0, 60.0);
-  CHECK(free_largest > 0.5);  // without the bound it grows past Fc and the body moves
-  CHECK(free_v.norm() > 0.0);
-  const auto [wide_est, wide_v, wide_largest, d3] = run(10.0, 60.0);
-  CHECK(wide_largest < 10.0);
-  CHECK(wide_est == free_est);
-  CHECK(wide_v == free_v);
+  const Run bounded = run(0.3);  // 60 s
+  CHECK(bounded.v.norm() == 0.0);  // stuck: 0.2 x 0.1 + 0.3 N < 0.5 N
+  CHECK(bounded.largest <= 0.3 + 1e-15);
+  CHECK_THAT(bounded.estimates.segment<2>(1).dot(d), WithinAbs(0.3, 1e-12));  // on the edge, along the heading
+  const Run free = run(0.0);
+  CHECK(free.largest > 0.5);  // without the bound it grows past Fc and the body moves
+  CHECK(free.v.norm() > 0.0);
+  const Run wide = run(10.0);
+  CHECK(wide.largest < 10.0);
+  CHECK(wide.estimates == free.estimates);
+  CHECK(wide.v == free.v);
 }
