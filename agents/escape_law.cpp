@@ -23,7 +23,10 @@ const ParamTable& EscapeLaw::table() {
     // Not `defer`: a robot that follows the team's motion keeps a backing team backing, and the
     // rule of joining a team that backs starts the next escape (a 37 m retreat on a tuning
     // course, 0-10 % of the tuning courses reached: docs/obstacles.md).
-    t.erase(std::remove_if(t.begin(), t.end(), [](const ParamSpec& s) { return s.key == "defer"; }), t.end());
+    // Nor `restart`, which only acts on a deferring robot.
+    t.erase(std::remove_if(t.begin(), t.end(),
+                           [](const ParamSpec& s) { return s.key == "defer" || s.key == "restart"; }),
+            t.end());
     t.push_back({"stall_time", "s", ParamRange::positive(), {4.0},
                  "own progress under a fifth of v_des this long: back off"});
     t.push_back({"back", "m", ParamRange::positive(), {1.0}, "backed off against the task's heading after a stall"});
@@ -42,6 +45,7 @@ EscapeLaw::EscapeLaw(const Params& params)
 Params EscapeLaw::gap_params(const Params& p) {
   Params g = p;
   g.set("defer", 0.0);  // not one of this law's keys (table())
+  g.set("restart", 0.0);
   return g;
 }
 

@@ -56,6 +56,9 @@ const ParamTable& GapLaw::table() {
       {"defer", "", {0.0, 1.0, false, true}, {0.0},
        "a robot that sees less than this fraction of the corridor ahead past the payload (its ring seeing the "
        "team) tracks the team's motion from its own velocity, by as much as it is blind; 0: off"},
+      {"restart", "s", ParamRange::non_negative(), {0.0},
+       "a deferring robot whose team has stood this long stops following it, as before the team first moved, "
+       "until the team moves at half of v_des again; 0: off"},
   };
   return t;
 }
@@ -63,11 +66,13 @@ const ParamTable& GapLaw::table() {
 void GapLaw::set_params(const Params& p) {
   const GapGains g = {p.number("clearance"), p.number("lookahead"), p.number("max_turn_deg"), p.number("return_gain"),
                       p.number("heading_hold"), p.number("follow"), p.number("lead"), p.number("defer"),
-                      p.number("slide"), p.number("agree")};
+                      p.number("slide"), p.number("agree"), p.number("restart")};
   // What a deferring robot follows is the payload's translation, its turn taken out by the
   // compass; followed with the turn, the team's turn would be sustained and grow.
   if (g.defer > 0.0 && !(g.heading_hold > 0.0))
     throw std::invalid_argument("defer needs heading_hold > 0 (the robot's compass takes the team's turn out of what it follows)");
+  if (g.restart > 0.0 && !(g.defer > 0.0))
+    throw std::invalid_argument("restart needs defer > 0 (it releases a deferring robot from following a team that stands)");
   gains_ = g;
   candidates_ = std::max(1, static_cast<int>(std::floor(gains_.max_turn_deg * M_PI / 180.0 / kStep + 1e-9)));
   step_ = gains_.max_turn_deg * M_PI / 180.0 / candidates_;
@@ -323,6 +328,10 @@ AvoidanceCommand GapLaw::act(const AvoidanceInput& in) {
   // weighted by how much of the corridor each sees. Until the team has first moved there is
   // no motion to follow (the leaders alone would have to break the whole team's stiction).
   // The compass's hold below is every robot's, at full weight: followed, a turn would persist.
+  if (gains_.defer > 0.0 && gains_.restart > 0.0) {  // a team that stopped: nothing to follow again
+    stood_for_ = team_translation_.norm() < kStill * v ? stood_for_ + h : 0.0;
+    if (stood_for_ >= gains_.restart - 1e-9) moved_ = false;
+  }
   if (gains_.defer > 0.0 && !moved_) moved_ = team_translation_.norm() > kDeferStart * v;
   if (gains_.defer > 0.0 && weight_ < 1.0 && moved_) {
     c.target_velocity = weight_ * c.target_velocity + (1.0 - weight_) * team_translation_;

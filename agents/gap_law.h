@@ -69,6 +69,12 @@ struct GapGains {
   /// from the goal-line offset all of them compute alike; >= 0, 0: off. Two front robots
   /// that each chose a side round what *it* saw otherwise push the team both ways at once.
   double agree = 0.0;
+  /// A deferring robot whose team has stood this long [s] (the translation it follows under a
+  /// tenth of v_des) stops following it, as before the team first moved: its own choice at full
+  /// weight, its integrators and estimates learning, until the team's translation reaches half
+  /// of v_des again; >= 0, 0: off. A team whose robots all defer to a motion that has stopped
+  /// otherwise stands for good.
+  double restart = 0.0;
 };
 
 class GapLaw : public AvoidanceLaw {
@@ -137,6 +143,7 @@ class GapLaw : public AvoidanceLaw {
   double weight_ = 1.0;     // how much the robot's own choice counts against the team's motion (defer)
   double free_for_ = 0.0; // time the way home has been free [s]
   double still_for_ = 0.0;  // time the own velocity has stayed under a tenth of v_des, not free (agree) [s]
+  double stood_for_ = 0.0;  // time the followed translation has stayed under a tenth of v_des (restart) [s]
   double t_prev_ = 0.0;
   bool started_ = false;
   bool moved_ = false;      // the team's translation has once reached half of v_des (defer)

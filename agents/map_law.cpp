@@ -18,6 +18,8 @@ constexpr double kVelocityTau = 1.0;  // [s] low-pass of the own velocity
 constexpr double kSeeEvery = 0.5;     // [s] between scans whose rays mark what they passed
 constexpr double kSightLength = 3.0;  // [m] of the planned path whose footprint's sight counts
 constexpr double kPast = 1.0;         // [m] beyond where the team stood, along the line, before the plans end
+constexpr double kTrailEvery = 0.5;   // [s] between the samples of the centre that `progress` compares
+constexpr double kSlow = 0.25;        // of v_des x progress: gained less along the line, the team is slow
 
 double angle_from_to(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
@@ -37,6 +39,9 @@ const ParamTable& MapLaw::table() {
     t.push_back({"stand", "s", ParamRange::non_negative(), {3.0},
                  "own velocity under a tenth of v_des this long: plan, until past; 0: whenever the way home is "
                  "blocked"});
+    t.push_back({"progress", "s", ParamRange::non_negative(), {0.0},
+                 "the payload's centre (own odometry) gained under a quarter of v_des x this along the line in "
+                 "this long: plan, until past, as when the team stands; 0: off"});
     return t;
   }();
   return t;
@@ -46,8 +51,8 @@ MapLaw::MapLaw(const Params& params) : gap_(params) { set_params(params); }
 
 void MapLaw::set_params(const Params& p) {
   gap_.set_params(p);
-  const MapGains g = {p.number("cell"),   p.number("margin"),  p.number("horizon"),
-                      p.number("replan"), p.number("pursuit"), p.number("stand")};
+  const MapGains g = {p.number("cell"),    p.number("margin"), p.number("horizon"), p.number("replan"),
+                      p.number("pursuit"), p.number("stand"),  p.number("progress")};
   if (g.cell != gains_.cell || g.margin != gains_.margin) map_.reset();  // another grid: what it held is forgotten
   gains_ = g;
   return_gain_ = p.number("return_gain");
@@ -129,6 +134,17 @@ void MapLaw::plan(const AvoidanceInput& in, const Eigen::Vector2d& d, const Eige
   planned_ = true;
 }
 
+bool MapLaw::slow(double t, const Eigen::Vector2d& d, double v) {
+  if (t >= t_trail_ + kTrailEvery - 1e-9) {
+    trail_.push_back(centre_);
+    t_trail_ = t;
+  }
+  // The window is full once its oldest sample is `progress` seconds old.
+  const auto full = static_cast<std::size_t>(std::lround(gains_.progress / kTrailEvery)) + 1;
+  while (trail_.size() > full) trail_.pop_front();
+  return trail_.size() == full && (centre_ - trail_.front()).dot(d) < kSlow * v * gains_.progress;
+}
+
 AvoidanceCommand MapLaw::act(const AvoidanceInput& in) {
   const double h = started_ ? std::max(0.0, in.t - t_prev_) : 0.0;
   started_ = true;
@@ -152,10 +168,12 @@ AvoidanceCommand MapLaw::act(const AvoidanceInput& in) {
   if (v > 0.0) {
     const Eigen::Vector2d d = in.target_velocity / v;
     still_for_ = velocity_lp_.norm() < kStill * v ? still_for_ + h : 0.0;
-    if (gains_.stand > 0.0 && !escaping_ && still_for_ >= gains_.stand - 1e-9) {
-      escaping_ = true;  // the team stands: plan from now on
+    const bool stands = gains_.stand > 0.0 && still_for_ >= gains_.stand - 1e-9;
+    if (!escaping_ && (stands || (gains_.progress > 0.0 && slow(in.t, d, v)))) {
+      escaping_ = true;  // the team stands, or slides along a wall: plan from now on
       stood_at_ = centre_.dot(d);
       t_planned_ = -1e9;
+      trail_.clear();  // a new window once past
     }
     const double home = std::clamp(std::atan2(-return_gain_ * in.line_offset, v), -max_turn_, max_turn_);
     if ((gains_.stand == 0.0 || escaping_) && in.t >= t_planned_ + gains_.replan - 1e-9) {
@@ -170,6 +188,7 @@ AvoidanceCommand MapLaw::act(const AvoidanceInput& in) {
     }
   } else {
     planned_ = escaping_ = false;
+    trail_.clear();
   }
   // The gap law's heading kept where it points while the direction it is given turns.
   if (!dir.isZero() && !given_.isZero()) gap_.rebase(angle_from_to(given_, dir));

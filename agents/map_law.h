@@ -8,7 +8,10 @@
 //             cells its rays passed through (seen free); what the payload hides now, or what
 //             the team has turned away from, stays known;
 //   plan      once its own velocity has stayed under a tenth of v_des for `stand` seconds
-//             (the team stands: a welded team's robots all read it), every `replan` seconds
+//             (the team stands: a welded team's robots all read it), or, with `progress`,
+//             once the payload's centre (from its own odometry) has gone less than a quarter
+//             of v_des x `progress` along the line in the last `progress` seconds (the team
+//             slides along a wall, away from an opening), every `replan` seconds
 //             while the straight way home (the gap law's, back to the goal line) meets a
 //             remembered obstacle within `horizon` metres: A* for the footprint's centre (the
 //             payload's box grown by `margin`, at its starting angle, which the compass's hold
@@ -28,6 +31,7 @@
 // team has stood for `agree` seconds; a robot whose plan runs through what it has not seen
 // follows the team's motion (defer), so the robots that have seen the way lead.
 
+#include <deque>
 #include <optional>
 #include <vector>
 
@@ -44,13 +48,14 @@ struct MapGains {
   double replan = 1.0;    ///< [s] between plans, > 0
   double pursuit = 1.5;   ///< [m] along the path to the point steered at, > 0
   double stand = 3.0;     ///< [s] the team stood this long: plan; 0: whenever the way home is blocked, >= 0
+  double progress = 0.0;  ///< [s] the team gained under v_des x this / 4 along the line in this long: plan; 0: off, >= 0
 };
 
 class MapLaw : public AvoidanceLaw {
  public:
   enum Mode { Planned = 4 };  // 0-3: the gap law's; 4: free of what it sees, steered by the plan
 
-  /// The gap law's keys and cell, margin, horizon, replan, pursuit, stand.
+  /// The gap law's keys and cell, margin, horizon, replan, pursuit, stand, progress.
   static const ParamTable& table();
   explicit MapLaw(const Params& params);
   std::unique_ptr<AvoidanceLaw> clone() const override { return std::make_unique<MapLaw>(*this); }
@@ -62,7 +67,8 @@ class MapLaw : public AvoidanceLaw {
 
   /// Steering by a plan at this tick.
   bool planned() const { return planned_; }
-  /// The team has stood and the robot plans until it is past (MapGains::stand).
+  /// The team has stood (or made too little progress) and the robot plans until it is past
+  /// (MapGains::stand, MapGains::progress).
   bool escaping() const { return escaping_; }
   /// The unit direction to the pursuit point of the last plan.
   const Eigen::Vector2d& steer() const { return steer_; }
@@ -78,6 +84,8 @@ class MapLaw : public AvoidanceLaw {
   void plan(const AvoidanceInput& in, const Eigen::Vector2d& d, const Eigen::Vector2d& home);
   // The fraction of the planned path's first metres that the robot has seen (for defer).
   double path_sight(const AvoidanceInput& in, const std::vector<Eigen::Vector2d>& path) const;
+  // MapGains::progress: the centre gained too little along d in the window (samples kept).
+  bool slow(double t, const Eigen::Vector2d& d, double v);
 
   GapLaw gap_;
   MapGains gains_;
@@ -93,6 +101,8 @@ class MapLaw : public AvoidanceLaw {
   double t_seen_ = -1e9;    // [s] the last scan whose rays marked what they passed
   double t_planned_ = -1e9; // [s]
   double stood_at_ = 0.0;   // along the line where the team stood [m]
+  std::deque<Eigen::Vector2d> trail_;  // the centre every kTrailEvery s while not escaping (MapGains::progress)
+  double t_trail_ = -1e9;   // [s] the last sample of trail_
   bool escaping_ = false;
   bool planned_ = false;
   double t_prev_ = 0.0;

@@ -151,6 +151,58 @@ TEST_CASE("gap defer: a blind robot tracks the team's translation, a seeing one 
   CHECK_FALSE(held);
 }
 
+TEST_CASE("gap defer: restart, a team that has stood is not followed until it moves again", "[agents][gap][defer]") {
+  // The middle robot (it sees 0.2 of the corridor) follows a team that went at 0.07 m/s for
+  // 10 s; then the team stands for 20 s, then goes again.
+  const auto r = empty_ring();
+  const Grasp middle = grasp_at({0.0, 0.5});
+  const auto run = [&](double restart, double* released_after, double* followed_again_after) {
+    Params p(GapLaw::table());
+    p.set("heading_hold", 0.6);
+    p.set("defer", 0.8);
+    p.set("lookahead", kLength);
+    p.set("restart", restart);
+    GapLaw law(p);
+    AvoidanceInput in;
+    in.readings = &r;
+    in.grasp = &middle;
+    in.target_velocity = {0.1, 0.0};
+    in.has_rotation = true;
+    AvoidanceCommand c;
+    *released_after = *followed_again_after = -1.0;
+    for (int k = 0; k <= 4000; ++k) {
+      in.t = 0.01 * k;
+      const bool standing = in.t > 10.0 && in.t <= 30.0;
+      in.velocity = standing ? Eigen::Vector2d(0.0, 0.0) : Eigen::Vector2d(0.07, 0.0);
+      c = law.act(in);
+      if (standing && !c.hold && *released_after < 0.0) {
+        *released_after = in.t - 10.0;
+        CHECK(c.target_velocity == Eigen::Vector2d(0.1, 0.0));  // its own choice, in full
+      }
+      if (in.t > 30.0 && c.hold && *followed_again_after < 0.0) *followed_again_after = in.t - 30.0;
+    }
+    return c;
+  };
+  double released = 0.0, again = 0.0;
+  SECTION("off: it follows the still team, its own choice at the least weight, held") {
+    run(0.0, &released, &again);
+    CHECK(released < 0.0);
+  }
+  SECTION("5 s: released 5 s after the followed translation fell under v_des / 10, followed again at v_des / 2") {
+    const AvoidanceCommand c = run(5.0, &released, &again);
+    // The two 0.5 s low-passes take 0.07 m/s under 0.01 m/s in t with (1 + 2t) e^(-2t) = 1/7,
+    // t = 1.72 s (by hand); then 5 s.
+    CHECK(released > 6.6);
+    CHECK(released < 6.85);
+    // Going again at 0.07 m/s, the low-passes reach 0.05 m/s in t with 1 - (1 + 2t) e^(-2t)
+    // = 5/7, t = 1.22 s (by hand), and it follows (and holds) again.
+    CHECK(again > 1.1);
+    CHECK(again < 1.35);
+    CHECK(c.hold);
+    CHECK_THAT(c.target_velocity.x(), WithinAbs(0.1 * 0.1 + 0.9 * 0.07, 1e-6));
+  }
+}
+
 TEST_CASE("gap defer: the team's turn, from the robot's compass, is not followed", "[agents][gap][defer]") {
   // The payload translates at V and turns at omega about its centre; the middle robot of the
   // left side moves with its point of that rigid motion and its compass reads the turn.
@@ -191,5 +243,10 @@ TEST_CASE("gap defer: the keys it needs", "[agents][gap][defer]") {
   // The escape law does not take it (its legs would keep a backing team backing).
   CHECK(find_param(GapLaw::table(), "defer") != nullptr);
   CHECK(find_param(EscapeLaw::table(), "defer") == nullptr);
+  CHECK(find_param(GapLaw::table(), "restart") != nullptr);  // acts only with defer
+  Params restart_alone(GapLaw::table());
+  restart_alone.set("restart", 15.0);
+  CHECK_THROWS_WITH(GapLaw(restart_alone), Catch::Contains("restart needs defer > 0"));
+  CHECK(find_param(EscapeLaw::table(), "restart") == nullptr);
   CHECK_NOTHROW(EscapeLaw(Params(EscapeLaw::table())));
 }

@@ -190,3 +190,46 @@ TEST_CASE("map: a robot that has not seen the way out defers to the team's motio
   CHECK(c.hold);  // deferring: its integrators held, its command mostly the team's (still) motion
   CHECK(c.target_velocity.norm() < 0.05);
 }
+
+TEST_CASE("map: a team sliding along a wall plans once it has gained too little along the line (progress)",
+          "[agents][map]") {
+  // A wall across the line at x = 2.6 from y = -2.5 to 8: the team comes along the line at
+  // v_des, its front robot 0.3 m short of the wall, then slides up along it at v_des / 2 (never
+  // under v_des / 10: the team does not stand, and `stand` never fires).
+  const std::vector<Segment> wall = {{{2.6, -2.5}, {2.6, 8.0}}};
+  const double dt = 0.05, in_for = 13.0;
+  auto run = [&](double progress, double slide_for, double* planned_after) {
+    Params p = map_params();
+    p.set("progress", progress);
+    MapLaw law(p);
+    Robot r = front_left();
+    Eigen::Vector2d centre(0.0, 0.0);
+    for (int k = 0; r.t < in_for + slide_for; ++k) {
+      r.t = dt * k;
+      const bool sliding = r.t > in_for;
+      const Eigen::Vector2d v = sliding ? Eigen::Vector2d(0.0, 0.05) : Eigen::Vector2d(0.1, 0.0);
+      if (k > 0) centre += dt * v;
+      r.step(law, centre, v, scan(centre + r.grasp.offset, wall));
+      if (law.planned() && *planned_after < 0.0) *planned_after = r.t - in_for;
+    }
+    return law;
+  };
+  SECTION("off: the gap law slides on") {
+    double after = -1.0;
+    const MapLaw law = run(0.0, 30.0, &after);
+    CHECK(after < 0.0);
+    CHECK_FALSE(law.escaping());
+  }
+  SECTION("progress 10 s: it plans once the last 10 s gained under 0.25 m, 7.5-8 s into the slide") {
+    double after = -1.0;
+    const MapLaw law = run(10.0, 12.0, &after);
+    // The window's gain, 0.1 m/s x (10 s - time sliding), is a quarter of v_des x 10 s at 7.5 s
+    // and under it from the next sample (every 0.5 s) on.
+    CHECK(after > 7.5);
+    CHECK(after < 8.0 + dt);
+    CHECK(law.escaping());
+    REQUIRE(law.planned());
+    // Round the wall's near end, back down past the line, not on up along it.
+    CHECK(law.steer().y() < -0.3);
+  }
+}
