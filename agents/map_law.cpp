@@ -139,8 +139,8 @@ bool MapLaw::slow(double t, const Eigen::Vector2d& d, double v) {
     trail_.push_back(centre_);
     t_trail_ = t;
   }
-  // The window is full once its oldest sample is `progress` seconds old.
-  const auto full = static_cast<std::size_t>(std::lround(gains_.progress / kTrailEvery)) + 1;
+  // The window is full once its oldest sample is `progress` seconds old (one interval at least).
+  const auto full = std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(gains_.progress / kTrailEvery)) + 1);
   while (trail_.size() > full) trail_.pop_front();
   return trail_.size() == full && (centre_ - trail_.front()).dot(d) < kSlow * v * gains_.progress;
 }
