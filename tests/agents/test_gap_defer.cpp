@@ -30,11 +30,12 @@ Eigen::Vector2d turned(const Eigen::Vector2d& v, double a) {
   return {std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y()};
 }
 
-GapLaw deferring(double defer = 0.8, double hold = 0.6) {
+GapLaw deferring(double defer = 0.8, double hold = 0.6, double restart = 0.0) {
   Params p(GapLaw::table());
   p.set("heading_hold", hold);
   p.set("defer", defer);
   p.set("lookahead", kLength);
+  p.set("restart", restart);
   return GapLaw(p);
 }
 
@@ -157,12 +158,7 @@ TEST_CASE("gap defer: restart, a team that has stood is not followed until it mo
   const auto r = empty_ring();
   const Grasp middle = grasp_at({0.0, 0.5});
   const auto run = [&](double restart, double* released_after, double* followed_again_after) {
-    Params p(GapLaw::table());
-    p.set("heading_hold", 0.6);
-    p.set("defer", 0.8);
-    p.set("lookahead", kLength);
-    p.set("restart", restart);
-    GapLaw law(p);
+    GapLaw law = deferring(0.8, 0.6, restart);
     AvoidanceInput in;
     in.readings = &r;
     in.grasp = &middle;
