@@ -198,7 +198,7 @@ TEST_CASE("map: a team sliding along a wall plans once it has gained too little 
   // under v_des / 10: the team does not stand, and `stand` never fires).
   const std::vector<Segment> wall = {{{2.6, -2.5}, {2.6, 8.0}}};
   const double dt = 0.05, in_for = 13.0;
-  auto run = [&](double progress, double slide_for, double* planned_after) {
+  auto run = [&](double progress, double slide_for, double* planned_after, double* escaping_after = nullptr) {
     Params p = map_params();
     p.set("progress", progress);
     MapLaw law(p);
@@ -211,6 +211,7 @@ TEST_CASE("map: a team sliding along a wall plans once it has gained too little 
       if (k > 0) centre += dt * v;
       r.step(law, centre, v, scan(centre + r.grasp.offset, wall));
       if (law.planned() && *planned_after < 0.0) *planned_after = r.t - in_for;
+      if (escaping_after && law.escaping() && *escaping_after < -1e8) *escaping_after = r.t - in_for;
     }
     return law;
   };
@@ -231,5 +232,16 @@ TEST_CASE("map: a team sliding along a wall plans once it has gained too little 
     REQUIRE(law.planned());
     // Round the wall's near end, back down past the line, not on up along it.
     CHECK(law.steer().y() < -0.3);
+  }
+  SECTION("progress 0.2 s, under one sample interval: the window still spans 0.5 s") {
+    // The window holds two samples 0.5 s apart, so the centre is compared with where it was
+    // 0.5-1 s before, never with itself: on the way in it gains 0.05-0.1 m there against a
+    // threshold of 0.25 x 0.1 m/s x 0.2 s = 5 mm, and the law does not escape; sliding it gains
+    // nothing along the line, and it does once both samples are of the slide (by hand, within
+    // 1 s of its start).
+    double planned = -1.0, escaped = -1e9;
+    run(0.2, 3.0, &planned, &escaped);
+    CHECK(escaped >= 0.0);
+    CHECK(escaped < 1.0 + dt);
   }
 }
