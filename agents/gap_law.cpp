@@ -76,6 +76,10 @@ void GapLaw::set_params(const Params& p) {
   gains_ = g;
   candidates_ = std::max(1, static_cast<int>(std::floor(gains_.max_turn_deg * M_PI / 180.0 / kStep + 1e-9)));
   step_ = gains_.max_turn_deg * M_PI / 180.0 / candidates_;
+  // Every scan tests the same candidate angles: their cosines and sines once, the values
+  // rotated() would compute.
+  turns_.clear();
+  for (int j = -candidates_; j <= candidates_; ++j) turns_.emplace_back(std::cos(j * step_), std::sin(j * step_));
 }
 
 const char* GapLaw::mode_name(int mode) const {
@@ -98,8 +102,12 @@ void GapLaw::footprint_points(const std::vector<RangeReading>& readings, const G
   // In the footprint's frame at the start; a robot that does not know its grasp is its own footprint.
   const Eigen::Vector2d offset = grasp.known ? grasp.offset : Eigen::Vector2d::Zero();
   points.clear();
+  const double c = std::cos(-grasp.angle), s = std::sin(-grasp.angle);  // rotated(., -grasp.angle), once
   for (const auto& r : readings)
-    if (r.hit) points.push_back(rotated(offset + r.distance * r.direction, -grasp.angle));
+    if (r.hit) {
+      const Eigen::Vector2d u = offset + r.distance * r.direction;
+      points.emplace_back(c * u.x() - s * u.y(), s * u.x() + c * u.y());
+    }
 }
 
 double GapLaw::free_length(const std::vector<RangeReading>& readings, const Eigen::Vector2d& heading,
@@ -111,33 +119,86 @@ double GapLaw::free_length(const std::vector<Eigen::Vector2d>& points, const Eig
                            const Grasp& grasp, double clearance) {
   const Eigen::Vector2d extent =
       (grasp.known ? grasp.half_extents : Eigen::Vector2d::Zero()) + Eigen::Vector2d::Constant(clearance);
-  const Eigen::Vector2d h = rotated(heading, -grasp.angle);
-  double free = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector2d& q : points) {
-    // The sensed point q relative to the footprint's centre meets the footprint moving
-    // along h where the ray from it along -h enters the box (slab method).
-    double enter = -std::numeric_limits<double>::infinity(), leave = std::numeric_limits<double>::infinity();
-    bool misses = false;
-    for (int k = 0; k < 2; ++k) {
-      const double dir = -h(k);
-      if (std::abs(dir) < 1e-12) {
-        if (std::abs(q(k)) > extent(k)) misses = true;
-        continue;
-      }
-      const double a = (-extent(k) - q(k)) / dir, b = (extent(k) - q(k)) / dir;
-      enter = std::max(enter, std::min(a, b));
-      leave = std::min(leave, std::max(a, b));
-    }
-    if (misses || enter > leave || leave < 0.0) continue;
-    if (enter >= 0.0) {
-      free = std::min(free, enter);
+  return free_length_in_frame(points, rotated(heading, -grasp.angle), extent);
+}
+
+namespace {
+
+// The footprint's reach from its centre along and across unit h: a point outside the
+// corridor |q.n| <= across, or behind q.h < -along, never meets the box moving along h.
+struct Reach {
+  double along, across, hh;  // hh: |h|^2, the stop's distance being (q.h - p.h) / |h|^2 for the box's point p
+};
+Reach reach_of(const Eigen::Vector2d& h, const Eigen::Vector2d& extent) {
+  return {extent.x() * std::abs(h.x()) + extent.y() * std::abs(h.y()),
+          extent.x() * std::abs(h.y()) + extent.y() * std::abs(h.x()), h.squaredNorm()};
+}
+
+// A point outside these bounds by kCull, far beyond their rounding, cannot change a result:
+// skipped, most of a ring's points cost two dot products instead of four divisions, and the
+// same bits are returned (tests/agents/test_free_length_culling.cpp).
+constexpr double kCull = 1e-6;  // [m]
+
+// Whether q can stop the box before `limit` (the nearest stop so far): in the corridor,
+// not wholly behind, not wholly beyond the limit.
+bool may_stop(const Eigen::Vector2d& q, const Eigen::Vector2d& h, const Reach& r, double limit) {
+  if (std::abs(q.y() * h.x() - q.x() * h.y()) > r.across + kCull) return false;
+  const double along = q.x() * h.x() + q.y() * h.y();
+  return !(along + r.along < -kCull || along - r.along > (limit + kCull) * r.hh);
+}
+
+constexpr double kAtOnce = -2.0;  // stop_at: q within the clearance, on the side h moves towards
+constexpr double kBeside = -1.0;  // stop_at: q within the clearance, not on that side: no stop
+
+// The distance the box moves along h before q enters it (slab method: where the ray from q
+// along -h enters the box); +infinity when it never does; kAtOnce or kBeside when q is
+// already within the clearance.
+double stop_at(const Eigen::Vector2d& q, const Eigen::Vector2d& h, const Eigen::Vector2d& extent) {
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  double enter = -kNever, leave = kNever;
+  for (int k = 0; k < 2; ++k) {
+    const double dir = -h(k);
+    if (std::abs(dir) < 1e-12) {
+      if (std::abs(q(k)) > extent(k)) return kNever;
       continue;
     }
-    // Already within the clearance: blocked only by a heading towards the nearest side.
-    const int k = extent.x() - std::abs(q.x()) < extent.y() - std::abs(q.y()) ? 0 : 1;
-    if (h(k) * (q(k) > 0.0 ? 1.0 : -1.0) > 1e-9) free = 0.0;
+    const double a = (-extent(k) - q(k)) / dir, b = (extent(k) - q(k)) / dir;
+    enter = std::max(enter, std::min(a, b));
+    leave = std::min(leave, std::max(a, b));
+  }
+  if (enter > leave || leave < 0.0) return kNever;
+  if (enter >= 0.0) return enter;
+  // Already within the clearance: blocked only by a heading towards the nearest side.
+  const int k = extent.x() - std::abs(q.x()) < extent.y() - std::abs(q.y()) ? 0 : 1;
+  return h(k) * (q(k) > 0.0 ? 1.0 : -1.0) > 1e-9 ? kAtOnce : kBeside;
+}
+
+}  // namespace
+
+double GapLaw::free_length_in_frame(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& h,
+                                    const Eigen::Vector2d& extent) {
+  const Reach r = reach_of(h, extent);
+  double free = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& q : points) {
+    if (!may_stop(q, h, r, free)) continue;
+    const double at = stop_at(q, h, extent);
+    if (at == kAtOnce) free = 0.0;
+    else if (at >= 0.0) free = std::min(free, at);
   }
   return free;
+}
+
+bool GapLaw::free_at_least(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& h,
+                           const Eigen::Vector2d& extent, double length) {
+  // free_length_in_frame(...) >= length, stopping at the first point that stops the box short
+  // of it, and never testing the points beyond it.
+  const Reach r = reach_of(h, extent);
+  for (const Eigen::Vector2d& q : points) {
+    if (!may_stop(q, h, r, length)) continue;
+    const double at = stop_at(q, h, extent);
+    if (at == kAtOnce || (at >= 0.0 && at < length)) return false;
+  }
+  return true;
 }
 
 double GapLaw::corridor_visibility(const Eigen::Vector2d& heading, const Grasp& grasp, double clearance,
@@ -210,11 +271,24 @@ void GapLaw::decide(const AvoidanceInput& in, const Eigen::Vector2d& d, double v
                                           : 1.0;
     weight_ = std::clamp((seen - gains_.defer) / (1.0 - gains_.defer), kDeferFloor, 1.0);
   }
-  const auto free_at = [&](double a) { return free_length(points_, rotated(d, a), grasp, gains_.clearance); };
+  // free_length(points_, u, grasp, clearance) for a heading u, with the turn into the footprint's
+  // frame taken once per scan instead of once per candidate; and whether it reaches lookahead.
+  const double c = std::cos(-grasp.angle), s = std::sin(-grasp.angle);
+  const Eigen::Vector2d extent =
+      (grasp.known ? grasp.half_extents : Eigen::Vector2d::Zero()) + Eigen::Vector2d::Constant(gains_.clearance);
+  const auto in_frame = [&](const Eigen::Vector2d& u) {
+    return Eigen::Vector2d(c * u.x() - s * u.y(), s * u.x() + c * u.y());
+  };
+  const auto free_at = [&](double a) { return free_length_in_frame(points_, in_frame(rotated(d, a)), extent); };
+  const auto candidate = [&](int j) {  // rotated(d, j * step_)
+    const Eigen::Vector2d& turn = turns_[j + candidates_];
+    return in_frame(Eigen::Vector2d(turn.x() * d.x() - turn.y() * d.y(), turn.y() * d.x() + turn.x() * d.y()));
+  };
+  const auto open_at = [&](int j) { return free_at_least(points_, candidate(j), extent, gains_.lookahead); };
 
   want_ = home;
   speed_fraction_ = 1.0;
-  if (free_at(home) >= gains_.lookahead) {
+  if (free_at_least(points_, in_frame(rotated(d, home)), extent, gains_.lookahead)) {
     mode_ = Free;
     free_for_ += since;
     still_for_ = 0.0;
@@ -222,16 +296,20 @@ void GapLaw::decide(const AvoidanceInput& in, const Eigen::Vector2d& d, double v
     return;
   }
   free_for_ = 0.0;
-  // The nearest free heading on each side of home, and the freest one of each side.
-  double nearest[2] = {kNone, kNone}, freest[2] = {home, home}, most[2] = {-1.0, -1.0};
-  for (int j = -candidates_; j <= candidates_; ++j) {
-    const double a = j * step_;
-    if (a == home) continue;
-    const int k = a > home ? 1 : 0;  // 1: left of home, 0: right
-    const double f = free_at(a);
-    if (f > most[k]) most[k] = f, freest[k] = a;
-    if (f >= gains_.lookahead && std::abs(a - home) < std::abs(nearest[k] - home)) nearest[k] = a;
-  }
+  // The nearest free heading on each side of home (1: left, a > home; 0: right), searched
+  // outward from home. Only a side with none needs its headings' free lengths (below).
+  const auto side_of = [&](double a) { return a == home ? -1 : a > home ? 1 : 0; };
+  double nearest[2] = {kNone, kNone};
+  for (int j = -candidates_; j <= candidates_; ++j)
+    if (side_of(j * step_) == 1 && open_at(j)) {
+      nearest[1] = j * step_;
+      break;
+    }
+  for (int j = candidates_; j >= -candidates_; --j)
+    if (side_of(j * step_) == 0 && open_at(j)) {
+      nearest[0] = j * step_;
+      break;
+    }
   const bool open[2] = {nearest[0] != kNone, nearest[1] != kNone};
   // The team standing while robots go round: the fixed rule's side, every robot's alike.
   if (gains_.agree > 0.0) {
@@ -259,8 +337,14 @@ void GapLaw::decide(const AvoidanceInput& in, const Eigen::Vector2d& d, double v
     want_ = nearest[k];
     mode_ = side_ > 0 ? Left : Right;
   } else {  // nothing free on our side: its freest heading, slowing to a stop before the obstacle
-    want_ = freest[k];
-    speed_fraction_ = std::clamp((most[k] / gains_.lookahead - kStopFraction) / (1.0 - kStopFraction), 0.0, 1.0);
+    double freest = home, most = -1.0;  // the first of the longest free lengths, right to left
+    for (int j = -candidates_; j <= candidates_; ++j) {
+      if (side_of(j * step_) != k) continue;
+      const double f = free_length_in_frame(points_, candidate(j), extent);
+      if (f > most) most = f, freest = j * step_;
+    }
+    want_ = freest;
+    speed_fraction_ = std::clamp((most / gains_.lookahead - kStopFraction) / (1.0 - kStopFraction), 0.0, 1.0);
     mode_ = Blocked;
     if (gains_.slide > 0.0 && speed_fraction_ < kSlideSpeed) {
       // Too near to turn away within max_turn (its clearance crossed: every heading that

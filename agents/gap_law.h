@@ -111,6 +111,14 @@ class GapLaw : public AvoidanceLaw {
   /// The same from the hit points already placed in the footprint's frame (footprint_points).
   static double free_length(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& heading,
                             const Grasp& grasp, double clearance);
+  /// The same with unit `h` already in the footprint's frame and `extent` the footprint's
+  /// half-size grown by the clearance.
+  static double free_length_in_frame(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& h,
+                                     const Eigen::Vector2d& extent);
+  /// free_length_in_frame(points, h, extent) >= length, for length > 0, without finding the
+  /// free length: the first point that stops the box short of `length` ends the search.
+  static bool free_at_least(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& h,
+                            const Eigen::Vector2d& extent, double length);
   /// Each hit reading's point relative to the footprint's centre, in the footprint's frame.
   static std::vector<Eigen::Vector2d> footprint_points(const std::vector<RangeReading>& readings, const Grasp& grasp);
   static void footprint_points(const std::vector<RangeReading>& readings, const Grasp& grasp,
@@ -130,6 +138,7 @@ class GapLaw : public AvoidanceLaw {
   GapGains gains_;
   double step_ = 0.0;    // between candidate headings [rad]
   int candidates_ = 1;   // on each side of d
+  std::vector<Eigen::Vector2d> turns_;  // cos and sin of each candidate's angle, j * step_ for j from -candidates_
   double chosen_ = 0.0;   // the heading tracked, relative to d [rad]
   int side_ = 0;          // +1 passing obstacles to the left, -1 to the right, 0 not chosen
   double lateral_ = 0.0;  // own sideways velocity, low-passed [m/s]

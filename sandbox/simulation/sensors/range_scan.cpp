@@ -39,7 +39,12 @@ class RangeScan : public Sensor {
       if (def_.rate > 0.0)
         while (next_scan_ <= t + 1e-9) next_scan_ += 1.0 / def_.rate;
     }
-    if (m.range_scan != scan_id_) m.ranges = held_, m.range_scan = scan_id_;
+    // Scanned at every read (no rate), the scan is never read again: handed over, not copied.
+    if (m.range_scan != scan_id_) {
+      if (def_.rate <= 0.0) m.ranges.swap(held_);
+      else m.ranges = held_;
+      m.range_scan = scan_id_;
+    }
     m.range_age = t - scan_time_;
   }
   const std::vector<obstacles::RangeRay>* rays() const override { return &rays_; }
