@@ -2,7 +2,7 @@
 # Every benchmark in turn, on a machine doing nothing else, and docs/performance.md's (and
 # docs/window.md's) figures regenerated from their output: each block between <!-- bench:NAME --> and
 # <!-- /bench:NAME --> is replaced by what NAME printed, with the date, the commit and the
-# machine. About 8 minutes on 2 cores.
+# machine. About 14 minutes on 2 cores (the compass benchmark 6 of them).
 #   tests/bench/all.sh [build] [names...]      (no names: all of them)
 # The outputs are kept in BUILD/bench_outputs/; tests/bench/fill_performance.py puts them
 # into the page again without rerunning anything.
@@ -23,9 +23,10 @@ declare -A command=(
   [window]="$src/tests/bench/bench_window.sh $carry"
   [startup]="$src/tests/bench/bench_startup.sh $carry"
   [sweep]="$src/tests/bench/bench_sweep.sh $carry 200"
+  [compass]="$src/tests/bench/bench_compass.sh $carry"
   [python]="PYTHONPATH=$build/python:$src/tests/python /usr/bin/python3 $src/tests/bench/bench_python.py $carry"
 )
-order=(simulation instructions team_size sensing video planning window startup sweep python)
+order=(simulation instructions team_size sensing video planning window startup sweep compass python)
 [ $# -gt 0 ] && order=("$@")
 commit=$(git -C "$src" rev-parse --short HEAD)$(git -C "$src" diff --quiet HEAD -- . ':!docs' || echo "+changes")
 machine="$(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1), $(nproc) cores"
