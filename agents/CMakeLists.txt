@@ -8,6 +8,7 @@ add_library(carry_agents
   team_silhouette.cpp
   vortex_law.cpp
   gap_law.cpp
+  gap_footprint.cpp
   escape_law.cpp
   local_map.cpp
   map_law.cpp

@@ -119,6 +119,9 @@ class GapLaw : public AvoidanceLaw {
   /// free length: the first point that stops the box short of `length` ends the search.
   static bool free_at_least(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& h,
                             const Eigen::Vector2d& extent, double length);
+  /// The footprint's half-size grown by `clearance`: the payload's from the grasp, or none when
+  /// the grasp is unknown (the robot's own square).
+  static Eigen::Vector2d footprint_extent(const Grasp& grasp, double clearance);
   /// Each hit reading's point relative to the footprint's centre, in the footprint's frame.
   static std::vector<Eigen::Vector2d> footprint_points(const std::vector<RangeReading>& readings, const Grasp& grasp);
   static void footprint_points(const std::vector<RangeReading>& readings, const Grasp& grasp,

@@ -17,7 +17,7 @@ using Eigen::Vector2d;
 
 namespace {
 
-// Every point's slab test, as gap_law.cpp did it before the skip.
+// Every point's slab test, as the gap law did it before the skip.
 double every_point(const std::vector<Vector2d>& points, const Vector2d& h, const Vector2d& extent) {
   double free = std::numeric_limits<double>::infinity();
   for (const Vector2d& q : points) {
