@@ -2,7 +2,7 @@
 # Every benchmark in turn, on a machine doing nothing else, and docs/performance.md's (and
 # docs/window.md's) figures regenerated from their output: each block between <!-- bench:NAME --> and
 # <!-- /bench:NAME --> is replaced by what NAME printed, with the date, the commit and the
-# machine. About 14 minutes on 2 cores (the compass benchmark 6 of them).
+# machine. About 17 minutes on 2 cores (the compass benchmark 6 of them).
 #   tests/bench/all.sh [build] [names...]      (no names: all of them)
 # The outputs are kept in BUILD/bench_outputs/; tests/bench/fill_performance.py puts them
 # into the page again without rerunning anything.
@@ -15,6 +15,7 @@ mkdir -p "$out"
 scene() { echo "$src/assets/scenarios/$1"; }
 declare -A command=(
   [simulation]="for i in 1 2 3; do $bench/carry_bench_simulation; done"
+  [observers]="for i in 1 2 3; do for m in all summary none; do $bench/carry_bench_simulation 1 \$m; done; done"
   [instructions]="$src/tests/bench/instructions.sh $carry"
   [team_size]="$bench/carry_bench_team_size"
   [video]="$bench/carry_bench_video"
@@ -26,7 +27,7 @@ declare -A command=(
   [compass]="$src/tests/bench/bench_compass.sh $carry"
   [python]="PYTHONPATH=$build/python:$src/tests/python /usr/bin/python3 $src/tests/bench/bench_python.py $carry"
 )
-order=(simulation instructions team_size sensing video planning window startup sweep compass python)
+order=(simulation observers instructions team_size sensing video planning window startup sweep compass python)
 [ $# -gt 0 ] && order=("$@")
 commit=$(git -C "$src" rev-parse --short HEAD)$(git -C "$src" diff --quiet HEAD -- . ':!docs' || echo "+changes")
 machine="$(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1), $(nproc) cores"

@@ -2,7 +2,11 @@
 // friction, summary metrics, telemetry) against stepping the bare Box2D world
 // with the same bodies and joints and nothing else.
 //
-//   build/tests/bench/carry_bench_simulation [seconds-per-measurement]
+//   build/tests/bench/carry_bench_simulation [seconds-per-measurement] [observers]
+//
+// observers: `all` (the default: the summary's per-step metrics and telemetry, as carry
+// run has them), `summary` (without telemetry) or `none`. Leaving observers out changes
+// nothing the simulation does, so the differences are what each costs.
 
 #include <chrono>
 #include <cmath>
@@ -29,7 +33,9 @@ double seconds_for(long long steps, const std::function<void(long long)>& run) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void measure(const std::string& label, const Scenario& sc, double seconds) {
+enum class Observers { All, Summary, None };
+
+void measure(const std::string& label, const Scenario& sc, double seconds, Observers observers) {
   const double dt = sc.simulation.dt;
 
   double final_angle = 0.0;  // of the controlled payload, at the end of the last full run
@@ -41,8 +47,8 @@ void measure(const std::string& label, const Scenario& sc, double seconds) {
     SummaryRecorder rec;
     TelemetryCsv csv("/dev/null", sim.world().robot_count(),
                      TelemetryCsv::rows_every(sc.outputs.telemetry_interval, dt));
-    loop.add(rec);
-    loop.add(csv);
+    if (observers != Observers::None) loop.add(rec);
+    if (observers == Observers::All) loop.add(csv);
     for (long long k = 0; k < n; ++k) loop.step();
     loop.end();
     final_angle = sim.world().payload_angle();
@@ -77,7 +83,7 @@ void measure(const std::string& label, const Scenario& sc, double seconds) {
   }
   const double full = steps / full_s, bare = steps / bare_s;
   const double wall_for_300s = 300.0 / dt / full;
-  std::printf("%-28s %6zu robots  full %10.0f steps/s  bare Box2D %10.0f steps/s  overhead %5.1f %%"
+  std::printf("%-36s %6zu robots  full %10.0f steps/s  bare Box2D %10.0f steps/s  overhead %5.1f %%"
               "  300 s simulated in %.3f s wall (%.0fx real time)  [bare world at %.1f mrad]\n",
               label.c_str(), sc.robots.attach.size(), full, bare, 100.0 * (bare / full - 1.0),
               wall_for_300s, 300.0 / wall_for_300s, 1e3 * final_angle);
@@ -87,11 +93,18 @@ void measure(const std::string& label, const Scenario& sc, double seconds) {
 
 int main(int argc, char** argv) {
   const double seconds = argc > 1 ? std::atof(argv[1]) : 1.0;
+  const std::string which = argc > 2 ? argv[2] : "all";
+  if (!(seconds > 0.0) || (which != "all" && which != "summary" && which != "none")) {
+    std::fprintf(stderr, "usage: carry_bench_simulation [seconds-per-measurement > 0] [all|summary|none]\n");
+    return 2;
+  }
+  const Observers observers = which == "all" ? Observers::All : which == "summary" ? Observers::Summary : Observers::None;
+  const std::string suffix = which == "all" ? "" : which == "summary" ? " (no telemetry)" : " (no observers)";
   const std::string n6 = std::string(CARRY_SOURCE_DIR) + "/assets/scenarios/paper_n6.yaml";
   try {
-    measure("paper_n6", load_scenario(n6), seconds);
-    measure("paper_n6, 100 robots", load_scenario(n6, {"robots={count: 100, placement: even, radius: 0.02}"}),
-            seconds);
+    measure("paper_n6" + suffix, load_scenario(n6), seconds, observers);
+    measure("paper_n6, 100 robots" + suffix,
+            load_scenario(n6, {"robots={count: 100, placement: even, radius: 0.02}"}), seconds, observers);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;
