@@ -36,7 +36,10 @@ if(CARRY_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(CARRY_SANITIZE)
-  add_compile_options(-fsanitize=${carry_sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  # Line tables are all a finding's stack needs; full debug info (Debug only) takes a
+  # third longer to compile.
+  add_compile_options(-fsanitize=${carry_sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      $<IF:$<CONFIG:Debug>,-g,-g1>)
   add_link_options(-fsanitize=${carry_sanitizers})
 endif()
 
