@@ -26,6 +26,7 @@ carry_tests(agents LIBRARIES carry::agents SOURCES
   agents/test_first_order_filter.cpp
   agents/test_goal_lines.cpp
   agents/test_avoidance_laws.cpp
+  agents/test_gap_law_options.cpp
   agents/test_gap_defer.cpp
   agents/test_free_length_culling.cpp
   agents/test_law_registry.cpp
