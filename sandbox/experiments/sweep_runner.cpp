@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include "sandbox/experiments/sweep_folder.h"
@@ -63,6 +64,22 @@ int run_point(const Sweep& sweep, const SweepPoint& p, const std::string& dir, c
     std::fprintf(stderr, "error: point %d (%s): %s\n", p.id, dir.c_str(), e.what());
     return 1;
   }
+}
+
+// In the child, on a thread of its own: glibc gives the first new thread an arena of its
+// own, fresh pages, so the run's allocations no longer land in the parent's heap, where
+// each first write to a page shared since fork copies it (measured: a sweep of paper_n6
+// spent 4.6 % beyond its runs' own time with the run on the child's main thread, 2.9 %
+// on its own thread; docs/performance.md).
+int run_point_in_child(const Sweep& sweep, const SweepPoint& p, const std::string& dir, const SweepOptions& o) {
+  int code = 1;
+  try {
+    std::thread worker([&] { code = run_point(sweep, p, dir, o); });
+    worker.join();
+  } catch (const std::system_error&) {  // no thread to be had: the same run, without the arena
+    code = run_point(sweep, p, dir, o);
+  }
+  return code;
 }
 
 std::string clock_text(double seconds) {
@@ -129,7 +146,7 @@ SweepReport run_sweep(const Sweep& sweep, const SweepOptions& o) {
       const SweepPoint* p = todo[next++];
       std::fflush(nullptr);  // nothing buffered is written twice
       const pid_t pid = fork();
-      if (pid == 0) _exit(run_point(sweep, *p, run_dir(o.out_dir, p->id), o));
+      if (pid == 0) _exit(run_point_in_child(sweep, *p, run_dir(o.out_dir, p->id), o));
       if (pid < 0) throw std::runtime_error("cannot start a worker process");
       running[pid] = p;
     }
