@@ -68,9 +68,8 @@ int run_point(const Sweep& sweep, const SweepPoint& p, const std::string& dir, c
 
 // In the child, on a thread of its own: glibc gives the first new thread an arena of its
 // own, fresh pages, so the run's allocations no longer land in the parent's heap, where
-// each first write to a page shared since fork copies it (measured: a sweep of paper_n6
-// spent 4.6 % beyond its runs' own time with the run on the child's main thread, 2.9 %
-// on its own thread; docs/performance.md).
+// each first write to a page shared since fork copies it (a sweep of paper_n6 spends a
+// third less beyond its runs' own time: docs/performance.md, "Sweeps").
 int run_point_in_child(const Sweep& sweep, const SweepPoint& p, const std::string& dir, const SweepOptions& o) {
   int code = 1;
   try {
