@@ -65,6 +65,7 @@ carry_tests(sandbox LIBRARIES carry::app carry_test_support SOURCES
   sandbox/simulation/test_path_tracking.cpp
   sandbox/model/test_perimeter.cpp
   sandbox/simulation/test_realistic_robots.cpp
+  sandbox/simulation/test_robot_hardware.cpp
   sandbox/model/test_rotation_prediction.cpp
   sandbox/model/test_scenario_loader.cpp
   sandbox/model/test_law_parameters.cpp
