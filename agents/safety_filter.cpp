@@ -21,9 +21,24 @@ void prune(std::vector<VelocityConstraint>& cs, const Eigen::Vector2d& wanted) {
            cs.end());
 }
 
+bool breaks(const VelocityConstraint& c, const Eigen::Vector2d& v) { return c.u.dot(v) > c.bound + kSlack; }
+
 bool meets(const std::vector<VelocityConstraint>& cs, const Eigen::Vector2d& v) {
   for (const auto& c : cs)
-    if (c.u.dot(v) > c.bound + kSlack) return false;
+    if (breaks(c, v)) return false;
+  return true;
+}
+
+// The same answer, the constraint that broke the last test tried first: candidates near one
+// another mostly break the same one, so a test is one comparison instead of up to n (a team
+// pressed against a wall by a push it cannot see, every candidate breaking one, was n^3).
+bool meets(const std::vector<VelocityConstraint>& cs, const Eigen::Vector2d& v, std::size_t& last_broken) {
+  if (breaks(cs[last_broken], v)) return false;
+  for (std::size_t k = 0; k < cs.size(); ++k)
+    if (breaks(cs[k], v)) {
+      last_broken = k;
+      return false;
+    }
   return true;
 }
 
@@ -71,6 +86,7 @@ std::vector<VelocityConstraint> safety_constraints(const std::vector<RangeReadin
                                                    const Eigen::Vector2d& wanted, double age, double speed,
                                                    const SafetyGains& g) {
   std::vector<VelocityConstraint> cs;
+  cs.reserve(readings.size());
   for (const auto& r : readings)
     if (r.hit) cs.push_back({r.direction, g.rate * (r.distance - speed * std::max(0.0, age) - g.margin)});
   prune(cs, wanted);
@@ -87,6 +103,7 @@ std::vector<VelocityConstraint> footprint_constraints(const std::vector<RangeRea
   const Eigen::Vector2d arm(ct * grasp.offset.x() - st * grasp.offset.y(), st * grasp.offset.x() + ct * grasp.offset.y());
   const Eigen::Vector2d& e = grasp.half_extents;
   std::vector<VelocityConstraint> cs;
+  cs.reserve(readings.size());
   for (std::size_t j = 0; j < readings.size(); ++j) {
     const RangeReading& r = readings[j];
     if (!r.hit) continue;
@@ -118,9 +135,10 @@ Eigen::Vector2d nearest_safe_velocity(const std::vector<VelocityConstraint>& cs,
   // the meeting of two: try each, keep the nearest that meets all.
   Eigen::Vector2d best = Eigen::Vector2d::Zero();
   double best_d = std::numeric_limits<double>::infinity();
+  std::size_t last_broken = 0;  // wanted broke some constraint: cs is not empty
   const auto consider = [&](const Eigen::Vector2d& v) {
     const double d = (v - wanted).squaredNorm();
-    if (d < best_d && meets(cs, v)) best = v, best_d = d;
+    if (d < best_d && meets(cs, v, last_broken)) best = v, best_d = d;
   };
   for (const auto& c : cs) consider(wanted - (c.u.dot(wanted) - c.bound) * c.u);  // |u| = 1
   for (std::size_t i = 0; i < cs.size(); ++i)

@@ -1,9 +1,13 @@
 // The safety filter (agents/safety_filter.h): a constraint worked by hand, a point robot
-// driven at a wall, and random scans against a brute-force search.
+// driven at a wall, random scans against a brute-force search, and the nearest safe
+// velocity against the exhaustive search of every candidate, to the bit.
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <random>
 
 #include "agents/safety_filter.h"
@@ -24,6 +28,40 @@ std::vector<RangeReading> ring_at_wall(const Eigen::Vector2d& at, double wall, i
     out[j].distance = out[j].hit ? d : range;
   }
   return out;
+}
+
+// The search nearest_safe_velocity() replaced, as it was: every candidate (each line's
+// nearest point, each pair's meeting) tested against every constraint, the nearest safe one
+// kept (the first of equals). With its own copy of the slack.
+Eigen::Vector2d exhaustive_nearest_safe(const std::vector<VelocityConstraint>& cs, const Eigen::Vector2d& wanted) {
+  const auto meets = [&](const Eigen::Vector2d& v) {
+    for (const auto& c : cs)
+      if (c.u.dot(v) > c.bound + 1e-12) return false;
+    return true;
+  };
+  if (meets(wanted)) return wanted;
+  Eigen::Vector2d best = Eigen::Vector2d::Zero();
+  double best_d = std::numeric_limits<double>::infinity();
+  const auto consider = [&](const Eigen::Vector2d& v) {
+    const double d = (v - wanted).squaredNorm();
+    if (d < best_d && meets(v)) best = v, best_d = d;
+  };
+  for (const auto& c : cs) consider(wanted - (c.u.dot(wanted) - c.bound) * c.u);
+  for (std::size_t i = 0; i < cs.size(); ++i)
+    for (std::size_t j = i + 1; j < cs.size(); ++j) {
+      const Eigen::Vector2d &a = cs[i].u, &b = cs[j].u;
+      const double det = a.x() * b.y() - a.y() * b.x();
+      if (std::abs(det) < 1e-12) continue;
+      consider({(cs[i].bound * b.y() - cs[j].bound * a.y()) / det, (a.x() * cs[j].bound - b.x() * cs[i].bound) / det});
+    }
+  return best_d < std::numeric_limits<double>::infinity() ? best : Eigen::Vector2d::Zero();
+}
+
+bool same_bits(double a, double b) {
+  std::uint64_t x, y;
+  std::memcpy(&x, &a, sizeof x);
+  std::memcpy(&y, &b, sizeof y);
+  return x == y;
 }
 
 }  // namespace
@@ -243,4 +281,42 @@ TEST_CASE("safety: avoidance.safety's keys take their defaults and reject bad va
   Params unknown;
   unknown.set("gain", 1.0);
   CHECK_THROWS_WITH(safety_params(unknown), Catch::Contains("gain"));
+}
+
+// Random sets of up to 60 constraints, with the cases where the order of the search could
+// tell: repeated constraints (equal candidates), parallel and opposite lines, sets that no
+// velocity meets, walls of a ring's rays at one distance (many candidates at one distance).
+TEST_CASE("safety: the nearest safe velocity is the exhaustive search's, to the bit", "[agents][safety]") {
+  std::mt19937_64 rng(2612);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int moved = 0, none = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int n = 1 + trial % 60;
+    std::vector<VelocityConstraint> cs;
+    for (int k = 0; k < n; ++k) {
+      const int kind = static_cast<int>(8 * unit(rng));
+      if (kind == 0 && !cs.empty()) {  // a repeat of an earlier constraint
+        cs.push_back(cs[static_cast<std::size_t>(unit(rng) * static_cast<double>(cs.size()))]);
+      } else if (kind == 1 && !cs.empty()) {  // the opposite of an earlier one, its bound redrawn
+        cs.push_back({-cs.back().u, 0.3 * unit(rng) - 0.15});
+      } else if (kind == 2) {  // one of a ring's rays to a wall at x = 0.15: bound rate (d - margin)
+        const double a = M_PI * (unit(rng) - 0.5);
+        const Eigen::Vector2d u(std::cos(a), std::sin(a));
+        cs.push_back({u, 0.15 / u.x() - 0.1});
+      } else {
+        const double a = 2.0 * M_PI * unit(rng);
+        cs.push_back({{std::cos(a), std::sin(a)}, 0.4 * unit(rng) - 0.1});
+      }
+    }
+    const double a = 2.0 * M_PI * unit(rng);
+    const Eigen::Vector2d wanted = 0.3 * unit(rng) * Eigen::Vector2d(std::cos(a), std::sin(a));
+    const Eigen::Vector2d fast = nearest_safe_velocity(cs, wanted), slow = exhaustive_nearest_safe(cs, wanted);
+    INFO("trial " << trial << ", " << n << " constraints: " << fast.transpose() << " against " << slow.transpose());
+    REQUIRE(same_bits(fast.x(), slow.x()));
+    REQUIRE(same_bits(fast.y(), slow.y()));
+    moved += fast != wanted;
+    none += fast.isZero() && wanted.norm() > 0.0;
+  }
+  CHECK(moved > 1000);  // the constraints bound in most trials
+  CHECK(none > 10);     // and some sets had no safe velocity, or only zero
 }
