@@ -82,22 +82,36 @@ SafetyGains safety_gains(const Params& p) {
           p.number("speed_limit")};
 }
 
-std::vector<VelocityConstraint> safety_constraints(const std::vector<RangeReading>& readings,
-                                                   const Eigen::Vector2d& wanted, double age, double speed,
-                                                   const SafetyGains& g) {
+namespace {
+
+// Every hit's constraint for the robot's own point, none dropped.
+std::vector<VelocityConstraint> point_constraints(const std::vector<RangeReading>& readings, double age, double speed,
+                                                  const SafetyGains& g) {
   std::vector<VelocityConstraint> cs;
   cs.reserve(readings.size());
   for (const auto& r : readings)
     if (r.hit) cs.push_back({r.direction, g.rate * (r.distance - speed * std::max(0.0, age) - g.margin)});
-  prune(cs, wanted);
   return cs;
 }
 
-std::vector<VelocityConstraint> footprint_constraints(const std::vector<RangeReading>& readings, const Grasp& grasp,
-                                                      double turn, const Eigen::Vector2d& wanted, double age,
-                                                      double speed, const SafetyGains& g,
-                                                      const std::vector<double>& team_distance) {
-  if (!grasp.known) return safety_constraints(readings, wanted, age, speed, g);
+}  // namespace
+
+std::vector<VelocityConstraint> safety_constraints(const std::vector<RangeReading>& readings,
+                                                   const Eigen::Vector2d& wanted, double age, double speed,
+                                                   const SafetyGains& g) {
+  return binding_constraints(point_constraints(readings, age, speed, g), wanted);
+}
+
+std::vector<VelocityConstraint> binding_constraints(std::vector<VelocityConstraint> all, const Eigen::Vector2d& wanted) {
+  prune(all, wanted);
+  return all;
+}
+
+std::vector<VelocityConstraint> all_footprint_constraints(const std::vector<RangeReading>& readings,
+                                                          const Grasp& grasp, double turn, double age, double speed,
+                                                          const SafetyGains& g,
+                                                          const std::vector<double>& team_distance) {
+  if (!grasp.known) return point_constraints(readings, age, speed, g);
   const double a = grasp.angle + turn, c = std::cos(a), s = std::sin(a);
   const double ct = std::cos(turn), st = std::sin(turn);
   const Eigen::Vector2d arm(ct * grasp.offset.x() - st * grasp.offset.y(), st * grasp.offset.x() + ct * grasp.offset.y());
@@ -125,8 +139,14 @@ std::vector<VelocityConstraint> footprint_constraints(const std::vector<RangeRea
     const Eigen::Vector2d n(c * out.x() - s * out.y(), s * out.x() + c * out.y());  // back to the world frame
     cs.push_back({n / h, g.rate * (h - speed * std::max(0.0, age) - g.margin)});
   }
-  prune(cs, wanted);
   return cs;
+}
+
+std::vector<VelocityConstraint> footprint_constraints(const std::vector<RangeReading>& readings, const Grasp& grasp,
+                                                      double turn, const Eigen::Vector2d& wanted, double age,
+                                                      double speed, const SafetyGains& g,
+                                                      const std::vector<double>& team_distance) {
+  return binding_constraints(all_footprint_constraints(readings, grasp, turn, age, speed, g, team_distance), wanted);
 }
 
 Eigen::Vector2d nearest_safe_velocity(const std::vector<VelocityConstraint>& cs, const Eigen::Vector2d& wanted) {

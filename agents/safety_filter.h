@@ -78,6 +78,17 @@ std::vector<VelocityConstraint> footprint_constraints(const std::vector<RangeRea
                                                       double speed, const SafetyGains& g,
                                                       const std::vector<double>& team_distance = {});
 
+/// footprint_constraints() before it drops the constraints that cannot bind: for filtering
+/// more than one velocity against one scan, each with binding_constraints() of a copy.
+std::vector<VelocityConstraint> all_footprint_constraints(const std::vector<RangeReading>& readings,
+                                                          const Grasp& grasp, double turn, double age, double speed,
+                                                          const SafetyGains& g,
+                                                          const std::vector<double>& team_distance = {});
+
+/// Of `all`, the constraints that can bind a velocity within |wanted| of `wanted` (every one
+/// when a bound is negative: zero is then not safe).
+std::vector<VelocityConstraint> binding_constraints(std::vector<VelocityConstraint> all, const Eigen::Vector2d& wanted);
+
 /// The velocity nearest to `wanted` meeting every constraint; zero if none does.
 Eigen::Vector2d nearest_safe_velocity(const std::vector<VelocityConstraint>& constraints,
                                       const Eigen::Vector2d& wanted);

@@ -208,14 +208,16 @@ Eigen::Vector2d TransportAgent::act(const Measurement& m) {
       static const std::vector<double> kNoTeam;  // without occlusion the ring does not see the team
       const auto& team = self_filter ? silhouette_.team_distances() : kNoTeam;
       const double speed = std::max(v.norm(), cmd.target_velocity.norm());
-      const auto cs =
-          footprint_constraints(readings, grasp_, turn, cmd.target_velocity, m.range_age, speed, *safety_, team);
+      // The hits' constraints once, each velocity filtered against those that can bind it.
+      auto all = all_footprint_constraints(readings, grasp_, turn, m.range_age, speed, *safety_, team);
+      const bool braking = safety_->brake > 0.0 || safety_->brake_integral > 0.0;
+      const auto cs = binding_constraints(braking ? all : std::move(all), cmd.target_velocity);
       cmd.target_velocity = nearest_safe_velocity(cs, cmd.target_velocity);
       // The team moves as the sum of its robots' forces: a robot that sees the team's own
       // velocity break a barrier brakes it, whatever its teammates (which may not see the
       // obstacle) push.
-      if (safety_->brake > 0.0 || safety_->brake_integral > 0.0) {
-        auto own = footprint_constraints(readings, grasp_, turn, v, m.range_age, speed, *safety_, team);
+      if (braking) {
+        auto own = binding_constraints(std::move(all), v);
         const double cap = safety_->speed_limit * config_.task.v_des;  // speed_limit: one more barrier
         if (cap > 0.0 && v.norm() > cap) own.push_back({v.normalized(), cap});
         brake = nearest_safe_velocity(own, v) - v;
