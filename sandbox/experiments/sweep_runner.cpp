@@ -72,12 +72,13 @@ int run_point(const Sweep& sweep, const SweepPoint& p, const std::string& dir, c
 // third less beyond its runs' own time: docs/performance.md, "Sweeps").
 int run_point_in_child(const Sweep& sweep, const SweepPoint& p, const std::string& dir, const SweepOptions& o) {
   int code = 1;
+  std::thread worker;
   try {
-    std::thread worker([&] { code = run_point(sweep, p, dir, o); });
-    worker.join();
+    worker = std::thread([&] { code = run_point(sweep, p, dir, o); });
   } catch (const std::system_error&) {  // no thread to be had: the same run, without the arena
-    code = run_point(sweep, p, dir, o);
+    return run_point(sweep, p, dir, o);
   }
+  worker.join();
   return code;
 }
 
