@@ -11,35 +11,30 @@ namespace {
 
 constexpr double kSlack = 1e-12;  // [m/s] a constraint met to rounding is met
 
-// Drops the constraints that cannot bind: with every bound >= 0 zero is safe, so the nearest
-// safe velocity lies within |wanted| of wanted and |v| <= 2 |wanted|.
-void prune(std::vector<VelocityConstraint>& cs, const Eigen::Vector2d& wanted) {
-  for (const auto& c : cs)
-    if (c.bound < 0.0) return;
-  const double reach = 2.0 * wanted.norm();
-  cs.erase(std::remove_if(cs.begin(), cs.end(), [&](const VelocityConstraint& c) { return c.bound >= reach; }),
-           cs.end());
-}
-
 bool breaks(const VelocityConstraint& c, const Eigen::Vector2d& v) { return c.u.dot(v) > c.bound + kSlack; }
 
-bool meets(const std::vector<VelocityConstraint>& cs, const Eigen::Vector2d& v) {
-  for (const auto& c : cs)
-    if (breaks(c, v)) return false;
-  return true;
-}
-
-// The same answer, the constraint that broke the last test tried first: candidates near one
-// another mostly break the same one, so a test is one comparison instead of up to n (a team
-// pressed against a wall by a push it cannot see, every candidate breaking one, was n^3).
+// Whether v meets every constraint, the one that broke the last test (`last_broken`, set here)
+// tried first: candidates near one another mostly break the same one, so a test is one
+// comparison instead of up to n (a team pressed against a wall by a push it cannot see, every
+// candidate breaking one, was n^3). The order of the tests does not change the answer.
 bool meets(const std::vector<VelocityConstraint>& cs, const Eigen::Vector2d& v, std::size_t& last_broken) {
-  if (breaks(cs[last_broken], v)) return false;
+  if (last_broken < cs.size() && breaks(cs[last_broken], v)) return false;
   for (std::size_t k = 0; k < cs.size(); ++k)
     if (breaks(cs[k], v)) {
       last_broken = k;
       return false;
     }
   return true;
+}
+
+// Every hit's constraint for the robot's own point, none dropped.
+std::vector<VelocityConstraint> point_constraints(const std::vector<RangeReading>& readings, double age, double speed,
+                                                  const SafetyGains& g) {
+  std::vector<VelocityConstraint> cs;
+  cs.reserve(readings.size());
+  for (const auto& r : readings)
+    if (r.hit) cs.push_back({r.direction, g.rate * (r.distance - speed * std::max(0.0, age) - g.margin)});
+  return cs;
 }
 
 }  // namespace
@@ -82,28 +77,20 @@ SafetyGains safety_gains(const Params& p) {
           p.number("speed_limit")};
 }
 
-namespace {
-
-// Every hit's constraint for the robot's own point, none dropped.
-std::vector<VelocityConstraint> point_constraints(const std::vector<RangeReading>& readings, double age, double speed,
-                                                  const SafetyGains& g) {
-  std::vector<VelocityConstraint> cs;
-  cs.reserve(readings.size());
-  for (const auto& r : readings)
-    if (r.hit) cs.push_back({r.direction, g.rate * (r.distance - speed * std::max(0.0, age) - g.margin)});
-  return cs;
-}
-
-}  // namespace
-
 std::vector<VelocityConstraint> safety_constraints(const std::vector<RangeReading>& readings,
                                                    const Eigen::Vector2d& wanted, double age, double speed,
                                                    const SafetyGains& g) {
   return binding_constraints(point_constraints(readings, age, speed, g), wanted);
 }
 
+// With every bound >= 0 zero is safe, so the nearest safe velocity lies within |wanted| of
+// wanted and |v| <= 2 |wanted|: a constraint whose bound is beyond that cannot bind.
 std::vector<VelocityConstraint> binding_constraints(std::vector<VelocityConstraint> all, const Eigen::Vector2d& wanted) {
-  prune(all, wanted);
+  for (const auto& c : all)
+    if (c.bound < 0.0) return all;
+  const double reach = 2.0 * wanted.norm();
+  all.erase(std::remove_if(all.begin(), all.end(), [&](const VelocityConstraint& c) { return c.bound >= reach; }),
+            all.end());
   return all;
 }
 
@@ -150,12 +137,12 @@ std::vector<VelocityConstraint> footprint_constraints(const std::vector<RangeRea
 }
 
 Eigen::Vector2d nearest_safe_velocity(const std::vector<VelocityConstraint>& cs, const Eigen::Vector2d& wanted) {
-  if (meets(cs, wanted)) return wanted;
+  std::size_t last_broken = 0;
+  if (meets(cs, wanted, last_broken)) return wanted;
   // In the plane the nearest point of the feasible set lies on one constraint's line or at
   // the meeting of two: try each, keep the nearest that meets all.
   Eigen::Vector2d best = Eigen::Vector2d::Zero();
   double best_d = std::numeric_limits<double>::infinity();
-  std::size_t last_broken = 0;  // wanted broke some constraint: cs is not empty
   const auto consider = [&](const Eigen::Vector2d& v) {
     const double d = (v - wanted).squaredNorm();
     if (d < best_d && meets(cs, v, last_broken)) best = v, best_d = d;
