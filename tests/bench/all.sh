@@ -2,7 +2,7 @@
 # Every benchmark in turn, on a machine doing nothing else, and docs/performance.md's (and
 # docs/window.md's) figures regenerated from their output: each block between <!-- bench:NAME --> and
 # <!-- /bench:NAME --> is replaced by what NAME printed, with the date, the commit and the
-# machine. About 12-16 minutes on 2 cores (12.3 at 8571760; the compass benchmark 6 of them).
+# machine. About 12-16 minutes on 2 cores (12.3 at 8571760 and at 75834b8; the compass benchmark 6 of them).
 #   tests/bench/all.sh [build] [names...]      (no names: all of them)
 # The outputs are kept in BUILD/bench_outputs/; tests/bench/fill_performance.py puts them
 # into the page again without rerunning anything.
